@@ -1,0 +1,24 @@
+#pragma once
+/// @file run_command.h
+/// `sulci run`: a scenario stepped headless, writing energy.csv, the
+/// resolved scenario.json and state.ckpt into an output folder.
+
+#include <string>
+#include <vector>
+
+namespace sulci {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;
+  std::vector<std::string> overrides;  ///< "section.key=value"
+  int threads = 0;                     ///< 0: OpenMP's default
+  bool force = false;
+  bool quiet = false;
+};
+
+/// Run and return the process exit code (0 done, 2 bad input, 3 diverged,
+/// 130 interrupted after writing a final checkpoint).
+int run_command(const RunOptions& options);
+
+}  // namespace sulci

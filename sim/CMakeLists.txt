@@ -1,0 +1,15 @@
+# The physics library: Eigen and OpenMP only, never GL, GLFW or ImGui.
+add_library(sim STATIC
+  atomic_file.cpp
+  checkpoint.cpp
+  elastic_forces.cpp
+  energy_log.cpp
+  homogeneous_state.cpp
+  scenario.cpp
+  simulation.cpp
+  tet_mesh.cpp
+)
+target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE nlohmann_json::nlohmann_json sulci_warnings)

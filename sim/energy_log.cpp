@@ -1,0 +1,29 @@
+#include "sim/energy_log.h"
+
+#include <cstdio>
+
+#include "sim/atomic_file.h"
+
+namespace sulci {
+
+std::string EnergyLog::header() {
+  return "step,time,lambda_x,lambda_y,energy,energy_ref,kinetic,residual,inverted";
+}
+
+std::string EnergyLog::format_row(const Diagnostics& d) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld",
+                static_cast<long long>(d.step), d.time, d.lambda_x, d.lambda_y, d.energy,
+                d.energy_ref, d.kinetic, d.residual, static_cast<long long>(d.inverted));
+  return buf;
+}
+
+std::string EnergyLog::text() const {
+  std::string out = header() + "\n";
+  for (const auto& r : rows_) out += r + "\n";
+  return out;
+}
+
+void EnergyLog::write(const std::string& path) const { write_file_atomically(path, text()); }
+
+}  // namespace sulci

@@ -1,0 +1,135 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/homogeneous_state.h"
+#include "sim/random.h"
+
+namespace sulci {
+
+
+Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
+  validate(scenario_);
+  check_memory_fits(scenario_, physical_memory_bytes());
+  mesh_ = build_rect_lattice(int(scenario_.mesh.nx), int(scenario_.mesh.ny), int(scenario_.mesh.nz),
+                             scenario_.mesh.a);
+  params_.material = {scenario_.material.mu, scenario_.material.K};
+  params_.eta = scenario_.material.eta;
+  const double a = scenario_.mesh.a;
+  mass_ = a * a * a;
+  gamma_ = scenario_.dynamics.gamma * mass_;
+  dt_ = scenario_.dynamics.dt_factor * 0.1 * a / std::sqrt(scenario_.material.K);
+  force_.assign(3 * std::size_t(mesh_.num_nodes()), 0.0);
+  state_.lambda_x = scenario_.load.lambda_x;
+  state_.lambda_y = scenario_.load.lambda_y;
+  set_stretch(state_.lambda_x, state_.lambda_y);
+  reset_homogeneous(true);
+}
+
+void Simulation::set_stretch(double lambda_x, double lambda_y) {
+  state_.lambda_x = lambda_x;
+  state_.lambda_y = lambda_y;
+  shapes_ = grow_shapes(mesh_, Eigen::Vector3d(1.0 / lambda_x, 1.0 / lambda_y, 1.0));
+}
+
+void Simulation::reset_homogeneous(bool perturb) {
+  const double lz = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
+  state_.x = mesh_.rest;
+  for (std::size_t n = 0; n < state_.x.size() / 3; ++n) state_.x[3 * n + 2] *= lz;
+  state_.v.assign(state_.x.size(), 0.0);
+  if (perturb && scenario_.perturbation.amplitude > 0.0) {
+    // Surface nodes in index order, so the same seed gives the same field.
+    SplitMix64 rng(std::uint64_t(scenario_.perturbation.seed));
+    const double amp = scenario_.perturbation.amplitude * scenario_.mesh.a;
+    for (int n = mesh_.first_surface_node(); n < mesh_.num_nodes(); ++n)
+      state_.x[3 * std::size_t(n) + 2] += amp * rng.symmetric();
+  }
+}
+
+double Simulation::reference_energy() const {
+  const double volume = double(mesh_.nx) * double(mesh_.ny) * double(mesh_.nz - 1) *
+                        std::pow(mesh_.a, 3) / (state_.lambda_x * state_.lambda_y);
+  return homogeneous_energy_density(params_.material, state_.lambda_x, state_.lambda_y) * volume;
+}
+
+void Simulation::compute_forces(ElasticTally* tally) {
+  std::fill(force_.begin(), force_.end(), 0.0);
+  add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(), force_.data(), tally,
+                     &batch_energy_);
+}
+
+const std::vector<double>& Simulation::evaluate_forces() {
+  compute_forces(nullptr);
+  return force_;
+}
+
+double Simulation::integrate() {
+  // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
+  const std::int64_t begin = 3 * std::int64_t(mesh_.first_free_node());
+  const std::int64_t end = std::int64_t(state_.x.size());
+  const double c = dt_ / mass_;
+  double* x = state_.x.data();
+  double* v = state_.v.data();
+  const double* f = force_.data();
+  double residual2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : residual2)
+  for (std::int64_t n = begin; n < end; n += 3) {
+    double f2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      v[n + d] += (f[n + d] - gamma_ * v[n + d]) * c;
+      x[n + d] += v[n + d] * dt_;
+      f2 += f[n + d] * f[n + d];
+    }
+    residual2 = std::max(residual2, f2);
+  }
+  state_.step += 1;
+  state_.time += dt_;
+  return std::sqrt(residual2);
+}
+
+double Simulation::advance(std::int64_t n) {
+  double residual = 0.0;
+  for (std::int64_t s = 0; s < n; ++s) {
+    compute_forces(nullptr);
+    residual = integrate();
+  }
+  return residual;
+}
+
+Diagnostics Simulation::diagnostics() {
+  ElasticTally tally;
+  compute_forces(&tally);
+  Diagnostics d;
+  d.step = state_.step;
+  d.time = state_.time;
+  d.lambda_x = state_.lambda_x;
+  d.lambda_y = state_.lambda_y;
+  d.energy = tally.energy;
+  d.inverted = tally.inverted;
+  d.energy_ref = reference_energy();
+  // Serial sums in node order: the same bits with any thread count.
+  double v2 = 0.0, r2 = 0.0;
+  for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
+    double f2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      v2 += state_.v[n + k] * state_.v[n + k];
+      f2 += force_[n + k] * force_[n + k];
+    }
+    r2 = std::max(r2, f2);
+  }
+  d.kinetic = 0.5 * mass_ * v2;
+  d.residual = std::sqrt(r2);
+  return d;
+}
+
+void Simulation::restore(const DynamicState& state) {
+  if (state.x.size() != state_.x.size() || state.v.size() != state_.v.size())
+    throw ScenarioError("state has " + std::to_string(state.x.size() / 3) + " nodes but the mesh has " +
+                        std::to_string(state_.x.size() / 3));
+  set_stretch(state.lambda_x, state.lambda_y);
+  state_ = state;
+}
+
+}  // namespace sulci

@@ -1,0 +1,89 @@
+#pragma once
+/// @file simulation.h
+/// The simulated layer: mesh, material, growth and the damped Newtonian
+/// dynamics of the supplement. One thread owns a Simulation; it is stepped,
+/// queried and changed between steps.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/elastic_forces.h"
+#include "sim/scenario.h"
+#include "sim/tet_mesh.h"
+
+namespace sulci {
+
+/// Figures of the current state, computed on demand.
+struct Diagnostics {
+  std::int64_t step = 0;
+  double time = 0.0;
+  double lambda_x = 1.0, lambda_y = 1.0;
+  double energy = 0.0;      ///< elastic energy U
+  double energy_ref = 0.0;  ///< U_ref of the homogeneous state at the same stretches
+  double kinetic = 0.0;
+  double residual = 0.0;    ///< largest nodal force magnitude on a free node
+  std::int64_t inverted = 0;  ///< elements with J <= 0
+};
+
+/// The part of the state that evolves: what a checkpoint stores besides the scenario.
+struct DynamicState {
+  std::int64_t step = 0;
+  double time = 0.0;
+  double lambda_x = 1.0, lambda_y = 1.0;
+  std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
+};
+
+class Simulation {
+ public:
+  /// Builds the mesh, the homogeneous compressed state and the seeded
+  /// perturbation. Throws ScenarioError for an invalid scenario or one whose
+  /// memory estimate exceeds the machine's memory.
+  explicit Simulation(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const TetMesh& mesh() const { return mesh_; }
+
+  /// Advance n steps. Returns the residual (largest nodal force on a free
+  /// node) of the last state whose forces were computed.
+  double advance(std::int64_t n = 1);
+
+  /// Forces on every node (xyz interleaved) in the current state, without
+  /// stepping; base nodes carry their reaction forces.
+  const std::vector<double>& evaluate_forces();
+
+  /// Energy, kinetic energy, residual and inverted count of the current state.
+  Diagnostics diagnostics();
+
+  /// Change the imposed stretches (through the growth G); positions are kept.
+  void set_stretch(double lambda_x, double lambda_y);
+
+  /// Put the layer in the homogeneous state at the current stretches,
+  /// at rest, with the scenario's seeded perturbation (or none).
+  void reset_homogeneous(bool perturb);
+
+  double dt() const { return dt_; }
+  double node_mass() const { return mass_; }
+  std::int64_t step_count() const { return state_.step; }
+  const DynamicState& state() const { return state_; }
+
+  /// Replace the evolving state (from a checkpoint); sizes must match the mesh.
+  void restore(const DynamicState& state);
+
+  /// U_ref at the current stretches: W_hom times the grown reference volume.
+  double reference_energy() const;
+
+ private:
+  void compute_forces(ElasticTally* tally);
+  double integrate();
+
+  Scenario scenario_;
+  TetMesh mesh_;
+  GrownShapes shapes_;
+  ElasticParams params_;
+  double dt_ = 0.0, mass_ = 1.0, gamma_ = 1.0;
+  DynamicState state_;
+  std::vector<double> force_;
+  std::vector<double> batch_energy_;
+};
+
+}  // namespace sulci
