@@ -2,11 +2,14 @@
 add_library(sim STATIC
   atomic_file.cpp
   checkpoint.cpp
+  contact_model.cpp
   elastic_forces.cpp
   energy_log.cpp
   homogeneous_state.cpp
   scenario.cpp
   simulation.cpp
+  surface_geometry.cpp
+  surface_intersections.cpp
   tet_mesh.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -26,7 +26,7 @@ Eigen::Matrix3d edge_matrix(const TetMesh& mesh, const Tet& tet, const double* x
 }
 
 TetResult tet_elastic(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, double volume,
-                      const NeoHookean& material) {
+                      const NeoHookean& material, bool want_energy) {
   TetResult r;
   const Eigen::Matrix3d F = ds * dm_inv;
   r.J = F.determinant();
@@ -36,7 +36,7 @@ TetResult tet_elastic(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, 
     return r;
   }
   const double I1 = F.squaredNorm();
-  const double j23 = std::pow(r.J, -2.0 / 3.0);
+  const double j23 = inv_cbrt_squared(r.J);
   // Cofactor matrix = J F^-T, exact for 3x3.
   Eigen::Matrix3d cof;
   cof.col(0) = F.col(1).cross(F.col(2));
@@ -45,8 +45,9 @@ TetResult tet_elastic(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, 
   const Eigen::Matrix3d FinvT = cof / r.J;
   const Eigen::Matrix3d P =
       material.mu * j23 * (F - (I1 / 3.0) * FinvT) + material.K * (r.J - 1.0) * FinvT;
-  r.energy = volume * (0.5 * material.mu * (I1 * j23 - 3.0) +
-                       material.K * (r.J - std::log(r.J) - 1.0));
+  if (want_energy)
+    r.energy = volume * (0.5 * material.mu * (I1 * j23 - 3.0) +
+                         material.K * (r.J - std::log(r.J) - 1.0));
   const Eigen::Matrix3d H = -volume * P * dm_inv.transpose();
   r.force.rightCols<3>() = H;
   r.force.col(0) = -H.rowwise().sum();
@@ -85,7 +86,7 @@ void add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const El
         const Tet& tet = mesh.tets[t];
         const Eigen::Matrix3d ds = edge_matrix(mesh, tet, x);
         const TetResult r = tet_elastic(ds, shapes.dm_inv[tet.shape], shapes.volume[tet.shape],
-                                        params.material);
+                                        params.material, tally != nullptr);
         Eigen::Matrix<double, 3, 4> force = r.force;
         if (!(r.J > 0.0)) ++inverted;
         e += r.energy;

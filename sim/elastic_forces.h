@@ -48,15 +48,15 @@ void add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const El
                         const double* x, const double* v, double* f, ElasticTally* tally,
                         std::vector<double>* batch_energy);
 
-/// Energy, forces on the four vertices (columns) and J of one tetrahedron,
-/// the element kernel used by add_elastic_forces and by the tests.
+/// Energy (when want_energy; else 0), forces on the four vertices (columns)
+/// and J of one tetrahedron: the element kernel of add_elastic_forces.
 struct TetResult {
   double energy = 0.0;
   double J = 0.0;
   Eigen::Matrix<double, 3, 4> force;
 };
 TetResult tet_elastic(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, double volume,
-                      const NeoHookean& material);
+                      const NeoHookean& material, bool want_energy = true);
 
 /// Viscous forces on the four vertices from sigma_eta = eta sym(L Ds^-1),
 /// L = [v1-v0, v2-v0, v3-v0]; they are -vol * sigma_eta * Ds^-T, the face

@@ -6,8 +6,25 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace sulci {
+
+/// J^(-2/3) for J > 0 without a libm call: a bit-level first guess of
+/// J^(-1/3) refined by four Newton steps y <- y (4 - J y^3) / 3; relative error
+/// below 1e-14 for J in [1e-30, 1e30]. (libm's pow is slow and, in code built for
+/// AVX-512, far slower through register-state transitions.)
+inline double inv_cbrt_squared(double J) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &J, sizeof bits);
+  // Exponent of J^(-1/3): -(e - bias)/3 + bias, applied to the whole word.
+  bits = 0x553ef0ff289dd796ull - bits / 3;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 4; ++i) y = y * (4.0 - J * y * y * y) * (1.0 / 3.0);
+  return y * y;
+}
 
 /// Shear and bulk modulus of the material.
 struct NeoHookean {

@@ -23,6 +23,7 @@ std::string format_number(double v) {
 }
 
 std::string range_text(const ScenarioField& f) {
+  if (std::holds_alternative<bool*>(f.value)) return "true or false";
   if (!f.choices.empty()) {
     std::string r = "one of";
     for (const auto& c : f.choices) r += " \"" + c + "\"";
@@ -59,6 +60,9 @@ void assign(ScenarioField& f, const json& j) {
     const double v = j.get<double>();
     check_range(f, v, shown);
     **d = v;
+  } else if (auto* b = std::get_if<bool*>(&f.value)) {
+    if (!j.is_boolean()) fail(f, shown, "not a boolean");
+    **b = j.get<bool>();
   } else {
     auto* s = std::get<std::string*>(f.value);
     if (!j.is_string()) fail(f, shown, "not a string");
@@ -100,6 +104,14 @@ ScenarioField number(const char* key, const char* doc, T* value, double min, dou
   return f;
 }
 
+ScenarioField flag(const char* key, const char* doc, bool* value) {
+  ScenarioField f;
+  f.key = key;
+  f.doc = doc;
+  f.value = value;
+  return f;
+}
+
 ScenarioField choice(const char* key, const char* doc, std::string* value, std::vector<std::string> choices) {
   ScenarioField f;
   f.key = key;
@@ -131,6 +143,8 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              &s.perturbation.amplitude, 0, 1),
       number("perturbation.seed", "seed of the random perturbation", &s.perturbation.seed, 0,
              9.007199254740992e15),
+      flag("contact.enabled", "self-avoidance of the free surface", &s.contact.enabled),
+      number("contact.range", "contact range d_c in units of a", &s.contact.range, 0, 1, true),
       number("run.steps", "steps to run", &s.run.steps, 0, 1e12),
       number("run.tolerance", "stop once the largest nodal force is below this (0: never)", &s.run.tolerance,
              0, 1e9),
@@ -171,7 +185,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
   for (auto& [section, body] : root.items()) {
     if (known_keys(fields, section).empty())
       throw ScenarioError(origin + ": unknown section \"" + section +
-                          "\"; known sections: mesh, material, load, dynamics, perturbation, run, output");
+                          "\"; known sections: mesh, material, load, dynamics, perturbation, contact, run, output");
     if (!body.is_object()) throw ScenarioError(origin + ": section \"" + section + "\" must be an object");
     for (auto& [name, value] : body.items()) {
       ScenarioField* f = find_field(fields, section + "." + name);
@@ -245,6 +259,8 @@ std::string scenario_key_help() {
         [&](auto* p) {
           if constexpr (std::is_same_v<decltype(p), std::string*>)
             def = "\"" + *p + "\"";
+          else if constexpr (std::is_same_v<decltype(p), bool*>)
+            def = *p ? "true" : "false";
           else
             def = format_number(double(*p));
         },

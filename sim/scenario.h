@@ -53,6 +53,11 @@ struct RunSpec {
   double tolerance = 0.0;  ///< stop once the force residual is below it (0: never)
 };
 
+struct ContactSpec {
+  bool enabled = true;        ///< self-avoidance of the free surface
+  double range = 1.0 / 3.0;   ///< contact range d_c in units of a
+};
+
 struct OutputSpec {
   std::int64_t every = 100;  ///< steps between rows of energy.csv
 };
@@ -64,6 +69,7 @@ struct Scenario {
   LoadSpec load;
   DynamicsSpec dynamics;
   PerturbationSpec perturbation;
+  ContactSpec contact;
   RunSpec run;
   OutputSpec output;
 };
@@ -72,7 +78,7 @@ struct Scenario {
 struct ScenarioField {
   std::string key;  ///< "section.name"
   std::string doc;
-  std::variant<std::int64_t*, double*, std::string*> value;
+  std::variant<std::int64_t*, double*, std::string*, bool*> value;
   double min = 0.0, max = 0.0;  ///< allowed closed range for numbers
   bool min_exclusive = false;   ///< the lower bound itself is not allowed
   std::vector<std::string> choices;  ///< allowed values for text keys

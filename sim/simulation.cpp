@@ -22,10 +22,25 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   gamma_ = scenario_.dynamics.gamma * mass_;
   dt_ = scenario_.dynamics.dt_factor * 0.1 * a / std::sqrt(scenario_.material.K);
   force_.assign(3 * std::size_t(mesh_.num_nodes()), 0.0);
+  if (scenario_.contact.enabled) {
+    // The supplement's penalty: stiffness K a^2, range a/3 by default.
+    ContactParams cp;
+    cp.stiffness = scenario_.material.K * a * a;
+    cp.range = scenario_.contact.range * a;
+    cp.skin = 0.3 * a;
+    contact_ = std::make_unique<ContactModel>(mesh_, cp);
+  }
+  no_contact_.assign(std::size_t(mesh_.nx) * mesh_.ny, 0);
   state_.lambda_x = scenario_.load.lambda_x;
   state_.lambda_y = scenario_.load.lambda_y;
   set_stretch(state_.lambda_x, state_.lambda_y);
   reset_homogeneous(true);
+}
+
+Simulation::~Simulation() = default;
+
+const std::vector<std::uint8_t>& Simulation::contact_flags() const {
+  return contact_ ? contact_->in_contact() : no_contact_;
 }
 
 void Simulation::set_stretch(double lambda_x, double lambda_y) {
@@ -54,14 +69,15 @@ double Simulation::reference_energy() const {
   return homogeneous_energy_density(params_.material, state_.lambda_x, state_.lambda_y) * volume;
 }
 
-void Simulation::compute_forces(ElasticTally* tally) {
+void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally) {
   std::fill(force_.begin(), force_.end(), 0.0);
   add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(), force_.data(), tally,
                      &batch_energy_);
+  if (contact_) contact_->add_forces(state_.x.data(), force_.data(), contact_tally);
 }
 
 const std::vector<double>& Simulation::evaluate_forces() {
-  compute_forces(nullptr);
+  compute_forces(nullptr, nullptr);
   return force_;
 }
 
@@ -92,7 +108,7 @@ double Simulation::integrate() {
 double Simulation::advance(std::int64_t n) {
   double residual = 0.0;
   for (std::int64_t s = 0; s < n; ++s) {
-    compute_forces(nullptr);
+    compute_forces(nullptr, nullptr);
     residual = integrate();
   }
   return residual;
@@ -100,7 +116,8 @@ double Simulation::advance(std::int64_t n) {
 
 Diagnostics Simulation::diagnostics() {
   ElasticTally tally;
-  compute_forces(&tally);
+  ContactTally contact;
+  compute_forces(&tally, &contact);
   Diagnostics d;
   d.step = state_.step;
   d.time = state_.time;
@@ -109,6 +126,8 @@ Diagnostics Simulation::diagnostics() {
   d.energy = tally.energy;
   d.inverted = tally.inverted;
   d.energy_ref = reference_energy();
+  d.contact_energy = contact.energy;
+  d.contacts = contact.contacts;
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
@@ -130,6 +149,7 @@ void Simulation::restore(const DynamicState& state) {
                         std::to_string(state_.x.size() / 3));
   set_stretch(state.lambda_x, state.lambda_y);
   state_ = state;
+  if (contact_) contact_->invalidate();
 }
 
 }  // namespace sulci

@@ -5,8 +5,10 @@
 /// queried and changed between steps.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "sim/contact_model.h"
 #include "sim/elastic_forces.h"
 #include "sim/scenario.h"
 #include "sim/tet_mesh.h"
@@ -23,6 +25,8 @@ struct Diagnostics {
   double kinetic = 0.0;
   double residual = 0.0;    ///< largest nodal force magnitude on a free node
   std::int64_t inverted = 0;  ///< elements with J <= 0
+  double contact_energy = 0.0;
+  std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
 };
 
 /// The part of the state that evolves: what a checkpoint stores besides the scenario.
@@ -39,6 +43,9 @@ class Simulation {
   /// perturbation. Throws ScenarioError for an invalid scenario or one whose
   /// memory estimate exceeds the machine's memory.
   explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   const Scenario& scenario() const { return scenario_; }
   const TetMesh& mesh() const { return mesh_; }
@@ -72,8 +79,15 @@ class Simulation {
   /// U_ref at the current stretches: W_hom times the grown reference volume.
   double reference_energy() const;
 
+  /// Per surface node (n - first_surface_node), 1 where it was in
+  /// self-contact at the last force evaluation; all 0 with contact off.
+  const std::vector<std::uint8_t>& contact_flags() const;
+
+  /// The contact model, or null when contact is disabled.
+  const ContactModel* contact() const { return contact_.get(); }
+
  private:
-  void compute_forces(ElasticTally* tally);
+  void compute_forces(ElasticTally* tally, ContactTally* contact_tally);
   double integrate();
 
   Scenario scenario_;
@@ -84,6 +98,8 @@ class Simulation {
   DynamicState state_;
   std::vector<double> force_;
   std::vector<double> batch_energy_;
+  std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
+  std::vector<std::uint8_t> no_contact_;
 };
 
 }  // namespace sulci

@@ -1,5 +1,6 @@
 add_executable(sim_tests
   sim/checkpoint_test.cpp
+  sim/contact_model_test.cpp
   sim/elastic_forces_test.cpp
   sim/homogeneous_state_test.cpp
   sim/scenario_test.cpp

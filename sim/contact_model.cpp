@@ -1,0 +1,281 @@
+#include "sim/contact_model.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "sim/surface_geometry.h"
+
+namespace sulci {
+
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+Vec3 node_position(const double* x, std::int32_t n) { return Eigen::Map<const Vec3>(x + 3 * std::size_t(n)); }
+
+// Vertex v of a feature, unwrapped by its image bits.
+Vec3 feature_vertex(const TetMesh& m, const double* x, std::int32_t node, std::uint8_t image, int v) {
+  return node_position(x, node) + image_offset(m, image, v);
+}
+
+// Shift p by whole periods so that it lies nearest to `ref` laterally. Pairs
+// are matched by feature centroids: features in range are far closer than
+// half a box, so the choice of image never flips between neighbouring states.
+Vec3 nearest_image(const TetMesh& m, Vec3 p, const Vec3& ref) {
+  p.x() -= m.box_x * std::round((p.x() - ref.x()) / m.box_x);
+  p.y() -= m.box_y * std::round((p.y() - ref.y()) / m.box_y);
+  return p;
+}
+
+struct TriangleGeom {
+  Vec3 v[3];
+};
+struct EdgeGeom {
+  Vec3 v[2];
+};
+
+TriangleGeom triangle_geometry(const TetMesh& m, const double* x, const SurfaceTriangle& t) {
+  TriangleGeom g;
+  for (int k = 0; k < 3; ++k) g.v[k] = feature_vertex(m, x, t.node[k], t.image, k);
+  return g;
+}
+
+EdgeGeom edge_geometry(const TetMesh& m, const double* x, const SurfaceEdge& e) {
+  return {{feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
+}
+
+PairContact vertex_triangle(const TetMesh& m, const double* x, std::int32_t vertex, const SurfaceTriangle& t,
+                            const ContactParams& params) {
+  const TriangleGeom g = triangle_geometry(m, x, t);
+  const Vec3 p = nearest_image(m, node_position(x, vertex), (g.v[0] + g.v[1] + g.v[2]) / 3.0);
+  return vertex_triangle_contact(p, g.v[0], g.v[1], g.v[2], params);
+}
+
+PairContact edge_edge(const TetMesh& m, const double* x, const SurfaceEdge& e1, const SurfaceEdge& e2,
+                      const ContactParams& params) {
+  const EdgeGeom a = edge_geometry(m, x, e1);
+  const EdgeGeom b = edge_geometry(m, x, e2);
+  const Vec3 cb = 0.5 * (b.v[0] + b.v[1]);
+  const Vec3 shift = nearest_image(m, cb, 0.5 * (a.v[0] + a.v[1])) - cb;
+  return edge_edge_contact(a.v[0], a.v[1], b.v[0] + shift, b.v[1] + shift, params);
+}
+
+// Forces from separation vector diff (first feature minus second) with the
+// weights that spread it over the four nodes (+ for the first feature).
+PairContact pair_result(const Vec3& diff, const double w[4], const ContactParams& params) {
+  PairContact r;
+  r.distance = diff.norm();
+  double magnitude;
+  r.energy = contact_penalty(r.distance, params, &magnitude);
+  if (magnitude > 0.0 && r.distance > 0.0) {
+    const Vec3 n = diff / r.distance;
+    for (int k = 0; k < 4; ++k) r.force.col(k) = magnitude * w[k] * n;
+  }
+  return r;
+}
+
+}  // namespace
+
+double contact_penalty(double d, const ContactParams& p, double* magnitude) {
+  if (d >= p.range) {
+    *magnitude = 0.0;
+    return 0.0;
+  }
+  const double g = (p.range - d) / p.range;
+  *magnitude = 2.0 * p.stiffness * g / p.range;
+  return p.stiffness * g * g;
+}
+
+PairContact vertex_triangle_contact(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
+                                    const ContactParams& params) {
+  // By the envelope theorem the closest point's weights carry the gradient.
+  const Vec3 w = closest_point_on_triangle(p, a, b, c);
+  const double weights[4] = {1.0, -w[0], -w[1], -w[2]};
+  return pair_result(p - (w[0] * a + w[1] * b + w[2] * c), weights, params);
+}
+
+PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                              const ContactParams& params) {
+  const Eigen::Vector2d st = closest_points_of_segments(p0, p1, q0, q1);
+  const double s = st[0], t = st[1];
+  const double weights[4] = {1.0 - s, s, -(1.0 - t), -t};
+  return pair_result((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0)), weights, params);
+}
+
+ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params) : mesh_(mesh), params_(params) {
+  // Unique edges of the surface triangles, in order of their node pair.
+  std::map<std::pair<std::int32_t, std::int32_t>, SurfaceEdge> unique;
+  for (const SurfaceTriangle& t : mesh.surface)
+    for (int k = 0; k < 3; ++k) {
+      const int i = k, j = (k + 1) % 3;
+      SurfaceEdge e{{t.node[i], t.node[j]},
+                    std::uint8_t(((t.image >> (2 * i)) & 3) | (((t.image >> (2 * j)) & 3) << 2))};
+      if (e.node[0] > e.node[1]) {
+        std::swap(e.node[0], e.node[1]);
+        e.image = std::uint8_t(((e.image & 3) << 2) | ((e.image >> 2) & 3));
+      }
+      unique.emplace(std::pair{e.node[0], e.node[1]}, e);
+    }
+  for (const auto& [key, e] : unique) edges_.push_back(e);
+  in_contact_.assign(std::size_t(mesh.nx) * mesh.ny, 0);
+}
+
+void ContactModel::set_params(const ContactParams& p) {
+  params_ = p;
+  built_ = false;
+}
+
+bool ContactModel::needs_rebuild(const double* x) const {
+  if (!built_) return true;
+  const double limit2 = 0.25 * params_.skin * params_.skin;
+  const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
+  for (std::size_t i = 0; i < built_at_.size(); i += 3) {
+    const double dx = x[s0 + i] - built_at_[i], dy = x[s0 + i + 1] - built_at_[i + 1],
+                 dz = x[s0 + i + 2] - built_at_[i + 2];
+    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+  }
+  return false;
+}
+
+void ContactModel::rebuild(const double* x) {
+  const TetMesh& m = mesh_;
+  const double cutoff = params_.range + params_.skin;
+  const std::size_t s0 = 3 * std::size_t(m.first_surface_node());
+  const std::size_t ns = std::size_t(m.nx) * m.ny;
+  built_at_.assign(x + s0, x + s0 + 3 * ns);
+
+  // A uniform grid over the periodic box (x, y) and the surface's z range.
+  double zmin = 1e300, zmax = -1e300;
+  for (std::size_t i = 0; i < ns; ++i) {
+    zmin = std::min(zmin, built_at_[3 * i + 2]);
+    zmax = std::max(zmax, built_at_[3 * i + 2]);
+  }
+  zmin -= 2 * cutoff;
+  zmax += 2 * cutoff;
+  const int gx = std::max(1, int(m.box_x / cutoff)), gy = std::max(1, int(m.box_y / cutoff));
+  const double cx = m.box_x / gx, cy = m.box_y / gy, cz = cutoff;
+  const int gz = std::max(1, int((zmax - zmin) / cz) + 1);
+  auto wrap = [](long i, int n) { return int(((i % n) + n) % n); };
+  auto cell_range = [&](Vec3 lo, Vec3 hi, auto&& visit) {
+    const long x0 = long(std::floor(lo.x() / cx)), x1 = std::min(long(std::floor(hi.x() / cx)), x0 + gx - 1);
+    const long y0 = long(std::floor(lo.y() / cy)), y1 = std::min(long(std::floor(hi.y() / cy)), y0 + gy - 1);
+    const long z0 = std::max(0L, long(std::floor((lo.z() - zmin) / cz)));
+    const long z1 = std::min(long(gz - 1), long(std::floor((hi.z() - zmin) / cz)));
+    for (long k = z0; k <= z1; ++k)
+      for (long j = y0; j <= y1; ++j)
+        for (long i = x0; i <= x1; ++i) visit((std::int64_t(k) * gy + wrap(j, gy)) * gx + wrap(i, gx));
+  };
+
+  // Cells -> triangles (boxes grown by the cutoff) and cells -> edges.
+  std::vector<std::pair<std::int64_t, std::int32_t>> tri_cells, edge_cells;
+  for (std::size_t t = 0; t < m.surface.size(); ++t) {
+    const TriangleGeom g = triangle_geometry(m, x, m.surface[t]);
+    Vec3 lo = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]), hi = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+    lo.array() -= cutoff;
+    hi.array() += cutoff;
+    cell_range(lo, hi, [&](std::int64_t c) { tri_cells.push_back({c, std::int32_t(t)}); });
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const EdgeGeom g = edge_geometry(m, x, edges_[e]);
+    cell_range(g.v[0].cwiseMin(g.v[1]), g.v[0].cwiseMax(g.v[1]),
+               [&](std::int64_t c) { edge_cells.push_back({c, std::int32_t(e)}); });
+  }
+  std::sort(tri_cells.begin(), tri_cells.end());
+  std::sort(edge_cells.begin(), edge_cells.end());
+  auto items_in = [](const std::vector<std::pair<std::int64_t, std::int32_t>>& v, std::int64_t c) {
+    auto lo = std::lower_bound(v.begin(), v.end(), std::pair<std::int64_t, std::int32_t>{c, INT32_MIN});
+    auto hi = std::lower_bound(lo, v.end(), std::pair<std::int64_t, std::int32_t>{c + 1, INT32_MIN});
+    return std::pair{lo, hi};
+  };
+
+  // Candidates within the cutoff that share no node, deduplicated and sorted.
+  vt_.clear();
+  ee_.clear();
+  for (std::size_t s = 0; s < ns; ++s) {
+    const std::int32_t vertex = std::int32_t(m.first_surface_node() + s);
+    const Vec3 p = node_position(x, vertex);
+    cell_range(p, p, [&](std::int64_t c) {
+      auto [lo, hi] = items_in(tri_cells, c);
+      for (auto it = lo; it != hi; ++it) {
+        const SurfaceTriangle& t = m.surface[it->second];
+        if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
+        if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt_.push_back({vertex, it->second});
+      }
+    });
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const SurfaceEdge& e1 = edges_[e];
+    const EdgeGeom g = edge_geometry(m, x, e1);
+    Vec3 lo = g.v[0].cwiseMin(g.v[1]), hi = g.v[0].cwiseMax(g.v[1]);
+    lo.array() -= cutoff;
+    hi.array() += cutoff;
+    cell_range(lo, hi, [&](std::int64_t c) {
+      auto [first, last] = items_in(edge_cells, c);
+      for (auto it = first; it != last; ++it) {
+        if (it->second <= std::int32_t(e)) continue;
+        const SurfaceEdge& e2 = edges_[it->second];
+        if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
+            e1.node[1] == e2.node[1])
+          continue;
+        if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee_.push_back({std::int32_t(e), it->second});
+      }
+    });
+  }
+  auto tidy = [](std::vector<Pair>& v) {
+    std::sort(v.begin(), v.end(), [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+    v.erase(std::unique(v.begin(), v.end(), [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; }), v.end());
+  };
+  tidy(vt_);
+  tidy(ee_);
+  built_ = true;
+  ++rebuilds_;
+}
+
+void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
+  if (needs_rebuild(x)) rebuild(x);
+  const std::int64_t nvt = std::int64_t(vt_.size()), total = nvt + std::int64_t(ee_.size());
+  pair_.resize(total);
+  std::fill(in_contact_.begin(), in_contact_.end(), 0);
+
+  // Each pair's forces into its own slot, in parallel...
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < total; ++i) {
+    pair_[i] = i < nvt ? vertex_triangle(mesh_, x, vt_[i].a, mesh_.surface[vt_[i].b], params_)
+                       : edge_edge(mesh_, x, edges_[ee_[i - nvt].a], edges_[ee_[i - nvt].b], params_);
+  }
+  // ...then added to the nodes in pair order, the same whatever the thread count.
+  double energy = 0.0;
+  std::int64_t contacts = 0;
+  const std::int32_t s0 = mesh_.first_surface_node();
+  for (std::int64_t i = 0; i < total; ++i) {
+    if (!(pair_[i].distance < params_.range)) continue;
+    std::int32_t nodes[4];
+    if (i < nvt) {
+      const SurfaceTriangle& t = mesh_.surface[vt_[i].b];
+      nodes[0] = vt_[i].a;
+      nodes[1] = t.node[0];
+      nodes[2] = t.node[1];
+      nodes[3] = t.node[2];
+    } else {
+      const SurfaceEdge &e1 = edges_[ee_[i - nvt].a], &e2 = edges_[ee_[i - nvt].b];
+      nodes[0] = e1.node[0];
+      nodes[1] = e1.node[1];
+      nodes[2] = e2.node[0];
+      nodes[3] = e2.node[1];
+    }
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Map<Vec3>(f + 3 * std::size_t(nodes[k])) += pair_[i].force.col(k);
+      in_contact_[nodes[k] - s0] = 1;
+    }
+    energy += pair_[i].energy;
+    ++contacts;
+  }
+  if (tally) {
+    tally->energy = energy;
+    tally->contacts = contacts;
+  }
+}
+
+}  // namespace sulci
