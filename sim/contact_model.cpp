@@ -168,60 +168,92 @@ void ContactModel::rebuild(const double* x) {
         for (long i = x0; i <= x1; ++i) visit((std::int64_t(k) * gy + wrap(j, gy)) * gx + wrap(i, gx));
   };
 
-  // Cells -> triangles (boxes grown by the cutoff) and cells -> edges.
-  std::vector<std::pair<std::int64_t, std::int32_t>> tri_cells, edge_cells;
-  for (std::size_t t = 0; t < m.surface.size(); ++t) {
+  // Cells -> triangles and cells -> edges (by their own boxes), as compressed
+  // rows filled by a counting sort: deterministic and linear in size.
+  const std::int64_t ncells = std::int64_t(gx) * gy * gz;
+  struct CellIndex {
+    std::vector<std::int32_t> start, items;
+  };
+  auto index_boxes = [&](std::size_t count, auto&& box_of) {
+    CellIndex idx;
+    idx.start.assign(ncells + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) {
+        for (std::int64_t c = 0; c < ncells; ++c) idx.start[c + 1] += idx.start[c];
+        idx.items.resize(idx.start[ncells]);
+      }
+      std::vector<std::int32_t> fill(pass == 1 ? idx.start.begin() : idx.start.end(), idx.start.end());
+      for (std::size_t k = 0; k < count; ++k) {
+        Vec3 lo, hi;
+        box_of(k, lo, hi);
+        cell_range(lo, hi, [&](std::int64_t c) {
+          if (pass == 0)
+            ++idx.start[c + 1];
+          else
+            idx.items[fill[c]++] = std::int32_t(k);
+        });
+      }
+    }
+    return idx;
+  };
+  const CellIndex tri_cells = index_boxes(m.surface.size(), [&](std::size_t t, Vec3& lo, Vec3& hi) {
     const TriangleGeom g = triangle_geometry(m, x, m.surface[t]);
-    Vec3 lo = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]), hi = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
-    lo.array() -= cutoff;
-    hi.array() += cutoff;
-    cell_range(lo, hi, [&](std::int64_t c) { tri_cells.push_back({c, std::int32_t(t)}); });
-  }
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    lo = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
+    hi = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+  });
+  const CellIndex edge_cells = index_boxes(edges_.size(), [&](std::size_t e, Vec3& lo, Vec3& hi) {
     const EdgeGeom g = edge_geometry(m, x, edges_[e]);
-    cell_range(g.v[0].cwiseMin(g.v[1]), g.v[0].cwiseMax(g.v[1]),
-               [&](std::int64_t c) { edge_cells.push_back({c, std::int32_t(e)}); });
-  }
-  std::sort(tri_cells.begin(), tri_cells.end());
-  std::sort(edge_cells.begin(), edge_cells.end());
-  auto items_in = [](const std::vector<std::pair<std::int64_t, std::int32_t>>& v, std::int64_t c) {
-    auto lo = std::lower_bound(v.begin(), v.end(), std::pair<std::int64_t, std::int32_t>{c, INT32_MIN});
-    auto hi = std::lower_bound(lo, v.end(), std::pair<std::int64_t, std::int32_t>{c + 1, INT32_MIN});
-    return std::pair{lo, hi};
+    lo = g.v[0].cwiseMin(g.v[1]);
+    hi = g.v[0].cwiseMax(g.v[1]);
+  });
+  auto items_in = [](const CellIndex& idx, std::int64_t c) {
+    return std::pair{idx.items.begin() + idx.start[c], idx.items.begin() + idx.start[c + 1]};
   };
 
-  // Candidates within the cutoff that share no node, deduplicated and sorted.
+  // Candidates within the cutoff that share no node. Threads gather into
+  // their own lists; sorting afterwards makes the result independent of them.
   vt_.clear();
   ee_.clear();
-  for (std::size_t s = 0; s < ns; ++s) {
-    const std::int32_t vertex = std::int32_t(m.first_surface_node() + s);
-    const Vec3 p = node_position(x, vertex);
-    cell_range(p, p, [&](std::int64_t c) {
-      auto [lo, hi] = items_in(tri_cells, c);
-      for (auto it = lo; it != hi; ++it) {
-        const SurfaceTriangle& t = m.surface[it->second];
-        if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
-        if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt_.push_back({vertex, it->second});
-      }
-    });
-  }
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    const SurfaceEdge& e1 = edges_[e];
-    const EdgeGeom g = edge_geometry(m, x, e1);
-    Vec3 lo = g.v[0].cwiseMin(g.v[1]), hi = g.v[0].cwiseMax(g.v[1]);
-    lo.array() -= cutoff;
-    hi.array() += cutoff;
-    cell_range(lo, hi, [&](std::int64_t c) {
-      auto [first, last] = items_in(edge_cells, c);
-      for (auto it = first; it != last; ++it) {
-        if (it->second <= std::int32_t(e)) continue;
-        const SurfaceEdge& e2 = edges_[it->second];
-        if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
-            e1.node[1] == e2.node[1])
-          continue;
-        if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee_.push_back({std::int32_t(e), it->second});
-      }
-    });
+#pragma omp parallel
+  {
+    std::vector<Pair> vt, ee;
+#pragma omp for schedule(dynamic, 64) nowait
+    for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
+      const std::int32_t vertex = std::int32_t(m.first_surface_node() + s);
+      const Vec3 p = node_position(x, vertex);
+      cell_range(p.array() - cutoff, p.array() + cutoff, [&](std::int64_t c) {
+        auto [lo, hi] = items_in(tri_cells, c);
+        for (auto it = lo; it != hi; ++it) {
+          const SurfaceTriangle& t = m.surface[*it];
+          if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
+          if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt.push_back({vertex, *it});
+        }
+      });
+    }
+#pragma omp for schedule(dynamic, 64) nowait
+    for (std::int64_t e = 0; e < std::int64_t(edges_.size()); ++e) {
+      const SurfaceEdge& e1 = edges_[e];
+      const EdgeGeom g = edge_geometry(m, x, e1);
+      Vec3 lo = g.v[0].cwiseMin(g.v[1]), hi = g.v[0].cwiseMax(g.v[1]);
+      lo.array() -= cutoff;
+      hi.array() += cutoff;
+      cell_range(lo, hi, [&](std::int64_t c) {
+        auto [first, last] = items_in(edge_cells, c);
+        for (auto it = first; it != last; ++it) {
+          if (*it <= std::int32_t(e)) continue;
+          const SurfaceEdge& e2 = edges_[*it];
+          if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
+              e1.node[1] == e2.node[1])
+            continue;
+          if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee.push_back({std::int32_t(e), *it});
+        }
+      });
+    }
+#pragma omp critical
+    {
+      vt_.insert(vt_.end(), vt.begin(), vt.end());
+      ee_.insert(ee_.end(), ee.begin(), ee.end());
+    }
   }
   auto tidy = [](std::vector<Pair>& v) {
     std::sort(v.begin(), v.end(), [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
