@@ -81,10 +81,23 @@ int run_command(const RunOptions& o) {
   int exit_code = 0;
   const char* stop_reason = "reached run.steps";
 
+  std::size_t faults_reported = 0;
   while (sim->step_count() < scenario.run.steps) {
-    const double residual = sim->advance(1);
-    const bool converged = scenario.run.tolerance > 0 && residual < scenario.run.tolerance;
-    const bool diverged = !std::isfinite(residual);
+    double residual = 0.0;
+    bool diverged = false;
+    try {
+      residual = sim->advance(1);
+    } catch (const SimulationFault& e) {
+      std::fprintf(stderr, "\nsulci run: %s\n", e.what());
+      diverged = true;
+    }
+    for (; faults_reported < sim->faults().size(); ++faults_reported) {
+      const FaultEvent& f = sim->faults()[faults_reported];
+      std::fprintf(stderr, "\nsulci run: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
+                   static_cast<long long>(f.step), f.reason.c_str(), static_cast<long long>(f.rolled_back_to),
+                   f.new_dt_scale);
+    }
+    const bool converged = scenario.run.tolerance > 0 && residual < scenario.run.tolerance && !diverged;
     const bool interrupted = g_signal.load() != 0;
     const bool at_output = sim->step_count() % scenario.output.every == 0 ||
                            sim->step_count() == scenario.run.steps;
@@ -103,7 +116,7 @@ int run_command(const RunOptions& o) {
       }
     }
     if (diverged) {
-      stop_reason = "diverged: forces became non-finite (try a smaller dynamics.dt_factor)";
+      stop_reason = "stopped: repeated numerical faults (try a smaller dynamics.dt_factor)";
       exit_code = 3;
       break;
     }
@@ -127,8 +140,8 @@ int run_command(const RunOptions& o) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     ++write_failures;
   }
-  if (exit_code != 3) {
-    // A diverged state is not worth resuming from; everything else is saved.
+  {
+    // The state is always a good one: faults roll back before they are kept.
     try {
       save_checkpoint(ckpt_path, *sim);
     } catch (const OutputError& e) {
@@ -140,8 +153,8 @@ int run_command(const RunOptions& o) {
     std::fprintf(stderr, "sulci run: %s after %lld steps in %.1f s (%.1f steps/s); U/U_ref = %.6f\n",
                  stop_reason, static_cast<long long>(sim->step_count()), seconds,
                  double(sim->step_count()) / std::max(seconds, 1e-9), last.energy / last.energy_ref);
-    std::fprintf(stderr, "sulci run: results in %s/ (energy.csv, scenario.json%s)\n", o.out_dir.c_str(),
-                 exit_code == 3 ? "" : ", state.ckpt");
+    std::fprintf(stderr, "sulci run: results in %s/ (energy.csv, scenario.json, state.ckpt)\n",
+                 o.out_dir.c_str());
   }
   if (write_failures && exit_code == 0) exit_code = 4;
   return exit_code;

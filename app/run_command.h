@@ -17,8 +17,9 @@ struct RunOptions {
   bool quiet = false;
 };
 
-/// Run and return the process exit code (0 done, 2 bad input, 3 diverged,
-/// 130 interrupted after writing a final checkpoint).
+/// Run and return the process exit code (0 done, 2 bad input, 3 stopped by
+/// repeated numerical faults, 4 an output could not be written, 130
+/// interrupted; a final checkpoint is written in every case but 2).
 int run_command(const RunOptions& options);
 
 }  // namespace sulci

@@ -10,6 +10,7 @@ add_library(sim STATIC
   simulation.cpp
   surface_geometry.cpp
   surface_intersections.cpp
+  surface_snapshot.cpp
   tet_mesh.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -72,6 +72,7 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   put(payload, state.time);
   put(payload, state.lambda_x);
   put(payload, state.lambda_y);
+  put(payload, state.dt_scale);
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
@@ -119,6 +120,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   c.state.time = r.get<double>();
   c.state.lambda_x = r.get<double>();
   c.state.lambda_y = r.get<double>();
+  c.state.dt_scale = r.get<double>();
+  if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
+    throw CheckpointError(origin + " holds an invalid time-step scale " + std::to_string(c.state.dt_scale));
   const auto n = r.get<std::uint64_t>();
   const std::uint64_t expected =
       3ull * std::uint64_t(c.scenario.mesh.nx * c.scenario.mesh.ny * c.scenario.mesh.nz);

@@ -145,6 +145,14 @@ void ContactModel::rebuild(const double* x) {
   const std::size_t s0 = 3 * std::size_t(m.first_surface_node());
   const std::size_t ns = std::size_t(m.nx) * m.ny;
   built_at_.assign(x + s0, x + s0 + 3 * ns);
+  vt_.clear();
+  ee_.clear();
+  built_ = true;
+  ++rebuilds_;
+  // Non-finite positions get no candidates; the simulation's fault check
+  // rolls such a state back.
+  for (double c : built_at_)
+    if (!std::isfinite(c)) return;
 
   // A uniform grid over the periodic box (x, y) and the surface's z range.
   double zmin = 1e300, zmax = -1e300;
@@ -154,8 +162,12 @@ void ContactModel::rebuild(const double* x) {
   }
   zmin -= 2 * cutoff;
   zmax += 2 * cutoff;
+  // A runaway node (caught by the simulation's fault check) must not make the
+  // grid explode: past a few million cells they grow taller instead.
   const int gx = std::max(1, int(m.box_x / cutoff)), gy = std::max(1, int(m.box_y / cutoff));
-  const double cx = m.box_x / gx, cy = m.box_y / gy, cz = cutoff;
+  const double cx = m.box_x / gx, cy = m.box_y / gy;
+  const double max_layers = std::max(16.0, 4.0e6 / (double(gx) * gy));
+  const double cz = std::max(cutoff, (zmax - zmin) / max_layers);
   const int gz = std::max(1, int((zmax - zmin) / cz) + 1);
   auto wrap = [](long i, int n) { return int(((i % n) + n) % n); };
   auto cell_range = [&](Vec3 lo, Vec3 hi, auto&& visit) {
@@ -212,8 +224,6 @@ void ContactModel::rebuild(const double* x) {
 
   // Candidates within the cutoff that share no node. Threads gather into
   // their own lists; sorting afterwards makes the result independent of them.
-  vt_.clear();
-  ee_.clear();
 #pragma omp parallel
   {
     std::vector<Pair> vt, ee;
@@ -261,8 +271,6 @@ void ContactModel::rebuild(const double* x) {
   };
   tidy(vt_);
   tidy(ee_);
-  built_ = true;
-  ++rebuilds_;
 }
 
 void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {

@@ -71,7 +71,7 @@ Eigen::Matrix<double, 3, 4> tet_viscous(const Eigen::Matrix3d& ds, const Eigen::
   return f;
 }
 
-void add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
+std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
                         const double* x, const double* v, double* f, ElasticTally* tally,
                         std::vector<double>* batch_energy) {
   const bool viscous = params.eta > 0.0 && v != nullptr;
@@ -109,6 +109,7 @@ void add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const El
     tally->energy = sum;
     tally->inverted = inverted;
   }
+  return inverted;
 }
 
 }  // namespace sulci

@@ -39,12 +39,13 @@ struct ElasticParams {
   double eta = 0.0;  ///< elemental viscosity
 };
 
-/// Adds elastic (and, with eta > 0 and v given, viscous) forces into f.
+/// Adds elastic (and, with eta > 0 and v given, viscous) forces into f and
+/// returns the number of inverted elements (J <= 0), which add no force.
 /// Threads add into f colour by colour, so every node receives its
 /// contributions in the same order whatever the thread count. With tally
 /// non-null, per-batch energies are written to batch_energy (resized to the
 /// number of batches) and summed in batch order.
-void add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
+std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
                         const double* x, const double* v, double* f, ElasticTally* tally,
                         std::vector<double>* batch_energy);
 

@@ -71,8 +71,8 @@ double Simulation::reference_energy() const {
 
 void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally) {
   std::fill(force_.begin(), force_.end(), 0.0);
-  add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(), force_.data(), tally,
-                     &batch_energy_);
+  last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
+                                      force_.data(), tally, &batch_energy_);
   if (contact_) contact_->add_forces(state_.x.data(), force_.data(), contact_tally);
 }
 
@@ -85,7 +85,8 @@ double Simulation::integrate() {
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
   const std::int64_t begin = 3 * std::int64_t(mesh_.first_free_node());
   const std::int64_t end = std::int64_t(state_.x.size());
-  const double c = dt_ / mass_;
+  const double dt = this->dt();
+  const double c = dt / mass_;
   double* x = state_.x.data();
   double* v = state_.v.data();
   const double* f = force_.data();
@@ -95,23 +96,49 @@ double Simulation::integrate() {
     double f2 = 0.0;
     for (int d = 0; d < 3; ++d) {
       v[n + d] += (f[n + d] - gamma_ * v[n + d]) * c;
-      x[n + d] += v[n + d] * dt_;
+      x[n + d] += v[n + d] * dt;
       f2 += f[n + d] * f[n + d];
     }
     residual2 = std::max(residual2, f2);
   }
   state_.step += 1;
-  state_.time += dt_;
+  state_.time += dt;
   return std::sqrt(residual2);
 }
 
 double Simulation::advance(std::int64_t n) {
   double residual = 0.0;
-  for (std::int64_t s = 0; s < n; ++s) {
+  const std::int64_t target = state_.step + n;
+  while (state_.step < target) {
+    if (state_.step % kGoodStateEvery == 0 || last_good_.x.empty()) last_good_ = state_;
     compute_forces(nullptr, nullptr);
     residual = integrate();
+    // integrate() reports the residual of the forces it used: a fault in them
+    // means the step just taken is bad too.
+    if (!std::isfinite(residual))
+      recover("non-finite forces");
+    else if (last_inverted_ > 0)
+      recover(std::to_string(last_inverted_) + " inverted elements");
   }
   return residual;
+}
+
+void Simulation::recover(const std::string& reason) {
+  FaultEvent e;
+  e.step = state_.step;
+  e.rolled_back_to = last_good_.step;
+  e.reason = reason;
+  e.new_dt_scale = 0.5 * last_good_.dt_scale;
+  if (e.new_dt_scale < kSmallestDtScale)
+    throw SimulationFault("step " + std::to_string(e.step) + ": " + reason + " even with the time step cut to 1/" +
+                          std::to_string(int(1.0 / last_good_.dt_scale)) +
+                          " of dynamics.dt_factor; the last good state (step " +
+                          std::to_string(last_good_.step) + ") is kept");
+  state_ = last_good_;
+  state_.dt_scale = e.new_dt_scale;
+  last_good_ = state_;
+  faults_.push_back(e);
+  if (contact_) contact_->invalidate();
 }
 
 Diagnostics Simulation::diagnostics() {
@@ -128,6 +155,8 @@ Diagnostics Simulation::diagnostics() {
   d.energy_ref = reference_energy();
   d.contact_energy = contact.energy;
   d.contacts = contact.contacts;
+  d.dt = dt();
+  d.recoveries = std::int64_t(faults_.size());
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
@@ -149,6 +178,7 @@ void Simulation::restore(const DynamicState& state) {
                         std::to_string(state_.x.size() / 3));
   set_stretch(state.lambda_x, state.lambda_y);
   state_ = state;
+  last_good_ = state_;
   if (contact_) contact_->invalidate();
 }
 

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/contact_model.h"
@@ -27,6 +29,22 @@ struct Diagnostics {
   std::int64_t inverted = 0;  ///< elements with J <= 0
   double contact_energy = 0.0;
   std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
+  double dt = 0.0;            ///< current time step
+  std::int64_t recoveries = 0;  ///< faults recovered from by rollback since construction
+};
+
+/// A numerical fault the simulation recovered from (or gave up on).
+struct FaultEvent {
+  std::int64_t step = 0;      ///< step at which the fault was detected
+  std::int64_t rolled_back_to = 0;
+  std::string reason;         ///< "non-finite forces" or "N inverted elements"
+  double new_dt_scale = 1.0;
+};
+
+/// Thrown by advance() after repeated faults: the run cannot go on.
+class SimulationFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// The part of the state that evolves: what a checkpoint stores besides the scenario.
@@ -34,6 +52,7 @@ struct DynamicState {
   std::int64_t step = 0;
   double time = 0.0;
   double lambda_x = 1.0, lambda_y = 1.0;
+  double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -52,7 +71,19 @@ class Simulation {
 
   /// Advance n steps. Returns the residual (largest nodal force on a free
   /// node) of the last state whose forces were computed.
+  ///
+  /// After every step the forces are checked: non-finite values or inverted
+  /// elements roll the state back to the last good one (kept every
+  /// kGoodStateEvery steps), halve the time step and go on; each such event is
+  /// kept in faults(). Below 1/64 of the scenario's time step it throws
+  /// SimulationFault, leaving the last good state in place.
   double advance(std::int64_t n = 1);
+
+  static constexpr std::int64_t kGoodStateEvery = 100;
+  static constexpr double kSmallestDtScale = 1.0 / 64.0;
+
+  /// Faults recovered from so far, oldest first.
+  const std::vector<FaultEvent>& faults() const { return faults_; }
 
   /// Forces on every node (xyz interleaved) in the current state, without
   /// stepping; base nodes carry their reaction forces.
@@ -68,7 +99,7 @@ class Simulation {
   /// at rest, with the scenario's seeded perturbation (or none).
   void reset_homogeneous(bool perturb);
 
-  double dt() const { return dt_; }
+  double dt() const { return dt_ * state_.dt_scale; }
   double node_mass() const { return mass_; }
   std::int64_t step_count() const { return state_.step; }
   const DynamicState& state() const { return state_; }
@@ -83,12 +114,18 @@ class Simulation {
   /// self-contact at the last force evaluation; all 0 with contact off.
   const std::vector<std::uint8_t>& contact_flags() const;
 
+  /// The reference shapes grown by the current G, and the material.
+  const GrownShapes& grown_shapes() const { return shapes_; }
+  const NeoHookean& material() const { return params_.material; }
+
   /// The contact model, or null when contact is disabled.
   const ContactModel* contact() const { return contact_.get(); }
 
  private:
   void compute_forces(ElasticTally* tally, ContactTally* contact_tally);
   double integrate();
+  /// Roll back to the last good state and halve the time step.
+  void recover(const std::string& reason);
 
   Scenario scenario_;
   TetMesh mesh_;
@@ -100,6 +137,9 @@ class Simulation {
   std::vector<double> batch_energy_;
   std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
   std::vector<std::uint8_t> no_contact_;
+  DynamicState last_good_;
+  std::vector<FaultEvent> faults_;
+  std::int64_t last_inverted_ = 0;
 };
 
 }  // namespace sulci

@@ -247,3 +247,44 @@ TEST(Simulation, RoughnessGrowsPastTheBiotPointAndDecaysBeforeIt) {
 
 }  // namespace
 }  // namespace sulci
+
+namespace sulci {
+namespace {
+
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+TEST(SimulationFaults, AbsurdTimeStepIsRolledBackAndHalvedUntilStable) {
+  Scenario s = testing::small_layer(16, 16, 5, 0.6, 0.05);
+  s.dynamics.dt_factor = 10.0;  // about 3x past the explicit scheme's stability limit
+  Simulation sim(s);
+  sim.advance(1500);
+  ASSERT_FALSE(sim.faults().empty());
+  EXPECT_LE(sim.state().dt_scale, 0.5);
+  EXPECT_GE(sim.state().dt_scale, Simulation::kSmallestDtScale);
+  EXPECT_EQ(sim.step_count(), 1500);
+  EXPECT_TRUE(all_finite(sim.state().x));
+  const Diagnostics d = sim.diagnostics();
+  EXPECT_EQ(d.inverted, 0);
+  EXPECT_TRUE(std::isfinite(d.energy));
+  EXPECT_EQ(d.recoveries, std::int64_t(sim.faults().size()));
+  EXPECT_DOUBLE_EQ(d.dt, 10.0 * 0.1 / std::sqrt(30.0) * sim.state().dt_scale);
+  for (const FaultEvent& f : sim.faults()) EXPECT_LT(f.rolled_back_to, f.step);
+}
+
+TEST(SimulationFaults, PersistentInversionStopsWithTheLastGoodStateKept) {
+  Simulation sim(testing::small_layer(8, 8, 4, 0.8, 0.0));
+  DynamicState st = sim.state();
+  const int n = sim.mesh().node_index(3, 3, 3);
+  st.x[3 * n + 2] -= 3.0;  // push a surface node through the layer below it
+  sim.restore(st);
+  EXPECT_THROW(sim.advance(100), SimulationFault);
+  EXPECT_EQ(sim.faults().size(), 6u);  // 1/2 ... 1/64
+  EXPECT_TRUE(all_finite(sim.state().x));
+}
+
+}  // namespace
+}  // namespace sulci
