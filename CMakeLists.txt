@@ -32,8 +32,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED stb)
 
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(SULCI_BUILD_TESTS)

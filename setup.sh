@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev)
 
 mode=${1:-}
 case "$mode" in
@@ -36,8 +36,9 @@ if [ "$mode" = run ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release -j "$jobs"
   out="out/default-$(date +%Y%m%d-%H%M%S)"
-  echo "setup: running assets/scenarios/default.json headless into $out/"
-  ./build/release/app/sulci run assets/scenarios/default.json --out "$out"
+  echo "setup: running assets/scenarios/default.json headless into $out/ (a frame every 500 steps)"
+  ./build/release/app/sulci run assets/scenarios/default.json --out "$out" --frames 500
+  echo "setup: the last frame is $(ls "$out"/frames/*.png | tail -n 1)"
 else
   cmake --preset ci >/dev/null
   cmake --build --preset ci -j "$jobs"

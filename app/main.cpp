@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/frame_options_cli.h"
+#include "app/movie_command.h"
+#include "app/render_command.h"
 #include "app/run_command.h"
 #include "sim/scenario.h"
 
@@ -21,13 +24,46 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
   run_cmd->add_flag("--force", run.force, "Write into an output folder that already holds files");
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+  sulci::FrameOptionsCli run_frames;
+  run_cmd->add_option("--frames", run.frames_every, "Also write DIR/frames/frame_NNNNNN.png every N steps");
+  run_frames.add_to(run_cmd);
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
+
+  std::string ckpt, png;
+  sulci::FrameOptionsCli render_frames;
+  CLI::App* render_cmd = app.add_subcommand("render", "Render a saved state (state.ckpt) offscreen to a PNG");
+  render_cmd->add_option("state", ckpt, "Checkpoint written by sulci run")->required();
+  render_cmd->add_option("--out", png, "PNG file to write")->required();
+  render_frames.add_to(render_cmd);
+
+  std::string movie_dir, movie_out;
+  int fps = 30;
+  CLI::App* movie_cmd = app.add_subcommand("movie", "Encode a run's frames (DIR/frames) into a video with ffmpeg");
+  movie_cmd->add_option("dir", movie_dir, "Output folder of sulci run --frames")->required();
+  movie_cmd->add_option("--out", movie_out, "Video file to write, e.g. movie.mp4")->required();
+  movie_cmd->add_option("--fps", fps, "Frames per second (default 30)");
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  if (run_cmd->parsed()) return sulci::run_command(run);
+  std::string error;
+  if (run_cmd->parsed()) {
+    if (run.frames_every < 0 || !run_frames.resolve(&run.frame, &error)) {
+      std::fprintf(stderr, "sulci run: %s\n", error.empty() ? "--frames must be >= 0" : error.c_str());
+      return 2;
+    }
+    return sulci::run_command(run);
+  }
+  if (render_cmd->parsed()) {
+    sulci::FrameOptions options;
+    if (!render_frames.resolve(&options, &error)) {
+      std::fprintf(stderr, "sulci render: %s\n", error.c_str());
+      return 2;
+    }
+    return sulci::render_command(ckpt, png, options);
+  }
+  if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
   return 0;
 }

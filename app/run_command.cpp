@@ -8,6 +8,7 @@
 #include <csignal>
 #include <memory>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
@@ -15,6 +16,7 @@
 #include "sim/checkpoint.h"
 #include "sim/energy_log.h"
 #include "sim/simulation.h"
+#include "sim/surface_snapshot.h"
 
 namespace sulci {
 
@@ -67,6 +69,30 @@ int run_command(const RunOptions& o) {
                  m.nx, m.ny, m.nz, m.tets.size(), scenario.load.lambda_x, scenario.load.lambda_y,
                  scenario.material.K, omp_get_max_threads());
 
+  // Frames: one renderer and camera for the whole run, frames numbered in order.
+  std::unique_ptr<FrameRenderer> frames;
+  std::int64_t frame_index = 0;
+  if (o.frames_every > 0) {
+    try {
+      std::filesystem::create_directories(o.out_dir + "/frames");
+      frames = std::make_unique<FrameRenderer>(o.frame);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sulci run: cannot render frames: %s\n", e.what());
+      return 2;
+    }
+  }
+  auto write_frame = [&] {
+    char name[64];
+    std::snprintf(name, sizeof name, "/frames/frame_%06lld.png", static_cast<long long>(frame_index));
+    try {
+      write_png(o.out_dir + name, frames->render(make_surface_snapshot(*sim)));
+      ++frame_index;
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "\nsulci run: %s (the run goes on)\n", e.what());
+    }
+  };
+  if (frames) write_frame();
+
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -115,6 +141,7 @@ int run_command(const RunOptions& o) {
         last_flush = now;
       }
     }
+    if (frames && !diverged && sim->step_count() % o.frames_every == 0) write_frame();
     if (diverged) {
       stop_reason = "stopped: repeated numerical faults (try a smaller dynamics.dt_factor)";
       exit_code = 3;

@@ -3,8 +3,11 @@
 /// `sulci run`: a scenario stepped headless, writing energy.csv, the
 /// resolved scenario.json and state.ckpt into an output folder.
 
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "app/frame_renderer.h"
 
 namespace sulci {
 
@@ -15,6 +18,8 @@ struct RunOptions {
   int threads = 0;                     ///< 0: OpenMP's default
   bool force = false;
   bool quiet = false;
+  std::int64_t frames_every = 0;  ///< write DIR/frames/frame_NNNNNN.png every this many steps (0: none)
+  FrameOptions frame;
 };
 
 /// Run and return the process exit code (0 done, 2 bad input, 3 stopped by

@@ -1,0 +1,42 @@
+#include "app/frame_renderer.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace sulci {
+
+FrameRenderer::FrameRenderer(const FrameOptions& options)
+    : options_(options), context_(options.width, options.height), renderer_(context_.gl()) {}
+
+RgbaImage FrameRenderer::render(const SurfaceSnapshot& snapshot) {
+  renderer_.set_surface(snapshot);
+  if (!camera_) {
+    const float tiles = options_.settings.tile ? 2.0f : 1.0f;
+    camera_ = OrbitCamera::framing(options_.view, tiles * snapshot.box_x, tiles * snapshot.box_y,
+                                   snapshot.mean_height);
+  }
+  renderer_.draw(options_.settings, *camera_, options_.width, options_.height);
+  RgbaImage image;
+  image.width = options_.width;
+  image.height = options_.height;
+  image.pixels = renderer_.read_pixels(options_.width, options_.height);
+  return image;
+}
+
+bool parse_color_range(const std::string& text, RenderSettings* settings) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return false;
+  char* end = nullptr;
+  const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+  const double lo = std::strtod(a.c_str(), &end);
+  if (a.empty() || *end) return false;
+  const double hi = std::strtod(b.c_str(), &end);
+  if (b.empty() || *end) return false;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) return false;
+  settings->auto_range = false;
+  settings->range_lo = float(lo);
+  settings->range_hi = float(hi);
+  return true;
+}
+
+}  // namespace sulci

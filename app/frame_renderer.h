@@ -1,0 +1,39 @@
+#pragma once
+/// @file frame_renderer.h
+/// Offscreen frames of a simulation: an OSMesa context, the surface
+/// renderer and one camera kept for a whole sequence of frames.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "render/offscreen_context.h"
+#include "render/png_image.h"
+#include "render/surface_renderer.h"
+
+namespace sulci {
+
+/// How frames look; shared by `sulci render` and `sulci run --frames`.
+struct FrameOptions {
+  int width = 1280, height = 720;
+  CameraPreset view = CameraPreset::kOblique;
+  RenderSettings settings;
+};
+
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(const FrameOptions& options);  ///< throws RenderError
+  /// Render a snapshot; the camera is framed on the first one and kept.
+  RgbaImage render(const SurfaceSnapshot& snapshot);
+
+ private:
+  FrameOptions options_;
+  OffscreenContext context_;
+  SurfaceRenderer renderer_;
+  std::optional<OrbitCamera> camera_;
+};
+
+/// Parse "lo:hi" into a fixed colour range; false if malformed or lo >= hi.
+bool parse_color_range(const std::string& text, RenderSettings* settings);
+
+}  // namespace sulci

@@ -1,0 +1,76 @@
+#pragma once
+/// @file surface_renderer.h
+/// Draws a SurfaceSnapshot: the surface coloured by one field through the
+/// project's colormap, lit so that sulci read at a glance, optionally tiled
+/// 2 x 2 across the periodic box, with a colour bar and a caption. It draws
+/// into whatever framebuffer is bound (a GLFW window or an OSMesa buffer).
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "render/gl_api.h"
+#include "render/orbit_camera.h"
+#include "sim/surface_snapshot.h"
+
+namespace sulci {
+
+/// A GL failure: shader compilation, missing functions, no context.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What to draw and how.
+struct RenderSettings {
+  SurfaceField field = SurfaceField::kCompressiveStress;
+  bool auto_range = true;  ///< colour range from the data (0.5th to 99.5th percentile)
+  float range_lo = 0.0f, range_hi = 1.0f;  ///< used when !auto_range
+  bool tile = false;       ///< draw the periodic cell 2 x 2
+  bool color_bar = true;
+  bool caption = true;     ///< step, stretch and U/U_ref in the top-left corner
+  int samples = 4;         ///< multisampling (0 or 1: none)
+};
+
+class SurfaceRenderer {
+ public:
+  /// Compiles the shaders in the current context. Throws RenderError.
+  explicit SurfaceRenderer(const GlApi& gl);
+  ~SurfaceRenderer();
+  SurfaceRenderer(const SurfaceRenderer&) = delete;
+  SurfaceRenderer& operator=(const SurfaceRenderer&) = delete;
+
+  /// Take a new surface (normals and cavity shading are computed here).
+  void set_surface(const SurfaceSnapshot& snapshot);
+  const SurfaceSnapshot& surface() const { return snapshot_; }
+
+  /// The 0.5th and 99.5th percentile of a field on the current surface.
+  std::pair<float, float> data_range(SurfaceField field) const;
+  /// The range a draw with these settings uses.
+  std::pair<float, float> color_range(const RenderSettings& settings) const;
+
+  /// Draw into the bound framebuffer of size width x height.
+  void draw(const RenderSettings& settings, const OrbitCamera& camera, int width, int height);
+
+  /// The bound framebuffer's pixels, RGBA, rows top-down.
+  std::vector<std::uint8_t> read_pixels(int width, int height) const;
+
+ private:
+  void upload_vertices(SurfaceField field);
+  void ensure_msaa(int width, int height, int samples);
+  void draw_overlay(const RenderSettings& settings, int width, int height);
+
+  const GlApi& gl_;
+  SurfaceSnapshot snapshot_;
+  std::vector<float> normal_, cavity_;
+  int uploaded_field_ = -1;
+  GLuint surface_program_ = 0, overlay_program_ = 0;
+  GLuint surface_vao_ = 0, surface_vbo_ = 0, surface_ibo_ = 0;
+  GLuint overlay_vao_ = 0, overlay_vbo_ = 0;
+  GLuint colormap_texture_ = 0;
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  int msaa_w_ = 0, msaa_h_ = 0, msaa_samples_ = 0;
+};
+
+}  // namespace sulci

@@ -1,0 +1,17 @@
+#version 330 core
+// Screen-space overlay (colour bar, text) in pixel coordinates, origin top-left.
+layout(location = 0) in vec2 a_pixel;
+layout(location = 1) in vec4 a_color;
+layout(location = 2) in vec2 a_uv;
+
+uniform vec2 u_viewport;
+
+out vec4 v_color;
+out vec2 v_uv;
+
+void main() {
+  v_color = a_color;
+  v_uv = a_uv;
+  vec2 ndc = vec2(2.0 * a_pixel.x / u_viewport.x - 1.0, 1.0 - 2.0 * a_pixel.y / u_viewport.y);
+  gl_Position = vec4(ndc, 0.0, 1.0);
+}

@@ -1,0 +1,174 @@
+#include "render/surface_renderer.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render/colormap.h"
+#include "render/offscreen_context.h"
+#include "render/png_image.h"
+#include "sim/atomic_file.h"
+#include "sim/simulation.h"
+#include "synthetic_surface.h"
+
+#ifndef SULCI_GOLDEN_DIR
+#error "SULCI_GOLDEN_DIR must name tests/render/goldens"
+#endif
+
+namespace sulci {
+namespace {
+
+RgbaImage render(const SurfaceSnapshot& s, const RenderSettings& settings, CameraPreset view, int w, int h) {
+  OffscreenContext context(w, h);
+  SurfaceRenderer renderer(context.gl());
+  renderer.set_surface(s);
+  const OrbitCamera cam = OrbitCamera::framing(view, settings.tile ? 2 * s.box_x : s.box_x,
+                                               settings.tile ? 2 * s.box_y : s.box_y, s.mean_height);
+  renderer.draw(settings, cam, w, h);
+  return {w, h, renderer.read_pixels(w, h)};
+}
+
+// A flat, level surface under uniform stress shows, at the image centre,
+// exactly the colormap's colour for that stress: nothing is fitted.
+TEST(SurfaceRenderer, FlatUniformStressShowsTheColormapColourAtTheCentre) {
+  const float stress = 1.7f;
+  const SurfaceSnapshot s = testing::synthetic_surface(
+      8, 16.0f, [](float, float) { return 5.0f; }, [&](float, float) { return stress; });
+  for (int samples : {0, 4}) {
+    RenderSettings settings;
+    settings.auto_range = false;
+    settings.range_lo = 0.0f;
+    settings.range_hi = 4.0f;
+    settings.samples = samples;
+    settings.color_bar = settings.caption = false;
+    const RgbaImage img = render(s, settings, CameraPreset::kTop, 64, 48);
+    const std::uint8_t* p = &img.pixels[(std::size_t(24) * 64 + 32) * 4];
+    const Rgb8 want = colormap_color(stress / 4.0f);
+    EXPECT_NEAR(p[0], want.r, 1) << "samples " << samples;
+    EXPECT_NEAR(p[1], want.g, 1);
+    EXPECT_NEAR(p[2], want.b, 1);
+  }
+}
+
+TEST(SurfaceRenderer, ImagesComeOutTopDown) {
+  // The surface fills the lower half of a top view only if rows are flipped:
+  // a surface tilted up towards +y is brighter at the top of the image.
+  const SurfaceSnapshot s = testing::synthetic_surface(
+      8, 16.0f, [](float, float) { return 5.0f; }, [](float, float y) { return y; });
+  RenderSettings settings;
+  settings.field = SurfaceField::kHeight;
+  settings.auto_range = false;
+  settings.range_lo = 0.0f;
+  settings.range_hi = 16.0f;
+  settings.color_bar = settings.caption = false;
+  const RgbaImage img = render(s, settings, CameraPreset::kTop, 64, 64);
+  const auto lightness_at = [&](int y) {
+    const std::uint8_t* p = &img.pixels[(std::size_t(y) * 64 + 32) * 4];
+    return lightness_of({p[0], p[1], p[2]});
+  };
+  EXPECT_GT(lightness_at(12), lightness_at(52) + 20.0) << "high y must be at the top of the image";
+}
+
+struct Comparison {
+  int worst = 0;
+  double fraction_over = 0;
+  RgbaImage diff;
+};
+
+Comparison compare(const RgbaImage& a, const RgbaImage& b, int threshold) {
+  Comparison c;
+  c.diff = a;
+  std::size_t over = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])));
+    c.worst = std::max(c.worst, d);
+    over += d > threshold;
+    const std::uint8_t shown = std::uint8_t(std::min(255, d * 8));
+    c.diff.pixels[i] = shown;
+    c.diff.pixels[i + 1] = shown;
+    c.diff.pixels[i + 2] = shown;
+    c.diff.pixels[i + 3] = 255;
+  }
+  c.fraction_over = double(over) / double(a.pixels.size() / 4);
+  return c;
+}
+
+// Compares with tests/render/goldens/NAME.png: at most `max_fraction` of the
+// pixels may differ by more than `threshold` in any channel. Set
+// SULCI_UPDATE_GOLDENS=1 to write the goldens instead.
+void expect_matches_golden(const RgbaImage& actual, const std::string& name, int threshold, double max_fraction) {
+  const std::string golden_path = std::string(SULCI_GOLDEN_DIR) + "/" + name + ".png";
+  if (std::getenv("SULCI_UPDATE_GOLDENS")) {
+    write_png(golden_path, actual);
+    std::printf("wrote golden %s\n", golden_path.c_str());
+    return;
+  }
+  const std::string out_dir = ::testing::TempDir() + "/sulci_render_failures";
+  std::filesystem::create_directories(out_dir);
+  const std::string actual_path = out_dir + "/" + name + ".actual.png";
+  std::ifstream in(golden_path, std::ios::binary);
+  if (!in) {
+    write_png(actual_path, actual);
+    FAIL() << "golden " << golden_path << " is missing; the actual image is " << actual_path
+           << " (regenerate with SULCI_UPDATE_GOLDENS=1 ctest -R Golden)";
+  }
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  RgbaImage golden;
+  ASSERT_TRUE(decode_png(bytes.str(), &golden)) << golden_path << " is not a PNG";
+  ASSERT_EQ(golden.width, actual.width);
+  ASSERT_EQ(golden.height, actual.height);
+  const Comparison c = compare(actual, golden, threshold);
+  if (c.fraction_over > max_fraction) {
+    const std::string diff_path = out_dir + "/" + name + ".diff.png";
+    write_png(actual_path, actual);
+    write_png(diff_path, c.diff);
+    ADD_FAILURE() << name << ": " << 100.0 * c.fraction_over << "% of pixels differ by more than " << threshold
+                  << " (largest " << c.worst << "); allowed " << 100.0 * max_fraction << "%. Actual: "
+                  << actual_path << ", diff: " << diff_path;
+  }
+}
+
+TEST(GoldenImages, AnalyticEggCrateSurface) {
+  const float box = 24.0f, k = 2.0f * 3.14159265f / 12.0f;
+  const SurfaceSnapshot s = testing::synthetic_surface(
+      48, box, [&](float x, float y) { return 10.0f + 1.5f * std::sin(k * x) * std::cos(k * y); },
+      [&](float x, float y) { return 2.0f + std::sin(k * x) * std::cos(k * y); });
+  RenderSettings settings;
+  settings.auto_range = false;
+  settings.range_lo = 1.0f;
+  settings.range_hi = 3.0f;
+  settings.caption = false;
+  expect_matches_golden(render(s, settings, CameraPreset::kOblique, 320, 240), "egg_crate_oblique", 16, 0.002);
+  settings.tile = true;
+  settings.field = SurfaceField::kHeight;
+  settings.range_lo = 8.5f;
+  settings.range_hi = 11.5f;
+  expect_matches_golden(render(s, settings, CameraPreset::kTop, 240, 240), "egg_crate_top_tiled", 16, 0.002);
+}
+
+TEST(GoldenImages, ShortSeededRun) {
+  omp_set_num_threads(1);
+  Scenario sc;
+  sc.mesh.nx = sc.mesh.ny = 16;
+  sc.mesh.nz = 5;
+  sc.load.lambda_x = sc.load.lambda_y = 0.6;
+  sc.perturbation.amplitude = 0.3;
+  sc.perturbation.seed = 11;
+  Simulation sim(sc);
+  sim.advance(150);
+  omp_set_num_threads(2);
+  RenderSettings settings;
+  settings.field = SurfaceField::kHeight;
+  expect_matches_golden(render(make_surface_snapshot(sim), settings, CameraPreset::kOblique, 320, 240),
+                        "seeded_run_oblique", 16, 0.002);
+}
+
+}  // namespace
+}  // namespace sulci
