@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/checkpoint.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -25,10 +26,54 @@ double median_seconds(int repeats, F&& body) {
   return t[t.size() / 2];
 }
 
+// Contact cost on a saved (sulcified) state: the broad phase, the pair
+// evaluation and a whole step, beside the elastic pass.
+int bench_contact(const std::string& path, int repeats, int steps) {
+  sulci::Checkpoint c;
+  try {
+    c = sulci::load_checkpoint(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sulci_bench: %s\n", e.what());
+    return 2;
+  }
+  sulci::Simulation sim(c.scenario);
+  sim.restore(c.state);
+  const sulci::Diagnostics d = sim.diagnostics();
+  const double tets = double(sim.mesh().tets.size());
+  sulci::ContactModel model(sim.mesh(), sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
+  std::vector<double> f(sim.state().x.size());
+  std::printf("sulci_bench: state %s, %d x %d x %d nodes, %.0f tetrahedra, %lld contacts, median of %d repeats\n",
+              path.c_str(), sim.mesh().nx, sim.mesh().ny, sim.mesh().nz, tets, static_cast<long long>(d.contacts),
+              repeats);
+  std::printf("%-34s %8s %14s %14s\n", "benchmark", "threads", "ms/call", "ns/tet");
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const double rebuild = median_seconds(repeats, [&] {
+      model.invalidate();
+      model.add_forces(sim.state().x.data(), f.data(), nullptr);
+    });
+    const double pairs = median_seconds(repeats, [&] { model.add_forces(sim.state().x.data(), f.data(), nullptr); });
+    const double elastic = median_seconds(repeats, [&] { sim.evaluate_forces(); });
+    sulci::Simulation stepper(c.scenario);
+    stepper.restore(c.state);
+    const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
+    auto row = [&](const char* name, double seconds) {
+      std::printf("%-34s %8d %14.3f %14.2f\n", name, threads, seconds * 1e3, seconds / tets * 1e9);
+    };
+    row("contact: rebuild + pairs", rebuild);
+    row("contact: pairs only", pairs);
+    row("force pass (elastic + contact)", elastic);
+    row("whole step (as run)", step);
+  }
+  std::printf("candidate pairs: %zu\n", model.candidate_pairs());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int nx = 100, ny = 100, nz = 21, repeats = 7, steps = 5;
+  std::string state;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const int v = std::atoi(argv[i + 1]);
@@ -36,11 +81,17 @@ int main(int argc, char** argv) {
     else if (k == "--ny") ny = v;
     else if (k == "--nz") nz = v;
     else if (k == "--repeats") repeats = v;
+    else if (k == "--state") state = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R]\n");
+      std::fprintf(stderr, "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
       return 2;
     }
   }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
+    return 2;
+  }
+  if (!state.empty()) return bench_contact(state, repeats, steps);
   sulci::Scenario s;
   s.mesh.nx = nx;
   s.mesh.ny = ny;

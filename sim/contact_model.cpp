@@ -208,15 +208,33 @@ void ContactModel::rebuild(const double* x) {
     }
     return idx;
   };
-  const CellIndex tri_cells = index_boxes(m.surface.size(), [&](std::size_t t, Vec3& lo, Vec3& hi) {
+  // Feature boxes, unwrapped by their image bits; exact distances are only
+  // computed for pairs whose boxes come within the cutoff.
+  std::vector<Vec3> tri_lo(m.surface.size()), tri_hi(m.surface.size()), edge_lo(edges_.size()),
+      edge_hi(edges_.size());
+  for (std::size_t t = 0; t < m.surface.size(); ++t) {
     const TriangleGeom g = triangle_geometry(m, x, m.surface[t]);
-    lo = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
-    hi = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+    tri_lo[t] = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
+    tri_hi[t] = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const EdgeGeom g = edge_geometry(m, x, edges_[e]);
+    edge_lo[e] = g.v[0].cwiseMin(g.v[1]);
+    edge_hi[e] = g.v[0].cwiseMax(g.v[1]);
+  }
+  // Whether box b (moved to its image nearest box a) comes within the cutoff of box a.
+  auto boxes_near = [&](const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+    const Vec3 shift = nearest_image(m, 0.5 * (blo + bhi), 0.5 * (alo + ahi)) - 0.5 * (blo + bhi);
+    return ((blo + shift).array() <= ahi.array() + cutoff).all() &&
+           ((bhi + shift).array() >= alo.array() - cutoff).all();
+  };
+  const CellIndex tri_cells = index_boxes(m.surface.size(), [&](std::size_t t, Vec3& lo, Vec3& hi) {
+    lo = tri_lo[t];
+    hi = tri_hi[t];
   });
   const CellIndex edge_cells = index_boxes(edges_.size(), [&](std::size_t e, Vec3& lo, Vec3& hi) {
-    const EdgeGeom g = edge_geometry(m, x, edges_[e]);
-    lo = g.v[0].cwiseMin(g.v[1]);
-    hi = g.v[0].cwiseMax(g.v[1]);
+    lo = edge_lo[e];
+    hi = edge_hi[e];
   });
   auto items_in = [](const CellIndex& idx, std::int64_t c) {
     return std::pair{idx.items.begin() + idx.start[c], idx.items.begin() + idx.start[c + 1]};
@@ -227,37 +245,48 @@ void ContactModel::rebuild(const double* x) {
 #pragma omp parallel
   {
     std::vector<Pair> vt, ee;
+    // Features met in the query cells, once each: a stamp per feature
+    // remembers the last query that took it.
+    std::vector<std::int32_t> near;
+    std::vector<std::int64_t> stamp(std::max(m.surface.size(), edges_.size()), -1);
+    std::int64_t query = 0;
+    auto gather = [&](const CellIndex& idx, const Vec3& lo, const Vec3& hi) {
+      near.clear();
+      ++query;
+      cell_range(lo, hi, [&](std::int64_t c) {
+        auto [first, last] = items_in(idx, c);
+        for (auto it = first; it != last; ++it)
+          if (stamp[*it] != query) {
+            stamp[*it] = query;
+            near.push_back(*it);
+          }
+      });
+    };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
       const std::int32_t vertex = std::int32_t(m.first_surface_node() + s);
       const Vec3 p = node_position(x, vertex);
-      cell_range(p.array() - cutoff, p.array() + cutoff, [&](std::int64_t c) {
-        auto [lo, hi] = items_in(tri_cells, c);
-        for (auto it = lo; it != hi; ++it) {
-          const SurfaceTriangle& t = m.surface[*it];
-          if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
-          if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt.push_back({vertex, *it});
-        }
-      });
+      gather(tri_cells, p.array() - cutoff, p.array() + cutoff);
+      for (const std::int32_t t_index : near) {
+        const SurfaceTriangle& t = m.surface[t_index];
+        if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
+        if (!boxes_near(tri_lo[t_index], tri_hi[t_index], p, p)) continue;
+        if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt.push_back({vertex, t_index});
+      }
     }
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t e = 0; e < std::int64_t(edges_.size()); ++e) {
       const SurfaceEdge& e1 = edges_[e];
-      const EdgeGeom g = edge_geometry(m, x, e1);
-      Vec3 lo = g.v[0].cwiseMin(g.v[1]), hi = g.v[0].cwiseMax(g.v[1]);
-      lo.array() -= cutoff;
-      hi.array() += cutoff;
-      cell_range(lo, hi, [&](std::int64_t c) {
-        auto [first, last] = items_in(edge_cells, c);
-        for (auto it = first; it != last; ++it) {
-          if (*it <= std::int32_t(e)) continue;
-          const SurfaceEdge& e2 = edges_[*it];
-          if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
-              e1.node[1] == e2.node[1])
-            continue;
-          if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee.push_back({std::int32_t(e), *it});
-        }
-      });
+      gather(edge_cells, edge_lo[e].array() - cutoff, edge_hi[e].array() + cutoff);
+      for (const std::int32_t other : near) {
+        if (other <= std::int32_t(e)) continue;
+        const SurfaceEdge& e2 = edges_[other];
+        if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
+            e1.node[1] == e2.node[1])
+          continue;
+        if (!boxes_near(edge_lo[e], edge_hi[e], edge_lo[other], edge_hi[other])) continue;
+        if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee.push_back({std::int32_t(e), other});
+      }
     }
 #pragma omp critical
     {
