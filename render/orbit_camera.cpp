@@ -26,7 +26,7 @@ OrbitCamera OrbitCamera::framing(CameraPreset preset, float w, float d, float z)
     c.pitch_deg = 90.0f;
     c.distance = 0.5f * std::max(w, d) / std::tan(0.5f * c.fov_deg * kDeg) * 1.2f;
   } else {
-    c.distance = half_extent / std::tan(0.5f * c.fov_deg * kDeg) * 1.05f;
+    c.distance = half_extent / std::tan(0.5f * c.fov_deg * kDeg) * 0.82f;
   }
   return c;
 }

@@ -189,11 +189,11 @@ void SurfaceRenderer::upload_vertices(SurfaceField field) {
 }
 
 std::pair<float, float> SurfaceRenderer::data_range(SurfaceField field) const {
-  // The 0.5th and 99.5th percentiles: a few cusp nodes with extreme stress
-  // would otherwise squeeze the rest of the surface into one colour.
+  // The 2nd and 98th percentiles: the cusp nodes at the bottom of sulci carry
+  // extreme stress and would otherwise squeeze the rest into one colour.
   std::vector<float> v = snapshot_.field[int(field)];
   if (v.empty()) return {0.0f, 1.0f};
-  const std::size_t lo = v.size() / 200, hi = v.size() - 1 - v.size() / 200;
+  const std::size_t lo = v.size() / 50, hi = v.size() - 1 - v.size() / 50;
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(lo), v.end());
   const float vlo = v[lo];
   std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(hi), v.end());

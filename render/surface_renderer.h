@@ -25,7 +25,7 @@ class RenderError : public std::runtime_error {
 /// What to draw and how.
 struct RenderSettings {
   SurfaceField field = SurfaceField::kCompressiveStress;
-  bool auto_range = true;  ///< colour range from the data (0.5th to 99.5th percentile)
+  bool auto_range = true;  ///< colour range from the data (2nd to 98th percentile)
   float range_lo = 0.0f, range_hi = 1.0f;  ///< used when !auto_range
   bool tile = false;       ///< draw the periodic cell 2 x 2
   bool color_bar = true;
@@ -45,7 +45,7 @@ class SurfaceRenderer {
   void set_surface(const SurfaceSnapshot& snapshot);
   const SurfaceSnapshot& surface() const { return snapshot_; }
 
-  /// The 0.5th and 99.5th percentile of a field on the current surface.
+  /// The 2nd and 98th percentile of a field on the current surface.
   std::pair<float, float> data_range(SurfaceField field) const;
   /// The range a draw with these settings uses.
   std::pair<float, float> color_range(const RenderSettings& settings) const;

@@ -26,6 +26,8 @@ const char* surface_field_name(SurfaceField f) { return kNames[int(f)]; }
 const char* surface_field_label(SurfaceField f) { return kLabels[int(f)]; }
 
 SurfaceSnapshot make_surface_snapshot(Simulation& sim) {
+  // Diagnostics first: the force evaluation also refreshes the contact flags.
+  const Diagnostics d = sim.diagnostics();
   const TetMesh& m = sim.mesh();
   const auto& x = sim.state().x;
   SurfaceSnapshot s;
@@ -94,7 +96,6 @@ SurfaceSnapshot make_surface_snapshot(Simulation& sim) {
     for (int j = 0; j < gy; ++j)
       for (int i = 0; i < gx; ++i) s.field[f][s.grid_index(i, j)] = node_field[f][(j % m.ny) * m.nx + i % m.nx];
   }
-  const Diagnostics d = sim.diagnostics();
   s.step = d.step;
   s.lambda_x = d.lambda_x;
   s.lambda_y = d.lambda_y;
