@@ -29,6 +29,14 @@ int main(int argc, char** argv) {
   run_frames.add_to(run_cmd);
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
 
+  sulci::ResumeOptions resume;
+  CLI::App* resume_cmd =
+      app.add_subcommand("resume", "Continue an interrupted run from DIR/state.ckpt, appending to DIR/energy.csv");
+  resume_cmd->add_option("dir", resume.dir, "Output folder of an earlier sulci run")->required();
+  resume_cmd->add_option("--steps", resume.steps, "New total run.steps (default: the scenario's)");
+  resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)");
+  resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
+
   std::string ckpt, png;
   sulci::FrameOptionsCli render_frames;
   CLI::App* render_cmd = app.add_subcommand("render", "Render a saved state (state.ckpt) offscreen to a PNG");
@@ -56,6 +64,7 @@ int main(int argc, char** argv) {
     }
     return sulci::run_command(run);
   }
+  if (resume_cmd->parsed()) return sulci::resume_command(resume);
   if (render_cmd->parsed()) {
     sulci::FrameOptions options;
     if (!render_frames.resolve(&options, &error)) {

@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <memory>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
@@ -27,57 +29,48 @@ void on_signal(int sig) { g_signal.store(sig); }
 
 std::string status_text(const Diagnostics& d) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "U/Uref=%.6f residual=%.3g", d.energy / d.energy_ref, d.residual);
+  std::snprintf(buf, sizeof buf, "U/Uref=%.6f residual=%.3g contacts=%lld", d.energy / d.energy_ref, d.residual,
+                static_cast<long long>(d.contacts));
   return buf;
 }
 
-}  // namespace
+bool set_threads(int threads, const char* who) {
+  if (threads < 0 || threads > 1024) {
+    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024\n", who, threads);
+    return false;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+  return true;
+}
 
-int run_command(const RunOptions& o) {
-  Scenario scenario;
-  try {
-    scenario = load_scenario_file(o.scenario_path);
-    for (const auto& a : o.overrides) apply_override(scenario, a);
-  } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "sulci run: %s\n", e.what());
-    return 2;
-  }
-  if (o.threads < 0 || o.threads > 1024) {
-    std::fprintf(stderr, "sulci run: --threads = %d is invalid: allowed 1 to 1024\n", o.threads);
-    return 2;
-  }
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+// Where a run writes and how it reports; shared by run and resume.
+struct RunContext {
+  const char* who;
+  std::string out_dir;
+  bool quiet = false;
+  std::int64_t frames_every = 0;
+  FrameOptions frame;
+};
 
-  try {
-    prepare_output_folder(o.out_dir, o.force);
-    write_file_atomically(o.out_dir + "/scenario.json", to_json(scenario));
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "sulci run: %s\n", e.what());
-    return 2;
-  }
-
-  std::unique_ptr<Simulation> sim;
-  try {
-    sim = std::make_unique<Simulation>(scenario);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sulci run: %s\n", e.what());
-    return 2;
-  }
-  const auto& m = sim->mesh();
-  if (!o.quiet)
-    std::fprintf(stderr, "sulci run: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads\n",
-                 m.nx, m.ny, m.nz, m.tets.size(), scenario.load.lambda_x, scenario.load.lambda_y,
-                 scenario.material.K, omp_get_max_threads());
+// Steps `sim` to scenario.run.steps, logging every output.every steps, and
+// writes energy.csv and state.ckpt at the end (and energy.csv every few seconds).
+int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
+  const Scenario& scenario = sim.scenario();
+  const auto& m = sim.mesh();
+  if (!c.quiet)
+    std::fprintf(stderr, "%s: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads\n", c.who,
+                 m.nx, m.ny, m.nz, m.tets.size(), sim.state().lambda_x, sim.state().lambda_y, scenario.material.K,
+                 omp_get_max_threads());
 
   // Frames: one renderer and camera for the whole run, frames numbered in order.
   std::unique_ptr<FrameRenderer> frames;
   std::int64_t frame_index = 0;
-  if (o.frames_every > 0) {
+  if (c.frames_every > 0) {
     try {
-      std::filesystem::create_directories(o.out_dir + "/frames");
-      frames = std::make_unique<FrameRenderer>(o.frame);
+      std::filesystem::create_directories(c.out_dir + "/frames");
+      frames = std::make_unique<FrameRenderer>(c.frame);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "sulci run: cannot render frames: %s\n", e.what());
+      std::fprintf(stderr, "%s: cannot render frames: %s\n", c.who, e.what());
       return 2;
     }
   }
@@ -85,64 +78,71 @@ int run_command(const RunOptions& o) {
     char name[64];
     std::snprintf(name, sizeof name, "/frames/frame_%06lld.png", static_cast<long long>(frame_index));
     try {
-      write_png(o.out_dir + name, frames->render(make_surface_snapshot(*sim)));
+      write_png(c.out_dir + name, frames->render(make_surface_snapshot(sim)));
       ++frame_index;
     } catch (const OutputError& e) {
-      std::fprintf(stderr, "\nsulci run: %s (the run goes on)\n", e.what());
+      std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
     }
   };
   if (frames) write_frame();
 
+  g_signal.store(0);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
-  const std::string csv_path = o.out_dir + "/energy.csv";
-  const std::string ckpt_path = o.out_dir + "/state.ckpt";
-  EnergyLog log;
-  Diagnostics last = sim->diagnostics();
-  log.add(last);
-  ProgressBar bar(scenario.run.steps, o.quiet);
+  const std::string csv_path = c.out_dir + "/energy.csv";
+  const std::string ckpt_path = c.out_dir + "/state.ckpt";
+  Diagnostics last = sim.diagnostics();
+  const std::int64_t first_step = sim.step_count();
+  ProgressBar bar(scenario.run.steps, c.quiet);
   const auto start = std::chrono::steady_clock::now();
   auto last_flush = start;
   int exit_code = 0;
   const char* stop_reason = "reached run.steps";
+  int write_failures = 0;
+  auto write_csv = [&](bool final) {
+    try {
+      log.write(csv_path);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "\n%s: %s%s\n", c.who, e.what(), final ? "" : " (the run goes on)");
+      write_failures += final;
+    }
+  };
 
   std::size_t faults_reported = 0;
-  while (sim->step_count() < scenario.run.steps) {
+  while (sim.step_count() < scenario.run.steps) {
     double residual = 0.0;
-    bool diverged = false;
+    bool stopped = false;
     try {
-      residual = sim->advance(1);
+      residual = sim.advance(1);
     } catch (const SimulationFault& e) {
-      std::fprintf(stderr, "\nsulci run: %s\n", e.what());
-      diverged = true;
+      std::fprintf(stderr, "\n%s: %s\n", c.who, e.what());
+      stopped = true;
     }
-    for (; faults_reported < sim->faults().size(); ++faults_reported) {
-      const FaultEvent& f = sim->faults()[faults_reported];
-      std::fprintf(stderr, "\nsulci run: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
-                   static_cast<long long>(f.step), f.reason.c_str(), static_cast<long long>(f.rolled_back_to),
+    for (; faults_reported < sim.faults().size(); ++faults_reported) {
+      const FaultEvent& f = sim.faults()[faults_reported];
+      std::fprintf(stderr, "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
+                   c.who, static_cast<long long>(f.step), f.reason.c_str(), static_cast<long long>(f.rolled_back_to),
                    f.new_dt_scale);
     }
-    const bool converged = scenario.run.tolerance > 0 && residual < scenario.run.tolerance && !diverged;
+    const bool converged = !stopped && scenario.run.tolerance > 0 && residual < scenario.run.tolerance;
     const bool interrupted = g_signal.load() != 0;
-    const bool at_output = sim->step_count() % scenario.output.every == 0 ||
-                           sim->step_count() == scenario.run.steps;
-    if (at_output || converged || diverged || interrupted) {
-      last = sim->diagnostics();
+    const bool at_output =
+        sim.step_count() % scenario.output.every == 0 || sim.step_count() == scenario.run.steps;
+    // An interruption adds no row: a resumed run then writes the same file
+    // as an uninterrupted one.
+    if (at_output || converged) {
+      last = sim.diagnostics();
       log.add(last);
-      bar.update(sim->step_count(), status_text(last));
+      bar.update(sim.step_count(), status_text(last));
       const auto now = std::chrono::steady_clock::now();
       if (now - last_flush > std::chrono::seconds(2)) {
-        try {
-          log.write(csv_path);
-        } catch (const OutputError& e) {
-          std::fprintf(stderr, "\nsulci run: %s (the run goes on)\n", e.what());
-        }
+        write_csv(false);
         last_flush = now;
       }
     }
-    if (frames && !diverged && sim->step_count() % o.frames_every == 0) write_frame();
-    if (diverged) {
+    if (frames && !stopped && sim.step_count() % c.frames_every == 0) write_frame();
+    if (stopped) {
       stop_reason = "stopped: repeated numerical faults (try a smaller dynamics.dt_factor)";
       exit_code = 3;
       break;
@@ -158,33 +158,94 @@ int run_command(const RunOptions& o) {
     }
   }
   bar.finish();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  int write_failures = 0;
+  write_csv(true);
   try {
-    log.write(csv_path);
+    // The state is always a good one: faults roll back before they are kept.
+    save_checkpoint(ckpt_path, sim);
   } catch (const OutputError& e) {
-    std::fprintf(stderr, "sulci run: %s\n", e.what());
+    std::fprintf(stderr, "%s: %s\n", c.who, e.what());
     ++write_failures;
   }
-  {
-    // The state is always a good one: faults roll back before they are kept.
-    try {
-      save_checkpoint(ckpt_path, *sim);
-    } catch (const OutputError& e) {
-      std::fprintf(stderr, "sulci run: %s\n", e.what());
-      ++write_failures;
-    }
-  }
-  if (!o.quiet) {
-    std::fprintf(stderr, "sulci run: %s after %lld steps in %.1f s (%.1f steps/s); U/U_ref = %.6f\n",
-                 stop_reason, static_cast<long long>(sim->step_count()), seconds,
-                 double(sim->step_count()) / std::max(seconds, 1e-9), last.energy / last.energy_ref);
-    std::fprintf(stderr, "sulci run: results in %s/ (energy.csv, scenario.json, state.ckpt)\n",
-                 o.out_dir.c_str());
+  if (!c.quiet) {
+    const double done = double(sim.step_count() - first_step);
+    std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who, stop_reason,
+                 static_cast<long long>(sim.step_count()), seconds, done / std::max(seconds, 1e-9),
+                 last.energy / last.energy_ref);
+    std::fprintf(stderr, "%s: results in %s/ (energy.csv, scenario.json, state.ckpt%s)\n", c.who,
+                 c.out_dir.c_str(), frames ? ", frames/" : "");
   }
   if (write_failures && exit_code == 0) exit_code = 4;
   return exit_code;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& o) {
+  Scenario scenario;
+  try {
+    scenario = load_scenario_file(o.scenario_path);
+    for (const auto& a : o.overrides) apply_override(scenario, a);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "sulci run: %s\n", e.what());
+    return 2;
+  }
+  if (!set_threads(o.threads, "sulci run")) return 2;
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(scenario);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sulci run: %s\n", e.what());
+    return 2;
+  }
+  try {
+    prepare_output_folder(o.out_dir, o.force);
+    write_file_atomically(o.out_dir + "/scenario.json", to_json(scenario));
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "sulci run: %s\n", e.what());
+    return 2;
+  }
+  EnergyLog log;
+  log.add(sim->diagnostics());
+  return execute_run(*sim, log, {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
+}
+
+int resume_command(const ResumeOptions& o) {
+  const char* who = "sulci resume";
+  if (!set_threads(o.threads, who)) return 2;
+  Checkpoint c;
+  try {
+    c = load_checkpoint(o.dir + "/state.ckpt");
+    if (o.steps >= 0) apply_override(c.scenario, "run.steps=" + std::to_string(o.steps));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  std::ifstream in(o.dir + "/energy.csv");
+  std::stringstream csv;
+  csv << in.rdbuf();
+  EnergyLog log;
+  std::string error;
+  if (!in || !log.parse(csv.str(), c.state.step, &error)) {
+    std::fprintf(stderr, "%s: %s/energy.csv: %s\n", who, o.dir.c_str(), in ? error.c_str() : "cannot be read");
+    return 2;
+  }
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(c.scenario);
+    sim->restore(c.state);
+    write_file_atomically(o.dir + "/scenario.json", to_json(c.scenario));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  if (!o.quiet)
+    std::fprintf(stderr, "%s: continuing %s from step %lld to %lld\n", who, o.dir.c_str(),
+                 static_cast<long long>(c.state.step), static_cast<long long>(c.scenario.run.steps));
+  return execute_run(*sim, log, {who, o.dir, o.quiet, 0, {}});
 }
 
 }  // namespace sulci

@@ -1,7 +1,8 @@
 #pragma once
 /// @file run_command.h
 /// `sulci run`: a scenario stepped headless, writing energy.csv, the
-/// resolved scenario.json and state.ckpt into an output folder.
+/// resolved scenario.json and state.ckpt into an output folder; and
+/// `sulci resume`: the same run continued from that folder's checkpoint.
 
 #include <cstdint>
 #include <string>
@@ -26,5 +27,16 @@ struct RunOptions {
 /// repeated numerical faults, 4 an output could not be written, 130
 /// interrupted; a final checkpoint is written in every case but 2).
 int run_command(const RunOptions& options);
+
+struct ResumeOptions {
+  std::string dir;            ///< output folder of an earlier sulci run
+  std::int64_t steps = -1;    ///< new run.steps (-1: keep the scenario's)
+  int threads = 0;
+  bool quiet = false;
+};
+
+/// Continue from DIR/state.ckpt, keeping the rows of DIR/energy.csv up to
+/// the checkpoint's step, so the folder ends as an uninterrupted run's would.
+int resume_command(const ResumeOptions& options);
 
 }  // namespace sulci

@@ -134,8 +134,10 @@ void Simulation::recover(const std::string& reason) {
                           std::to_string(int(1.0 / last_good_.dt_scale)) +
                           " of dynamics.dt_factor; the last good state (step " +
                           std::to_string(last_good_.step) + ") is kept");
+  const std::int64_t recoveries = state_.recoveries + 1;
   state_ = last_good_;
   state_.dt_scale = e.new_dt_scale;
+  state_.recoveries = recoveries;
   last_good_ = state_;
   faults_.push_back(e);
   if (contact_) contact_->invalidate();
@@ -156,7 +158,7 @@ Diagnostics Simulation::diagnostics() {
   d.contact_energy = contact.energy;
   d.contacts = contact.contacts;
   d.dt = dt();
-  d.recoveries = std::int64_t(faults_.size());
+  d.recoveries = state_.recoveries;
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
@@ -179,6 +181,7 @@ void Simulation::restore(const DynamicState& state) {
   set_stretch(state.lambda_x, state.lambda_y);
   state_ = state;
   last_good_ = state_;
+  faults_.clear();
   if (contact_) contact_->invalidate();
 }
 

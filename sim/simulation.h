@@ -30,7 +30,7 @@ struct Diagnostics {
   double contact_energy = 0.0;
   std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
   double dt = 0.0;            ///< current time step
-  std::int64_t recoveries = 0;  ///< faults recovered from by rollback since construction
+  std::int64_t recoveries = 0;  ///< faults recovered from by rollback in the whole run
 };
 
 /// A numerical fault the simulation recovered from (or gave up on).
@@ -53,6 +53,7 @@ struct DynamicState {
   double time = 0.0;
   double lambda_x = 1.0, lambda_y = 1.0;
   double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
+  std::int64_t recoveries = 0;  ///< faults recovered from by rollback so far
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -82,7 +83,7 @@ class Simulation {
   static constexpr std::int64_t kGoodStateEvery = 100;
   static constexpr double kSmallestDtScale = 1.0 / 64.0;
 
-  /// Faults recovered from so far, oldest first.
+  /// Faults recovered from since construction or restore, oldest first.
   const std::vector<FaultEvent>& faults() const { return faults_; }
 
   /// Forces on every node (xyz interleaved) in the current state, without

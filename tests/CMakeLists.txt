@@ -17,3 +17,12 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE SULCI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/goldens")
 target_link_libraries(render_tests PRIVATE render_offscreen GTest::gtest_main sulci_warnings)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+# The GUI's thread hand-off, with no OpenMP so ThreadSanitizer sees every access.
+find_package(Threads REQUIRED)
+add_executable(thread_handoff_tests app/thread_handoff_test.cpp)
+target_include_directories(thread_handoff_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(thread_handoff_tests PRIVATE GTest::gtest_main Threads::Threads sulci_warnings)
+gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
