@@ -2,16 +2,19 @@
 # Sulci set-up: installs the Debian packages it needs, builds, then runs.
 #   ./setup.sh run    build Release and run the main job
 #   ./setup.sh test   build with warnings as errors and run the whole test suite
+#   ./setup.sh check  the unit tests under ASan+UBSan, the thread hand-off test
+#                     under TSan, and each libFuzzer target for a bounded time
 set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev)
+[ "${1:-}" = check ] && PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)
 
 mode=${1:-}
 case "$mode" in
-  run|test) ;;
-  *) echo "usage: ./setup.sh run | test" >&2; exit 2 ;;
+  run|test|check) ;;
+  *) echo "usage: ./setup.sh run | test | check" >&2; exit 2 ;;
 esac
 
 missing=()
@@ -39,9 +42,34 @@ if [ "$mode" = run ]; then
   echo "setup: running assets/scenarios/default.json headless into $out/ (a frame every 500 steps)"
   ./build/release/app/sulci run assets/scenarios/default.json --out "$out" --frames 500
   echo "setup: the last frame is $(ls "$out"/frames/*.png | tail -n 1)"
-else
+elif [ "$mode" = test ]; then
   cmake --preset ci >/dev/null
   cmake --build --preset ci -j "$jobs"
   # One test at a time: each test already uses every core through OpenMP.
   ctest --preset ci
+else
+  # Mesa's compiler caches live for the whole process; only leaks of ours count.
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt"
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan -j "$jobs"
+  ctest --preset asan
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan -j "$jobs"
+  ctest --preset tsan
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$jobs"
+  seconds=${SULCI_FUZZ_SECONDS:-60}
+  for target in scenario checkpoint; do
+    corpus=$(mktemp -d)
+    rm -f build/fuzz/${target}-*
+    echo "setup: fuzzing the $target loader for $seconds s"
+    ./build/fuzz/tests/fuzz/${target}_fuzzer -max_total_time="$seconds" -print_final_stats=1 \
+      -artifact_prefix="build/fuzz/${target}-" "$corpus" "tests/fuzz/corpus/$target" 2>&1 |
+      grep -E "^stat::number_of_executed_units|ERROR|SUMMARY|Test unit written" || true
+    rm -rf "$corpus"
+    if ls build/fuzz/${target}-* >/dev/null 2>&1; then
+      echo "setup: the $target fuzzer failed on: $(ls build/fuzz/${target}-*)" >&2
+      exit 1
+    fi
+  done
 fi

@@ -176,7 +176,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Syntax errors and numbers beyond double range alike.
     throw ScenarioError(origin + " is not valid JSON: " + e.what());
   }
   if (!root.is_object()) throw ScenarioError(origin + ": the top level must be a JSON object of sections");

@@ -72,6 +72,8 @@ TEST(Scenario, UnknownKeysSectionsAndBadJsonAreRefused) {
   expect_error(R"({"mesh": 4})", {"mesh", "object"});
   expect_error(R"({"mesh": {"nx": 4)", {"bad.json", "not valid JSON"});
   expect_error(R"([1, 2])", {"top level"});
+  // Found by the scenario fuzzer: a number beyond double range.
+  expect_error(R"({"run": {"steps": 1e55555555555555535}})", {"bad.json", "not valid JSON", "overflow"});
 }
 
 TEST(Scenario, OverridesParseValidateAndRefuseNaN) {
