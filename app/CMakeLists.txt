@@ -1,8 +1,13 @@
 # Executables: the sulci command line and the benchmark.
+# The window and the headless commands in one executable. GL is reached only
+# through the current context's GetProcAddress (GLFW's or OSMesa's).
 add_executable(sulci main.cpp run_command.cpp render_command.cpp movie_command.cpp frame_renderer.cpp
-                     frame_options_cli.cpp progress_bar.cpp output_folder.cpp)
+                     frame_options_cli.cpp progress_bar.cpp output_folder.cpp
+                     gui/gui_app.cpp gui/gui_script.cpp gui/sim_worker.cpp)
 target_include_directories(sulci PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(sulci PRIVATE sim render_offscreen CLI11::CLI11 sulci_warnings)
+target_include_directories(sulci SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(sulci PRIVATE sim render_offscreen CLI11::CLI11 PkgConfig::IMGUI PkgConfig::GLFW
+                                    Threads::Threads sulci_warnings)
 
 add_executable(sulci_bench bench_main.cpp)
 target_link_libraries(sulci_bench PRIVATE sim sulci_warnings)

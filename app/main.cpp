@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/frame_options_cli.h"
+#include "app/gui/gui_app.h"
 #include "app/movie_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
@@ -12,7 +13,16 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Sulci: simulates surface sulci, the cusped folds of a soft elastic layer squeezed sideways\n"
       "(Tallinen, Biggins & Mahadevan, PRL 2013)."};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  // No subcommand: the interactive window.
+  sulci::GuiOptions gui;
+  app.add_option("--scenario", gui.scenario_path, "Scenario for the window (default: a 64 x 64 x 9 layer at lambda 0.54)");
+  app.add_option("--script", gui.script,
+                 "Scripted window actions, e.g. \"steps 200; lambda 0.6; screenshot a.png; save s.ckpt; quit\"");
+  app.add_option("--benchmark-fps", gui.benchmark_seconds, "Measure frames per second for this many seconds, then exit");
+  app.add_option("--window-width", gui.width, "Window width (default 1280)");
+  app.add_option("--window-height", gui.height, "Window height (default 720)");
+  app.add_option("--sim-threads", gui.threads, "Simulation threads in the window (default: all cores but one)");
 
   sulci::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand(
@@ -74,5 +84,9 @@ int main(int argc, char** argv) {
     return sulci::render_command(ckpt, png, options);
   }
   if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
-  return 0;
+  if (gui.benchmark_seconds < 0 || gui.threads < 0) {
+    std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");
+    return 2;
+  }
+  return sulci::run_gui(gui);
 }

@@ -63,9 +63,12 @@ void add_quad(std::vector<OverlayVertex>& out, float x0, float y0, float x1, flo
   out.insert(out.end(), {a, b, c, a, c, d});
 }
 
-std::string format_value(float v) {
+// Enough significant digits that ticks `span` apart read differently.
+std::string format_value(float v, float span) {
+  const double mag = std::max(std::abs(double(v)), 1e-30), step = std::max(double(span) / 4.0, 1e-30);
+  const int digits = std::clamp(int(std::ceil(std::log10(mag / step))) + 1, 3, 7);
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", double(v));
+  std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
   return buf;
 }
 
@@ -286,7 +289,7 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
     for (int k = 0; k <= 4; ++k) {
       const float y = bottom - (bottom - top) * float(k) / 4.0f;
       add_quad(quads, x1, y - 0.5f * scale, x1 + 4.0f * scale, y + 0.5f * scale, white);
-      add_text(format_value(lo + (hi - lo) * float(k) / 4.0f), x1 + 6.0f * scale,
+      add_text(format_value(lo + (hi - lo) * float(k) / 4.0f, hi - lo), x1 + 6.0f * scale,
                         y - 3.5f * scale, scale);
     }
     add_text(surface_field_label(settings.field), x0 - 60.0f * scale, top - 20.0f * scale, scale);

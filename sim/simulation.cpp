@@ -15,21 +15,8 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   check_memory_fits(scenario_, physical_memory_bytes());
   mesh_ = build_rect_lattice(int(scenario_.mesh.nx), int(scenario_.mesh.ny), int(scenario_.mesh.nz),
                              scenario_.mesh.a);
-  params_.material = {scenario_.material.mu, scenario_.material.K};
-  params_.eta = scenario_.material.eta;
-  const double a = scenario_.mesh.a;
-  mass_ = a * a * a;
-  gamma_ = scenario_.dynamics.gamma * mass_;
-  dt_ = scenario_.dynamics.dt_factor * 0.1 * a / std::sqrt(scenario_.material.K);
   force_.assign(3 * std::size_t(mesh_.num_nodes()), 0.0);
-  if (scenario_.contact.enabled) {
-    // The supplement's penalty: stiffness K a^2, range a/3 by default.
-    ContactParams cp;
-    cp.stiffness = scenario_.material.K * a * a;
-    cp.range = scenario_.contact.range * a;
-    cp.skin = 0.3 * a;
-    contact_ = std::make_unique<ContactModel>(mesh_, cp);
-  }
+  apply_parameters();
   no_contact_.assign(std::size_t(mesh_.nx) * mesh_.ny, 0);
   state_.lambda_x = scenario_.load.lambda_x;
   state_.lambda_y = scenario_.load.lambda_y;
@@ -38,6 +25,38 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::apply_parameters() {
+  params_.material = {scenario_.material.mu, scenario_.material.K};
+  params_.eta = scenario_.material.eta;
+  const double a = scenario_.mesh.a;
+  mass_ = a * a * a;
+  gamma_ = scenario_.dynamics.gamma * mass_;
+  dt_ = scenario_.dynamics.dt_factor * 0.1 * a / std::sqrt(scenario_.material.K);
+  if (scenario_.contact.enabled) {
+    // The supplement's penalty: stiffness K a^2, range a/3 by default.
+    ContactParams cp;
+    cp.stiffness = scenario_.material.K * a * a;
+    cp.range = scenario_.contact.range * a;
+    cp.skin = 0.3 * a;
+    if (contact_)
+      contact_->set_params(cp);
+    else
+      contact_ = std::make_unique<ContactModel>(mesh_, cp);
+  } else {
+    contact_.reset();
+  }
+}
+
+void Simulation::update_parameters(const Scenario& scenario) {
+  validate(scenario);
+  const MeshSpec &a = scenario.mesh, &b = scenario_.mesh;
+  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a)
+    throw ScenarioError("the mesh cannot change without a restart");
+  scenario_ = scenario;
+  apply_parameters();
+  set_stretch(scenario.load.lambda_x, scenario.load.lambda_y);
+}
 
 const std::vector<std::uint8_t>& Simulation::contact_flags() const {
   return contact_ ? contact_->in_contact() : no_contact_;

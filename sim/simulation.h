@@ -93,6 +93,11 @@ class Simulation {
   /// Energy, kinetic energy, residual and inverted count of the current state.
   Diagnostics diagnostics();
 
+  /// Take new material, load, dynamics and contact parameters from a
+  /// scenario with the same mesh, keeping the state (positions, velocities,
+  /// step). Throws ScenarioError if it is invalid or its mesh differs.
+  void update_parameters(const Scenario& scenario);
+
   /// Change the imposed stretches (through the growth G); positions are kept.
   void set_stretch(double lambda_x, double lambda_y);
 
@@ -124,6 +129,8 @@ class Simulation {
 
  private:
   void compute_forces(ElasticTally* tally, ContactTally* contact_tally);
+  /// Material, time step, damping and contact from scenario_.
+  void apply_parameters();
   double integrate();
   /// Roll back to the last good state and halve the time step.
   void recover(const std::string& reason);

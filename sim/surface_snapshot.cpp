@@ -28,6 +28,10 @@ const char* surface_field_label(SurfaceField f) { return kLabels[int(f)]; }
 SurfaceSnapshot make_surface_snapshot(Simulation& sim) {
   // Diagnostics first: the force evaluation also refreshes the contact flags.
   const Diagnostics d = sim.diagnostics();
+  return make_surface_snapshot(sim, d);
+}
+
+SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& d) {
   const TetMesh& m = sim.mesh();
   const auto& x = sim.state().x;
   SurfaceSnapshot s;

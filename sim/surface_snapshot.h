@@ -46,8 +46,12 @@ struct SurfaceSnapshot {
   std::size_t vertex_count() const { return position.size() / 3; }
 };
 
-/// Copy the surface of a simulation with every field (computes one force
-/// evaluation's worth of element stresses on the top layer).
+/// Copy the surface of a simulation with every field (evaluates the forces
+/// once, for the figures and the contact flags).
 SurfaceSnapshot make_surface_snapshot(Simulation& sim);
+
+struct Diagnostics;
+/// The same, with diagnostics just computed by sim.diagnostics().
+SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& fresh);
 
 }  // namespace sulci

@@ -1,0 +1,21 @@
+#pragma once
+/// @file gui_app.h
+/// The interactive window: the live layer drawn by the renderer, Dear ImGui
+/// controls, and a simulation thread behind them.
+
+#include <string>
+
+namespace sulci {
+
+struct GuiOptions {
+  std::string scenario_path;  ///< empty: the built-in interactive scenario
+  std::string script;         ///< see gui_script.h
+  double benchmark_seconds = 0;  ///< > 0: measure frames per second, print, exit
+  int width = 1280, height = 720;
+  int threads = 0;            ///< simulation threads (0: all cores but one)
+};
+
+/// Open the window and run until it is closed. Returns the exit code.
+int run_gui(const GuiOptions& options);
+
+}  // namespace sulci

@@ -1,0 +1,22 @@
+#pragma once
+/// @file gui_script.h
+/// A scripted sequence of GUI actions for tests and demos, given as
+/// `--script "steps 200; lambda 0.6; pause; screenshot a.png; quit"`.
+/// Commands: steps N (wait until N more steps ran), frames N (wait N
+/// frames), lambda L, lambdas LX LY, field NAME, view oblique|top, tile on|off,
+/// pause, run, screenshot PATH, save PATH (checkpoint), scenario PATH, quit.
+
+#include <string>
+#include <vector>
+
+namespace sulci {
+
+struct ScriptStep {
+  std::string verb;
+  std::vector<std::string> args;
+};
+
+/// Parse a script; false with a message naming the bad command.
+bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, std::string* error);
+
+}  // namespace sulci

@@ -1,0 +1,91 @@
+#pragma once
+/// @file sim_worker.h
+/// The GUI's simulation thread: it owns the Simulation, applies queued
+/// commands between steps, steps in batches, and publishes a snapshot of the
+/// surface and its figures after each batch. Pause, single step and exit
+/// are atomics; commands and snapshots are the only other things shared.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "app/command_queue.h"
+#include "app/snapshot_exchange.h"
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+#include "sim/surface_snapshot.h"
+
+namespace sulci {
+
+/// New parameters; a changed mesh restarts the simulation.
+struct ApplyScenario {
+  Scenario scenario;
+};
+/// Start again from the homogeneous state (with the scenario's perturbation).
+struct ResetSimulation {
+  std::int64_t seed = -1;  ///< >= 0: re-perturb with this seed
+};
+struct SaveCheckpoint {
+  std::string path;
+};
+struct LoadCheckpoint {
+  std::string path;
+};
+struct SaveScenario {
+  std::string path;
+};
+using SimCommand = std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario>;
+
+/// One point of the energy history.
+struct HistoryPoint {
+  double time, lambda, energy_ratio;
+};
+
+/// What the drawing thread gets after each batch.
+struct GuiSnapshot {
+  SurfaceSnapshot surface;
+  Diagnostics diagnostics;
+  Scenario scenario;          ///< the parameters in force
+  double steps_per_second = 0;
+  std::vector<HistoryPoint> history;
+  std::vector<std::string> messages;  ///< errors and notices since the previous snapshot
+  std::int64_t serial = 0;    ///< counts published snapshots
+};
+
+class SimulationWorker {
+ public:
+  /// Builds the simulation (throws ScenarioError) and starts the thread.
+  explicit SimulationWorker(const Scenario& scenario);
+  ~SimulationWorker();  ///< stops and joins
+
+  CommandQueue<SimCommand>& commands() { return commands_; }
+  SnapshotExchange<GuiSnapshot>& snapshots() { return snapshots_; }
+
+  /// OpenMP threads for the simulation's parallel loops (applied in its thread).
+  void set_threads(int threads) { threads_ = threads; }
+
+  std::atomic<bool> paused{false};
+  std::atomic<int> single_steps{0};  ///< steps to take while paused
+
+ private:
+  void loop();
+  void apply(SimCommand& command);
+  void publish(double steps_per_second);
+
+  std::unique_ptr<Simulation> sim_;
+  Scenario scenario_;
+  CommandQueue<SimCommand> commands_;
+  SnapshotExchange<GuiSnapshot> snapshots_;
+  std::vector<HistoryPoint> history_;
+  std::vector<std::string> messages_;
+  std::int64_t serial_ = 0;
+  std::atomic<bool> exit_{false};
+  std::atomic<int> threads_{0};
+  std::thread thread_;
+};
+
+}  // namespace sulci
