@@ -26,8 +26,15 @@ endif()
 
 # One instruction set for every translation unit: Eigen's fixed-size types
 # change alignment with AVX, so mixing flags across targets would break the ABI.
+# AVX-512 stays off: measured here, code built with it makes every later
+# libm call (log, pow in the energy pass) several times slower.
 if(SULCI_NATIVE)
   add_compile_options(-march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mno-avx512f SULCI_HAS_NO_AVX512)
+  if(SULCI_HAS_NO_AVX512)
+    add_compile_options(-mno-avx512f)
+  endif()
 endif()
 
 if(SULCI_THREAD_TEST_ONLY)

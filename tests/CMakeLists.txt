@@ -26,3 +26,4 @@ target_link_libraries(thread_handoff_tests PRIVATE GTest::gtest_main Threads::Th
 gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)

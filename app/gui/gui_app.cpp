@@ -153,6 +153,7 @@ int run_gui(const GuiOptions& o) {
     }
     RenderSettings settings;
     settings.caption = false;  // the panel shows the figures
+    settings.samples = 0;      // software GL (Xvfb, llvmpipe) cannot afford multisampling at 30 fps
     CameraPreset preset = CameraPreset::kOblique;
     OrbitCamera camera;
     bool framed = false, isotropic = true, confirm_restart = false;
@@ -306,6 +307,9 @@ int run_gui(const GuiOptions& o) {
           tip("Value at the top of the colour bar");
           if (!(settings.range_hi > settings.range_lo)) settings.range_hi = settings.range_lo + 1.0f;
         }
+        bool smooth = settings.samples > 1;
+        if (ImGui::Checkbox("smooth edges", &smooth)) settings.samples = smooth ? 4 : 0;
+        tip("4x multisampling: nicer edges, but software OpenGL drops below 30 frames per second");
         bool reframe = ImGui::Checkbox("tile 2 x 2", &settings.tile);
         tip("Draw the periodic cell four times so the pattern reads as continuous");
         if (ImGui::Button("Oblique view")) {
