@@ -39,8 +39,13 @@ jobs=$(nproc)
 if [ "$mode" = run ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release -j "$jobs"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    echo "setup: opening the Sulci window (close it to finish)"
+    exec ./build/release/app/sulci
+  fi
   out="out/default-$(date +%Y%m%d-%H%M%S)"
-  echo "setup: running assets/scenarios/default.json headless into $out/ (a frame every 500 steps)"
+  echo "setup: no display for the window; running assets/scenarios/default.json headless into $out/"
+  echo "setup: (a frame every 500 steps; about 10 minutes on 2 cores)"
   ./build/release/app/sulci run assets/scenarios/default.json --out "$out" --frames 500
   echo "setup: the last frame is $(ls "$out"/frames/*.png | tail -n 1)"
 elif [ "$mode" = test ]; then
