@@ -74,6 +74,9 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   put(payload, state.lambda_y);
   put(payload, state.dt_scale);
   put(payload, std::int64_t(state.recoveries));
+  put(payload, state.fire_dt_ratio);
+  put(payload, state.fire_alpha);
+  put(payload, std::int64_t(state.fire_positive_steps));
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
@@ -123,6 +126,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   c.state.lambda_y = r.get<double>();
   c.state.dt_scale = r.get<double>();
   c.state.recoveries = r.get<std::int64_t>();
+  c.state.fire_dt_ratio = r.get<double>();
+  c.state.fire_alpha = r.get<double>();
+  c.state.fire_positive_steps = r.get<std::int64_t>();
   if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
     throw CheckpointError(origin + " holds an invalid time-step scale " + std::to_string(c.state.dt_scale));
   const auto n = r.get<std::uint64_t>();

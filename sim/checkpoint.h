@@ -5,8 +5,8 @@
 ///
 /// Layout (little-endian): "SULCICKP", u32 version, u32 0, u64 payload size,
 /// payload, u64 FNV-1a checksum of the payload. The payload holds the
-/// scenario JSON, step, time, lambda_x, lambda_y, dt_scale, then positions
-/// and velocities as float64.
+/// scenario JSON, step, time, lambda_x, lambda_y, dt_scale, recoveries, the
+/// FIRE state, then positions and velocities as float64.
 
 #include <stdexcept>
 #include <string>

@@ -38,7 +38,7 @@ struct LoadSpec {
 };
 
 struct DynamicsSpec {
-  std::string integrator = "damped";  ///< the supplement's damped Newtonian dynamics
+  std::string integrator = "damped";  ///< "damped" (the supplement's) or "fire" (FIRE 2.0)
   double dt_factor = 1.0;  ///< dt = dt_factor * 0.1 a / sqrt(K)
   double gamma = 1.0;      ///< damping gamma in units of the node mass m = a^3 (per unit time)
 };

@@ -100,7 +100,93 @@ const std::vector<double>& Simulation::evaluate_forces() {
   return force_;
 }
 
+namespace {
+
+// Sums of f.v, f.f and v.v over [begin, end) in fixed blocks, added in block
+// order: the same bits with any thread count.
+struct PowerSums {
+  double fv = 0, ff = 0, vv = 0;
+};
+PowerSums power_sums(const double* f, const double* v, std::int64_t begin, std::int64_t end) {
+  constexpr std::int64_t kBlock = 8192;
+  const std::int64_t blocks = (end - begin + kBlock - 1) / kBlock;
+  std::vector<PowerSums> partial(std::size_t(std::max<std::int64_t>(blocks, 0)));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    PowerSums p;
+    for (std::int64_t i = begin + b * kBlock; i < std::min(end, begin + (b + 1) * kBlock); ++i) {
+      p.fv += f[i] * v[i];
+      p.ff += f[i] * f[i];
+      p.vv += v[i] * v[i];
+    }
+    partial[b] = p;
+  }
+  PowerSums total;
+  for (const PowerSums& p : partial) {
+    total.fv += p.fv;
+    total.ff += p.ff;
+    total.vv += p.vv;
+  }
+  return total;
+}
+
+// FIRE 2.0 parameters (Guenole et al. 2020, Table 1), dt bounds in units of dt().
+constexpr std::int64_t kFireDelay = 20;
+constexpr double kFireGrow = 1.1, kFireShrink = 0.5, kFireAlpha0 = 0.25, kFireAlphaShrink = 0.99;
+constexpr double kFireMaxRatio = 3.0, kFireMinRatio = 0.02;
+
+}  // namespace
+
+double Simulation::integrate_fire() {
+  const std::int64_t begin = 3 * std::int64_t(mesh_.first_free_node());
+  const std::int64_t end = std::int64_t(state_.x.size());
+  double* x = state_.x.data();
+  double* v = state_.v.data();
+  const double* f = force_.data();
+  DynamicState& s = state_;
+  const PowerSums before = power_sums(f, v, begin, end);
+  double dt = s.fire_dt_ratio * this->dt();
+  if (before.fv > 0.0) {
+    if (++s.fire_positive_steps > kFireDelay) {
+      s.fire_dt_ratio = std::min(s.fire_dt_ratio * kFireGrow, kFireMaxRatio);
+      s.fire_alpha *= kFireAlphaShrink;
+    }
+  } else {
+    // Going uphill: step back half a step, stop, and start again carefully.
+    s.fire_positive_steps = 0;
+    s.fire_dt_ratio = std::max(s.fire_dt_ratio * kFireShrink, kFireMinRatio);
+    s.fire_alpha = kFireAlpha0;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = begin; i < end; ++i) {
+      x[i] -= 0.5 * dt * v[i];
+      v[i] = 0.0;
+    }
+    dt = s.fire_dt_ratio * this->dt();
+  }
+  // Semi-implicit Euler, then mix the velocity towards the force direction.
+  const double c = dt / mass_;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = begin; i < end; ++i) v[i] += f[i] * c;
+  const PowerSums after = power_sums(f, v, begin, end);
+  const double mix = after.ff > 0.0 ? s.fire_alpha * std::sqrt(after.vv / after.ff) : 0.0;
+  double residual2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : residual2)
+  for (std::int64_t n = begin; n < end; n += 3) {
+    double f2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      v[n + d] = (1.0 - s.fire_alpha) * v[n + d] + mix * f[n + d];
+      x[n + d] += v[n + d] * dt;
+      f2 += f[n + d] * f[n + d];
+    }
+    residual2 = std::max(residual2, f2);
+  }
+  s.step += 1;
+  s.time += dt;
+  return std::sqrt(residual2);
+}
+
 double Simulation::integrate() {
+  if (scenario_.dynamics.integrator == "fire") return integrate_fire();
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
   const std::int64_t begin = 3 * std::int64_t(mesh_.first_free_node());
   const std::int64_t end = std::int64_t(state_.x.size());

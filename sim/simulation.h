@@ -54,6 +54,11 @@ struct DynamicState {
   double lambda_x = 1.0, lambda_y = 1.0;
   double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
   std::int64_t recoveries = 0;  ///< faults recovered from by rollback so far
+  // FIRE's own state (dynamics.integrator = "fire"): its time step in units
+  // of dt(), the mixing factor, and the steps since the power was last negative.
+  double fire_dt_ratio = 1.0;
+  double fire_alpha = 0.25;
+  std::int64_t fire_positive_steps = 0;
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -132,6 +137,8 @@ class Simulation {
   /// Material, time step, damping and contact from scenario_.
   void apply_parameters();
   double integrate();
+  /// FIRE 2.0 (Guenole et al. 2020) with semi-implicit Euler steps.
+  double integrate_fire();
   /// Roll back to the last good state and halve the time step.
   void recover(const std::string& reason);
 

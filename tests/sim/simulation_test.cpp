@@ -288,3 +288,56 @@ TEST(SimulationFaults, PersistentInversionStopsWithTheLastGoodStateKept) {
 
 }  // namespace
 }  // namespace sulci
+
+namespace sulci {
+namespace {
+
+// Steps until the residual falls below tol (or the cap), from the relaxation
+// test's non-equilibrium start.
+std::pair<std::int64_t, double> steps_to_relax(const std::string& integrator, double tol) {
+  Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
+  s.dynamics.integrator = integrator;
+  Simulation sim(s);
+  DynamicState st = sim.state();
+  for (std::size_t n = 0; n < st.x.size(); n += 3) st.x[n + 2] *= 1.1;
+  sim.restore(st);
+  double residual = 1.0;
+  while (residual > tol && sim.step_count() < 40000) residual = sim.advance(1);
+  const Diagnostics d = sim.diagnostics();
+  return {sim.step_count(), d.energy / d.energy_ref};
+}
+
+TEST(Fire, RelaxesToTheSameEnergyInFarFewerSteps) {
+  const auto [damped_steps, damped_energy] = steps_to_relax("damped", 1e-7);
+  const auto [fire_steps, fire_energy] = steps_to_relax("fire", 1e-7);
+  EXPECT_LT(damped_steps, 40000);
+  EXPECT_LT(fire_steps * 3, damped_steps) << "FIRE " << fire_steps << " vs damped " << damped_steps;
+  EXPECT_NEAR(fire_energy, 1.0, 1e-8);
+  EXPECT_NEAR(damped_energy, 1.0, 1e-8);
+}
+
+TEST(Fire, OneAndTwoThreadsGiveBitIdenticalResultsAndResumeExactly) {
+  Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
+  s.dynamics.integrator = "fire";
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Simulation sim(s);
+    sim.advance(300);
+    omp_set_num_threads(2);
+    return sim.state();
+  };
+  const DynamicState a = run(1), b = run(2);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.fire_dt_ratio, b.fire_dt_ratio);
+  EXPECT_GT(a.fire_dt_ratio, 1.0) << "FIRE should have grown its step on this smooth start";
+  Simulation resumed(s), straight(s);
+  straight.advance(300);
+  resumed.advance(150);
+  Simulation copy(s);
+  copy.restore(resumed.state());
+  copy.advance(150);
+  EXPECT_EQ(copy.state().x, straight.state().x);
+}
+
+}  // namespace
+}  // namespace sulci
