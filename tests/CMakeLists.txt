@@ -3,6 +3,7 @@ add_executable(sim_tests
   sim/contact_model_test.cpp
   sim/elastic_forces_test.cpp
   sim/homogeneous_state_test.cpp
+  sim/ramp_protocol_test.cpp
   sim/scenario_test.cpp
   sim/simulation_test.cpp
   sim/tet_mesh_test.cpp

@@ -160,6 +160,10 @@ int run_gui(const GuiOptions& o) {
     Scenario edit = scenario;
     std::int64_t seed = scenario.perturbation.seed, first_step = -1;
     float strain_ratio = 1.0f;
+    struct {
+      float target_lambda_x = 0.75f, increment = 0.005f, tolerance = 0.02f;
+      int max_steps = 2000;
+    } ramp;
     char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
          record_dir[256] = "sulci_frames";
     bool recording = false;
@@ -292,6 +296,42 @@ int run_gui(const GuiOptions& o) {
           push_scenario();
         }
         tip("Time step in units of the supplement's 0.1 a / sqrt(K)");
+      }
+      if (ImGui::CollapsingHeader("Protocols", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::SliderFloat("target lambda", &ramp.target_lambda_x, 0.3f, 1.0f, "%.3f");
+        tip("The ramp moves lambda_x here in steps; above 0.73 sulci unfold (paper: 0.729)");
+        ImGui::SliderFloat("increment", &ramp.increment, 0.001f, 0.05f, "%.3f", ImGuiSliderFlags_Logarithmic);
+        tip("Change of lambda_x per relaxation; the rate of the ramp");
+        ImGui::SliderFloat("tolerance", &ramp.tolerance, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic);
+        tip("An increment is relaxed when the largest nodal force is below this");
+        ImGui::SliderInt("max steps", &ramp.max_steps, 50, 20000, "%d", ImGuiSliderFlags_Logarithmic);
+        tip("Cap on the steps of one increment");
+        if (!snap.ramp_running) {
+          if (ImGui::Button("Start ramp")) {
+            RampSpec spec;
+            spec.target_lambda_x = ramp.target_lambda_x;
+            spec.increment = ramp.increment;
+            spec.tolerance = ramp.tolerance;
+            spec.max_steps = ramp.max_steps;
+            spec.strain_ratio = isotropic ? 1.0 : strain_ratio;
+            worker->commands().push(StartRamp{spec});
+          }
+          tip("Load or unload quasistatically from the current state, keeping the strain ratio");
+        } else if (ImGui::Button("Stop ramp")) {
+          worker->commands().push(StopRamp{});
+        }
+        const char* integrators[] = {"damped (paper)", "FIRE"};
+        int integrator = edit.dynamics.integrator == "fire" ? 1 : 0;
+        if (ImGui::Combo("minimiser", &integrator, integrators, 2)) {
+          edit.dynamics.integrator = integrator ? "fire" : "damped";
+          push_scenario();
+        }
+        tip("The supplement's damped dynamics, or FIRE 2.0, which relaxes in far fewer steps");
+        if (!snap.ramp_points.empty()) {
+          std::vector<std::pair<float, float>> pts;
+          for (const RampPoint& p : snap.ramp_points) pts.push_back({float(p.lambda_x), float(p.energy_ratio)});
+          xy_plot("ramp: U/U_ref of relaxed increments against lambda_x", pts, 80 * ui_scale);
+        }
       }
       if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/atomic_file.h"
 #include "sim/checkpoint.h"
@@ -51,6 +52,13 @@ void SimulationWorker::apply(SimCommand& command) {
       scenario_.load.lambda_y = c.state.lambda_y;
       history_.clear();
       messages_.push_back("loaded " + l->path);
+    } else if (auto* ramp = std::get_if<StartRamp>(&command)) {
+      ramp_ = std::make_unique<RampProtocol>(ramp->spec, *sim_);
+      paused = false;
+      messages_.push_back("ramp to lambda_x = " + std::to_string(ramp->spec.target_lambda_x) + " started");
+    } else if (std::holds_alternative<StopRamp>(command)) {
+      if (ramp_) messages_.push_back("ramp stopped");
+      ramp_.reset();
     } else if (auto* j = std::get_if<SaveScenario>(&command)) {
       write_file_atomically(j->path, to_json(scenario_));
       messages_.push_back("saved " + j->path);
@@ -72,6 +80,8 @@ void SimulationWorker::publish(double steps_per_second) {
     history_.push_back({d.time, std::sqrt(d.lambda_x * d.lambda_y), d.energy / d.energy_ref});
   if (history_.size() > 4000) history_.erase(history_.begin(), history_.begin() + 2000);
   g.history = history_;
+  g.ramp_running = ramp_ != nullptr;
+  g.ramp_points = ramp_ ? ramp_->points() : last_ramp_;
   g.messages = std::move(messages_);
   messages_.clear();
   g.serial = ++serial_;
@@ -98,7 +108,22 @@ void SimulationWorker::loop() {
     const bool stepping = !paused || single_steps > 0;
     if (stepping) {
       try {
-        sim_->advance(1);
+        const double residual = sim_->advance(1);
+        if (ramp_ && ramp_->after_step(*sim_, residual)) {
+          const RampPoint& p = ramp_->points().back();
+          scenario_.load.lambda_x = sim_->state().lambda_x;
+          scenario_.load.lambda_y = sim_->state().lambda_y;
+          char text[160];
+          std::snprintf(text, sizeof text, "ramp: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %lld contacts",
+                        p.lambda_x, p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps),
+                        p.energy_ratio, static_cast<long long>(p.contacts));
+          messages_.push_back(text);
+        }
+        if (ramp_ && ramp_->done()) {
+          messages_.push_back("ramp finished");
+          last_ramp_ = ramp_->points();
+          ramp_.reset();
+        }
       } catch (const SimulationFault& e) {
         messages_.push_back(std::string("paused: ") + e.what());
         paused = true;

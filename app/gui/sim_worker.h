@@ -15,6 +15,7 @@
 
 #include "app/command_queue.h"
 #include "app/snapshot_exchange.h"
+#include "sim/ramp_protocol.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/surface_snapshot.h"
@@ -38,7 +39,13 @@ struct LoadCheckpoint {
 struct SaveScenario {
   std::string path;
 };
-using SimCommand = std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario>;
+/// Start a quasistatic ramp of lambda from the current state.
+struct StartRamp {
+  RampSpec spec;
+};
+struct StopRamp {};
+using SimCommand =
+    std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario, StartRamp, StopRamp>;
 
 /// One point of the energy history.
 struct HistoryPoint {
@@ -53,6 +60,8 @@ struct GuiSnapshot {
   double steps_per_second = 0;
   std::vector<HistoryPoint> history;
   std::vector<std::string> messages;  ///< errors and notices since the previous snapshot
+  bool ramp_running = false;
+  std::vector<RampPoint> ramp_points;  ///< of the current or last ramp
   std::int64_t serial = 0;    ///< counts published snapshots
 };
 
@@ -77,6 +86,8 @@ class SimulationWorker {
   void publish(double steps_per_second);
 
   std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<RampProtocol> ramp_;
+  std::vector<RampPoint> last_ramp_;
   Scenario scenario_;
   CommandQueue<SimCommand> commands_;
   SnapshotExchange<GuiSnapshot> snapshots_;
