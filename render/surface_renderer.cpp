@@ -206,7 +206,12 @@ std::pair<float, float> SurfaceRenderer::data_range(SurfaceField field) const {
 std::pair<float, float> SurfaceRenderer::color_range(const RenderSettings& s) const {
   if (!s.auto_range) return {s.range_lo, s.range_hi};
   if (s.field == SurfaceField::kContact) return {0.0f, 1.0f};
-  return data_range(s.field);
+  // A (nearly) uniform field gets a small span around its value, so the bar
+  // does not print rounding noise.
+  auto [lo, hi] = data_range(s.field);
+  const float mid = 0.5f * (lo + hi), min_span = 1e-6f + 1e-4f * std::abs(mid);
+  if (hi - lo < min_span) return {mid - 0.5f * min_span, mid + 0.5f * min_span};
+  return {lo, hi};
 }
 
 void SurfaceRenderer::ensure_msaa(int width, int height, int samples) {
