@@ -91,7 +91,10 @@ expect_error 2 "--width/--height = 0 x 150" "$sulci" render full/state.ckpt --ou
 expect_error 2 "frame_000000.png not found" "$sulci" movie full --out m.mp4
 "$sulci" run small.json --out framed --quiet --set run.steps=100 --frames 50 --width 160 --height 120
 check "frames 0, 50 and 100 are written" test -s framed/frames/frame_000002.png -a ! -e framed/frames/frame_000003.png
-if ! command -v ffmpeg >/dev/null; then
+if command -v ffmpeg >/dev/null; then
+  "$sulci" movie framed --out m.mp4 2>/dev/null
+  check "movie encodes the frames" test -s m.mp4
+else
   expect_error 2 "apt-get install -y ffmpeg" "$sulci" movie framed --out m.mp4
 fi
 
