@@ -58,9 +58,10 @@ else
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt"
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
-  # The three long physics runs repeat code the quick tests cover; under the
-  # sanitizers they take minutes each.
-  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep"
+  # The unit tests. The three long physics runs repeat code the quick tests
+  # cover and the end-to-end scripts drive whole runs: under the sanitizers
+  # they take minutes each.
+  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|cli_end_to_end|gui_smoke"
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j "$jobs"
   ctest --preset tsan

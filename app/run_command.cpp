@@ -55,6 +55,10 @@ struct RunContext {
 // Steps `sim` to scenario.run.steps, logging every output.every steps, and
 // writes energy.csv and state.ckpt at the end (and energy.csv every few seconds).
 int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
+  // From here on an interruption ends the run with a final checkpoint.
+  g_signal.store(0);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   const Scenario& scenario = sim.scenario();
   const auto& m = sim.mesh();
   if (!c.quiet)
@@ -85,10 +89,6 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
     }
   };
   if (frames) write_frame();
-
-  g_signal.store(0);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
 
   const std::string csv_path = c.out_dir + "/energy.csv";
   const std::string ckpt_path = c.out_dir + "/state.ckpt";

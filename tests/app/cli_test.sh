@@ -41,16 +41,18 @@ check "resumed energy.csv equals the uninterrupted one" cmp -s full/energy.csv p
 check "resumed checkpoint equals the uninterrupted one" cmp -s full/state.ckpt part/state.ckpt
 
 # SIGINT writes a final checkpoint; resuming it reproduces the uninterrupted run.
-"$sulci" run small.json --out long_full --quiet --set run.steps=12000
-"$sulci" run small.json --out long --quiet --set run.steps=1000000 &
+"$sulci" run small.json --out long_full --quiet --set run.steps=4000
+"$sulci" run small.json --out long --quiet --set run.steps=1000000 --frames 100000000 --width 64 --height 48 &
 pid=$!
-sleep 1
+# The first frame is written once the run is under way (and handles signals).
+for _ in $(seq 600); do [ -s long/frames/frame_000000.png ] && break; sleep 0.1; done
+sleep 0.5
 kill -INT $pid
 wait $pid
 rc=$?
 check "SIGINT exits with 130 (got $rc)" test $rc -eq 130
 check "SIGINT leaves a checkpoint" test -s long/state.ckpt
-"$sulci" resume long --quiet --steps 12000
+"$sulci" resume long --quiet --steps 4000
 check "interrupted then resumed equals uninterrupted" cmp -s long_full/energy.csv long/energy.csv
 
 # Bad input: named, with the allowed range, nothing written over.
