@@ -8,9 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
@@ -224,13 +222,10 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  std::ifstream in(o.dir + "/energy.csv");
-  std::stringstream csv;
-  csv << in.rdbuf();
+  std::string csv, error = "cannot be read";
   EnergyLog log;
-  std::string error;
-  if (!in || !log.parse(csv.str(), c.state.step, &error)) {
-    std::fprintf(stderr, "%s: %s/energy.csv: %s\n", who, o.dir.c_str(), in ? error.c_str() : "cannot be read");
+  if (!read_whole_file(o.dir + "/energy.csv", &csv) || !log.parse(csv, c.state.step, &error)) {
+    std::fprintf(stderr, "%s: %s/energy.csv: %s\n", who, o.dir.c_str(), error.c_str());
     return 2;
   }
   std::unique_ptr<Simulation> sim;

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 namespace sulci {
 
@@ -34,6 +36,16 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   }
   if (::close(fd) != 0) fail("close");
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
+}
+
+bool read_whole_file(const std::string& path, std::string* bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return false;
+  *bytes = text.str();
+  return true;
 }
 
 }  // namespace sulci

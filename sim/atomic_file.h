@@ -1,7 +1,8 @@
 #pragma once
 /// @file atomic_file.h
-/// Whole-file writes that never leave a half-written file behind: the bytes
-/// go to a temporary name beside the target, are flushed, then renamed over it.
+/// Whole files: writes that never leave a half-written file behind (the
+/// bytes go to a temporary name beside the target, are flushed, then renamed
+/// over it), and reads of a whole file into memory.
 
 #include <stdexcept>
 #include <string>
@@ -18,5 +19,8 @@ class OutputError : public std::runtime_error {
 /// Write `bytes` to `path` atomically. Throws OutputError (the old file, if
 /// any, is left untouched).
 void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// Read a whole file; false if it cannot be opened or read.
+bool read_whole_file(const std::string& path, std::string* bytes);
 
 }  // namespace sulci

@@ -2,8 +2,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "sim/atomic_file.h"
 
@@ -150,11 +148,9 @@ void save_checkpoint(const std::string& path, const Simulation& sim) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError("cannot open checkpoint \"" + path + "\"");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return decode_checkpoint(s.str(), path);
+  std::string bytes;
+  if (!read_whole_file(path, &bytes)) throw CheckpointError("cannot open checkpoint \"" + path + "\"");
+  return decode_checkpoint(bytes, path);
 }
 
 }  // namespace sulci

@@ -3,9 +3,10 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+
+#include "sim/atomic_file.h"
 #include <sstream>
 
 namespace sulci {
@@ -211,11 +212,9 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError("cannot open scenario file \"" + path + "\"");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  std::string text;
+  if (!read_whole_file(path, &text)) throw ScenarioError("cannot open scenario file \"" + path + "\"");
+  return parse_scenario(text, path);
 }
 
 void apply_override(Scenario& s, const std::string& assignment) {

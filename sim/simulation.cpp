@@ -169,29 +169,21 @@ double Simulation::integrate_fire() {
   for (std::int64_t i = begin; i < end; ++i) v[i] += f[i] * c;
   const PowerSums after = power_sums(f, v, begin, end);
   const double mix = after.ff > 0.0 ? s.fire_alpha * std::sqrt(after.vv / after.ff) : 0.0;
-  double residual2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : residual2)
-  for (std::int64_t n = begin; n < end; n += 3) {
-    double f2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      v[n + d] = (1.0 - s.fire_alpha) * v[n + d] + mix * f[n + d];
-      x[n + d] += v[n + d] * dt;
-      f2 += f[n + d] * f[n + d];
-    }
-    residual2 = std::max(residual2, f2);
-  }
-  s.step += 1;
-  s.time += dt;
-  return std::sqrt(residual2);
+  const double keep = 1.0 - s.fire_alpha;
+  return move_nodes(dt, [&](double vi, double fi) { return keep * vi + mix * fi; });
 }
 
 double Simulation::integrate() {
   if (scenario_.dynamics.integrator == "fire") return integrate_fire();
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
+  const double dt = this->dt(), c = dt / mass_;
+  return move_nodes(dt, [&](double vi, double fi) { return vi + (fi - gamma_ * vi) * c; });
+}
+
+template <class VelocityUpdate>
+double Simulation::move_nodes(double dt, VelocityUpdate&& new_velocity) {
   const std::int64_t begin = 3 * std::int64_t(mesh_.first_free_node());
   const std::int64_t end = std::int64_t(state_.x.size());
-  const double dt = this->dt();
-  const double c = dt / mass_;
   double* x = state_.x.data();
   double* v = state_.v.data();
   const double* f = force_.data();
@@ -200,7 +192,7 @@ double Simulation::integrate() {
   for (std::int64_t n = begin; n < end; n += 3) {
     double f2 = 0.0;
     for (int d = 0; d < 3; ++d) {
-      v[n + d] += (f[n + d] - gamma_ * v[n + d]) * c;
+      v[n + d] = new_velocity(v[n + d], f[n + d]);
       x[n + d] += v[n + d] * dt;
       f2 += f[n + d] * f[n + d];
     }

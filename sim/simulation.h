@@ -139,6 +139,10 @@ class Simulation {
   double integrate();
   /// FIRE 2.0 (Guenole et al. 2020) with semi-implicit Euler steps.
   double integrate_fire();
+  /// Set each free velocity component to new_velocity(v, f), move the nodes
+  /// by v dt, advance the clock; returns the residual of f.
+  template <class VelocityUpdate>
+  double move_nodes(double dt, VelocityUpdate&& new_velocity);
   /// Roll back to the last good state and halve the time step.
   void recover(const std::string& reason);
 

@@ -274,28 +274,24 @@ int run_gui(const GuiOptions& o) {
           edit.load.lambda_y = isotropic ? lx : 1.0 + double(strain_ratio) * (lx - 1.0);
           push_scenario();
         }
-        float K = float(edit.material.K), gamma = float(edit.dynamics.gamma), eta = float(edit.material.eta),
-              dtf = float(edit.dynamics.dt_factor);
-        if (ImGui::SliderFloat("K / mu", &K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) {
-          edit.material.K = K;
-          push_scenario();
-        }
-        tip("Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
-        if (ImGui::SliderFloat("damping gamma", &gamma, 0.0f, 5.0f, "%.2f")) {
-          edit.dynamics.gamma = gamma;
-          push_scenario();
-        }
-        tip("Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
-        if (ImGui::SliderFloat("viscosity eta", &eta, 0.0f, 2.0f, "%.2f")) {
-          edit.material.eta = eta;
-          push_scenario();
-        }
-        tip("Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
-        if (ImGui::SliderFloat("dt factor", &dtf, 0.05f, 2.0f, "%.2f")) {
-          edit.dynamics.dt_factor = dtf;
-          push_scenario();
-        }
-        tip("Time step in units of the supplement's 0.1 a / sqrt(K)");
+        // One slider per live parameter; a change is sent to the simulation at once.
+        auto parameter = [&](const char* label, double& value, float lo, float hi, const char* format,
+                             ImGuiSliderFlags flags, const char* help) {
+          float v = float(value);
+          if (ImGui::SliderFloat(label, &v, lo, hi, format, flags)) {
+            value = v;
+            push_scenario();
+          }
+          tip(help);
+        };
+        parameter("K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
+                  "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
+        parameter("damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
+                  "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
+        parameter("viscosity eta", edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
+                  "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
+        parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
+                  "Time step in units of the supplement's 0.1 a / sqrt(K)");
       }
       if (ImGui::CollapsingHeader("Protocols", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::SliderFloat("target lambda", &ramp.target_lambda_x, 0.3f, 1.0f, "%.3f");
