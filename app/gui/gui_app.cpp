@@ -37,6 +37,48 @@ Scenario interactive_scenario() {
   return s;
 }
 
+// lambda_x with lambda_x sqrt(lambda_y) = measure on the line lambda_y = 1 + r (lambda_x - 1).
+double lambda_x_for_measure(double measure, double ratio) {
+  double lo = 0.05, hi = 1.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (mid * std::sqrt(1.0 + ratio * (mid - 1.0)) < measure ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// One-click starting points for teaching, each with what to watch for.
+struct Preset {
+  const char* name;
+  const char* watch;
+  Scenario scenario;
+};
+
+std::vector<Preset> teaching_presets() {
+  std::vector<Preset> p;
+  Scenario base = interactive_scenario();
+  p.push_back({"Sulcify (lambda 0.54)", "Watch the flat surface fold into sulci within about a minute.", base});
+  Scenario fig1;
+  p.push_back({"Paper Fig. 1 start (96 x 96 x 13)",
+               "The paper's start at interactive size: sulci form near step 3000; then ramp towards 0.73.", fig1});
+  Scenario soft = base;
+  soft.material.K = 2.0;
+  p.push_back({"Compressible, K = 2 mu (Fig. 5a)", "Sulci join into a connected network of hexagons.", soft});
+  for (double ratio : {0.0, 0.5, 0.85}) {
+    Scenario a = base;
+    a.load.lambda_x = lambda_x_for_measure(0.4, ratio);
+    a.load.lambda_y = 1.0 + ratio * (a.load.lambda_x - 1.0);
+    const char* name = ratio == 0.0 ? "Plane strain, eps_y/eps_x = 0 (Fig. 4)"
+                       : ratio == 0.5 ? "eps_y/eps_x = 0.5 (Fig. 4)"
+                                      : "eps_y/eps_x = 0.85 (Fig. 4)";
+    const char* watch = ratio == 0.0   ? "Straight stripes, perpendicular to x."
+                        : ratio == 0.5 ? "Stripes that start to break up."
+                                       : "Mostly Y-shaped junctions.";
+    p.push_back({name, watch, a});
+  }
+  return p;
+}
+
 void tip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
@@ -151,6 +193,7 @@ int run_gui(const GuiOptions& o) {
       std::fprintf(stderr, "sulci: %s\n", e.what());
       exit_code = 2;
     }
+    const std::vector<Preset> presets = teaching_presets();
     RenderSettings settings;
     settings.caption = false;  // the panel shows the figures
     settings.samples = 0;      // software GL (Xvfb, llvmpipe) cannot afford multisampling at 30 fps
@@ -178,6 +221,15 @@ int run_gui(const GuiOptions& o) {
     double fps = 0;
 
     auto push_scenario = [&] { worker->commands().push(ApplyScenario{edit}); };
+    auto load_preset = [&](const Preset& p) {
+      edit = p.scenario;
+      worker->commands().push(ApplyScenario{edit});
+      worker->commands().push(ResetSimulation{});
+      isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
+      if (!isotropic) strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
+      framed = false;
+      log.add(std::string(p.name) + ": " + p.watch);
+    };
     auto save_frame = [&](const std::string& path, int w, int h) {
       try {
         write_png(path, {w, h, renderer->read_pixels(w, h)});
@@ -239,6 +291,12 @@ int run_gui(const GuiOptions& o) {
                   static_cast<long long>(d.inverted));
       ImGui::Text("dt %.4g   recoveries %lld", d.dt, static_cast<long long>(d.recoveries));
 
+      if (ImGui::CollapsingHeader("Presets")) {
+        for (const Preset& p : presets) {
+          if (ImGui::Button(p.name)) load_preset(p);
+          tip(p.watch);
+        }
+      }
       if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (ImGui::Button(worker->paused ? "Run" : "Pause")) worker->paused = !worker->paused;
         tip("Pause or run the simulation (space)");
@@ -469,6 +527,12 @@ int run_gui(const GuiOptions& o) {
           edit.load.lambda_x = std::stod(s.args[0]);
           edit.load.lambda_y = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
           push_scenario();
+        } else if (s.verb == "preset") {
+          const std::size_t k = std::size_t(std::max(0, std::stoi(s.args[0])));
+          if (k < presets.size())
+            load_preset(presets[k]);
+          else
+            log.add("error: no preset " + s.args[0]);
         } else if (s.verb == "field") {
           if (!parse_surface_field(s.args[0], &settings.field)) log.add("error: unknown field " + s.args[0]);
         } else if (s.verb == "view") {

@@ -8,7 +8,7 @@ namespace sulci {
 bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, std::string* error) {
   static const std::map<std::string, int> arity = {
       {"steps", 1}, {"frames", 1}, {"lambda", 1}, {"lambdas", 2}, {"field", 1},      {"view", 1},  {"tile", 1},
-      {"pause", 0}, {"run", 0},    {"screenshot", 1}, {"save", 1}, {"scenario", 1}, {"quit", 0}};
+      {"preset", 1}, {"pause", 0}, {"run", 0},    {"screenshot", 1}, {"save", 1}, {"scenario", 1}, {"quit", 0}};
   std::stringstream all(text);
   std::string part;
   while (std::getline(all, part, ';')) {

@@ -3,7 +3,7 @@
 /// A scripted sequence of GUI actions for tests and demos, given as
 /// `--script "steps 200; lambda 0.6; pause; screenshot a.png; quit"`.
 /// Commands: steps N (wait until N more steps ran), frames N (wait N
-/// frames), lambda L, lambdas LX LY, field NAME, view oblique|top, tile on|off,
+/// frames), lambda L, lambdas LX LY, preset K (0-based), field NAME, view oblique|top, tile on|off,
 /// pause, run, screenshot PATH, save PATH (checkpoint), scenario PATH, quit.
 
 #include <string>

@@ -16,7 +16,7 @@ cat > small.json <<'JSON'
 JSON
 timeout 180 xvfb-run -a -s "-screen 0 1280x720x24" "$sulci" --scenario small.json --script \
   "steps 100; lambda 0.6; field height; steps 20; pause; frames 5; screenshot shot.png; save state.ckpt; \
-   scenario saved.json; frames 30; quit" > log.txt 2>&1
+   scenario saved.json; preset 3; frames 10; run; steps 10; scenario preset.json; frames 30; quit" > log.txt 2>&1
 rc=$?
 passed=0
 failed=0
@@ -31,6 +31,7 @@ check "the screenshot is 1280 x 720 (got $size)" "[ \"$size\" = ' 0 0 5 0 0 0 2 
 check "the screenshot is not blank" "[ \$(stat -c %s shot.png) -gt 40000 ]"
 check "the saved scenario has the new lambda" "grep -q '\"lambda_x\": 0.6' saved.json"
 check "the checkpoint holds the new lambda" "grep -aq '\"lambda_x\": 0.6' state.ckpt"
+check "the plane-strain preset loads (lambda_y = 1)" "grep -q '\"lambda_y\": 1.0' preset.json"
 check "the checkpoint renders headless" "\"$sulci\" render state.ckpt --out again.png --width 160 --height 120 2>/dev/null"
 check "a bad script is refused" "! \"$sulci\" --script 'jump 3' 2>/dev/null"
 [ $failed -eq 0 ] || cat log.txt
