@@ -14,17 +14,22 @@ namespace sulci {
 
 namespace {
 
+// Throws with the GL info log when a shader or program reports failure.
+template <class GetStatus, class GetLog>
+void require_ok(GLuint object, GLenum status, GetStatus get_status, GetLog get_log, const std::string& what) {
+  GLint ok = 0;
+  get_status(object, status, &ok);
+  if (ok) return;
+  char log[2048];
+  get_log(object, GLsizei(sizeof log), nullptr, log);
+  throw RenderError(what + ": " + log);
+}
+
 GLuint compile(const GlApi& gl, GLenum type, const char* source, const char* name) {
   const GLuint s = gl.CreateShader(type);
   gl.ShaderSource(s, 1, &source, nullptr);
   gl.CompileShader(s);
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw RenderError(std::string("shader ") + name + " does not compile: " + log);
-  }
+  require_ok(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, std::string("shader ") + name + " does not compile");
   return s;
 }
 
@@ -36,13 +41,7 @@ GLuint link(const GlApi& gl, const char* vs, const char* fs, const char* name) {
   gl.LinkProgram(p);
   gl.DeleteShader(v);
   gl.DeleteShader(f);
-  GLint ok = 0;
-  gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-    throw RenderError(std::string("program ") + name + " does not link: " + log);
-  }
+  require_ok(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, std::string("program ") + name + " does not link");
   return p;
 }
 
@@ -156,7 +155,7 @@ void SurfaceRenderer::set_surface(const SurfaceSnapshot& s) {
   normal_.resize(3 * nv);
   cavity_.resize(nv);
   const float a = s.nx > 0 ? s.box_x / float(s.nx) : 1.0f;
-  const float depth_scale = std::max(3.0f * a, 0.2f * s.thickness);
+  const float depth_scale = std::max(3.0f * a, 0.2f * s.mean_height);
   for (std::size_t g = 0; g < nv; ++g) {
     Eigen::Vector3f n = node_normal[node_of(std::uint32_t(g))];
     n = n.norm() > 0 ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f(0, 0, 1);

@@ -162,8 +162,7 @@ void validate(const Scenario& s_in) {
     if (auto* d = std::get_if<double*>(&f.value)) check_range(f, **d, format_number(**d));
     if (auto* t = std::get_if<std::string*>(&f.value)) assign(f, json(**t));
   }
-  for (const char* key : {"mesh.nx", "mesh.ny"}) {
-    const std::int64_t n = std::string(key) == "mesh.nx" ? s.mesh.nx : s.mesh.ny;
+  for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
     if (n % 2)
       throw ScenarioError(std::string(key) + " = " + std::to_string(n) +
                           " is invalid: must be even (the reflected 5-tetrahedron split must close "

@@ -53,7 +53,6 @@ SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& 
       if (i < m.nx && j < m.ny) zsum += x[3 * n + 2];
     }
   s.mean_height = float(zsum / (double(m.nx) * m.ny));
-  s.thickness = s.mean_height;
   for (const SurfaceTriangle& t : m.surface)
     for (int v = 0; v < 3; ++v) {
       const int local = t.node[v] - s0;

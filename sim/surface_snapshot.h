@@ -35,8 +35,7 @@ struct SurfaceSnapshot {
   std::vector<std::uint32_t> triangles;  ///< three grid-vertex indices each, counter-clockwise from above
   /// Per grid vertex, one array per SurfaceField (indexed by its value).
   std::vector<float> field[4];
-  float mean_height = 0;
-  float thickness = 0;  ///< deformed layer thickness (mean surface height above the base)
+  float mean_height = 0;  ///< also the deformed thickness: the base sits at z = 0
   // Figures of the state, for overlays.
   std::int64_t step = 0;
   double lambda_x = 1, lambda_y = 1;

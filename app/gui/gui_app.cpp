@@ -6,7 +6,6 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -186,7 +185,6 @@ int run_gui(const GuiOptions& o) {
     try {
       renderer = std::make_unique<SurfaceRenderer>(gl);
       const int sim_threads = o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()) - 1);
-      omp_set_num_threads(sim_threads);  // inherited by the worker's parallel regions? set again there
       worker = std::make_unique<SimulationWorker>(scenario);
       worker->set_threads(sim_threads);
     } catch (const std::exception& e) {

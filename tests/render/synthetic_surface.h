@@ -30,7 +30,6 @@ inline SurfaceSnapshot synthetic_surface(int n, float box, const std::function<f
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) mean += s.position[3 * std::size_t(s.grid_index(i, j)) + 2];
   s.mean_height = float(mean / (n * n));
-  s.thickness = 10.0f;
   return s;
 }
 
