@@ -15,6 +15,7 @@
 #include "sim/atomic_file.h"
 #include "sim/checkpoint.h"
 #include "sim/energy_log.h"
+#include "sim/protocol_runner.h"
 #include "sim/simulation.h"
 #include "sim/surface_snapshot.h"
 
@@ -50,9 +51,11 @@ struct RunContext {
   FrameOptions frame;
 };
 
-// Steps `sim` to scenario.run.steps, logging every output.every steps, and
-// writes energy.csv and state.ckpt at the end (and energy.csv every few seconds).
-int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
+// Steps `sim` through its protocol (at most scenario.run.steps), logging
+// every output.every steps and at the end of each stage, and writes
+// energy.csv, protocol.csv and state.ckpt at the end (and the tables every
+// few seconds).
+int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages, const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
   g_signal.store(0);
   std::signal(SIGINT, on_signal);
@@ -88,6 +91,8 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
   };
   if (frames) write_frame();
 
+  const bool staged = scenario.protocol.kind != "steps";
+  const std::string protocol_path = c.out_dir + "/protocol.csv";
   const std::string csv_path = c.out_dir + "/energy.csv";
   const std::string ckpt_path = c.out_dir + "/state.ckpt";
   Diagnostics last = sim.diagnostics();
@@ -96,11 +101,12 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
   const auto start = std::chrono::steady_clock::now();
   auto last_flush = start;
   int exit_code = 0;
-  const char* stop_reason = "reached run.steps";
+  std::string stop_reason = "reached run.steps";
   int write_failures = 0;
   auto write_csv = [&](bool final) {
     try {
       log.write(csv_path);
+      if (staged) stages.write(protocol_path);
     } catch (const OutputError& e) {
       std::fprintf(stderr, "\n%s: %s%s\n", c.who, e.what(), final ? "" : " (the run goes on)");
       write_failures += final;
@@ -108,7 +114,7 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
   };
 
   std::size_t faults_reported = 0;
-  while (sim.step_count() < scenario.run.steps) {
+  while (sim.step_count() < scenario.run.steps && !protocol.done(sim)) {
     double residual = 0.0;
     bool stopped = false;
     try {
@@ -122,8 +128,19 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
       std::fprintf(stderr, "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
                    c.who, static_cast<long long>(f.step), f.reason.c_str(), static_cast<long long>(f.rolled_back_to),
                    f.new_dt_scale);
+      log.truncate_after(sim.step_count());
+      stages.truncate_after(sim.step_count());
     }
-    const bool converged = !stopped && scenario.run.tolerance > 0 && residual < scenario.run.tolerance;
+    const bool stage_ended = !stopped && protocol.after_step(sim, residual);
+    if (stage_ended && staged) {
+      const ProtocolPoint& p = protocol.points().back();
+      stages.add_row(ProtocolRunner::format_point(p));
+      if (!c.quiet)
+        std::fprintf(stderr, "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n", c.who,
+                     static_cast<long long>(p.stage + 1), protocol.stages().size(), p.phase.c_str(), p.lambda_x,
+                     p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps), p.energy / p.energy_ref);
+    }
+    const bool converged = protocol.done(sim);
     const bool interrupted = g_signal.load() != 0;
     const bool at_output =
         sim.step_count() % scenario.output.every == 0 || sim.step_count() == scenario.run.steps;
@@ -146,7 +163,8 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
       break;
     }
     if (converged) {
-      stop_reason = "converged: residual below run.tolerance";
+      stop_reason = staged ? "protocol \"" + scenario.protocol.kind + "\" finished"
+                           : std::string("converged: residual below run.tolerance");
       break;
     }
     if (interrupted) {
@@ -170,11 +188,11 @@ int execute_run(Simulation& sim, EnergyLog& log, const RunContext& c) {
   }
   if (!c.quiet) {
     const double done = double(sim.step_count() - first_step);
-    std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who, stop_reason,
-                 static_cast<long long>(sim.step_count()), seconds, done / std::max(seconds, 1e-9),
+    std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who,
+                 stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds, done / std::max(seconds, 1e-9),
                  last.energy / last.energy_ref);
-    std::fprintf(stderr, "%s: results in %s/ (energy.csv, scenario.json, state.ckpt%s)\n", c.who,
-                 c.out_dir.c_str(), frames ? ", frames/" : "");
+    std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s)\n", c.who,
+                 c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
   }
   if (write_failures && exit_code == 0) exit_code = 4;
   return exit_code;
@@ -193,8 +211,10 @@ int run_command(const RunOptions& o) {
   }
   if (!set_threads(o.threads, "sulci run")) return 2;
   std::unique_ptr<Simulation> sim;
+  std::unique_ptr<ProtocolRunner> protocol;
   try {
     sim = std::make_unique<Simulation>(scenario);
+    protocol = std::make_unique<ProtocolRunner>(*sim);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     return 2;
@@ -207,8 +227,9 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   EnergyLog log;
+  StepTable stages(ProtocolRunner::csv_header());
   log.add(sim->diagnostics());
-  return execute_run(*sim, log, {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
+  return execute_run(*sim, *protocol, log, stages, {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
 }
 
 int resume_command(const ResumeOptions& o) {
@@ -228,10 +249,21 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: %s/energy.csv: %s\n", who, o.dir.c_str(), error.c_str());
     return 2;
   }
+  StepTable stages(ProtocolRunner::csv_header());
+  if (c.scenario.protocol.kind != "steps") {
+    std::string text;
+    error = "cannot be read";
+    if (!read_whole_file(o.dir + "/protocol.csv", &text) || !stages.parse(text, c.state.step, &error)) {
+      std::fprintf(stderr, "%s: %s/protocol.csv: %s\n", who, o.dir.c_str(), error.c_str());
+      return 2;
+    }
+  }
   std::unique_ptr<Simulation> sim;
+  std::unique_ptr<ProtocolRunner> protocol;
   try {
     sim = std::make_unique<Simulation>(c.scenario);
     sim->restore(c.state);
+    protocol = std::make_unique<ProtocolRunner>(*sim);
     write_file_atomically(o.dir + "/scenario.json", to_json(c.scenario));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
@@ -240,7 +272,7 @@ int resume_command(const ResumeOptions& o) {
   if (!o.quiet)
     std::fprintf(stderr, "%s: continuing %s from step %lld to %lld\n", who, o.dir.c_str(),
                  static_cast<long long>(c.state.step), static_cast<long long>(c.scenario.run.steps));
-  return execute_run(*sim, log, {who, o.dir, o.quiet, 0, {}});
+  return execute_run(*sim, *protocol, log, stages, {who, o.dir, o.quiet, 0, {}});
 }
 
 }  // namespace sulci

@@ -13,6 +13,11 @@ add_library(sim STATIC
   surface_intersections.cpp
   surface_snapshot.cpp
   tet_mesh.cpp
+  hex_prism_mesh.cpp
+  layer_mesh.cpp
+  mold_stamp.cpp
+  protocol_runner.cpp
+  step_table.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

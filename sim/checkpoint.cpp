@@ -75,6 +75,9 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   put(payload, state.fire_dt_ratio);
   put(payload, state.fire_alpha);
   put(payload, std::int64_t(state.fire_positive_steps));
+  put(payload, std::int64_t(state.protocol_stage));
+  put(payload, std::int64_t(state.protocol_stage_steps));
+  put(payload, std::int64_t(state.mold_pressed ? 1 : 0));
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
@@ -96,9 +99,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   const auto version = head.get<std::uint32_t>();
   head.get<std::uint32_t>();
   const auto size = head.get<std::uint64_t>();
-  if (version != kCheckpointVersion)
+  if (version != kCheckpointVersion && version != 1)
     throw CheckpointError(origin + " has checkpoint format version " + std::to_string(version) +
-                          "; this build reads version " + std::to_string(kCheckpointVersion));
+                          "; this build reads versions 1 to " + std::to_string(kCheckpointVersion));
   if (bytes.size() - header < 8 || size > bytes.size() - header - 8)
     throw CheckpointError(origin + " is truncated: " + std::to_string(bytes.size()) + " bytes, expected " +
                           std::to_string(header + size + 8));
@@ -127,6 +130,15 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   c.state.fire_dt_ratio = r.get<double>();
   c.state.fire_alpha = r.get<double>();
   c.state.fire_positive_steps = r.get<std::int64_t>();
+  // Version 2 added where a protocol stands; version 1 runs were plain steps.
+  if (version >= 2) {
+    c.state.protocol_stage = r.get<std::int64_t>();
+    c.state.protocol_stage_steps = r.get<std::int64_t>();
+    const auto pressed = r.get<std::int64_t>();
+    if (c.state.protocol_stage < 0 || c.state.protocol_stage_steps < 0 || (pressed != 0 && pressed != 1))
+      throw CheckpointError(origin + " holds an invalid protocol position");
+    c.state.mold_pressed = pressed == 1;
+  }
   if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
     throw CheckpointError(origin + " holds an invalid time-step scale " + std::to_string(c.state.dt_scale));
   const auto n = r.get<std::uint64_t>();

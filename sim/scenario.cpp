@@ -127,11 +127,15 @@ ScenarioField choice(const char* key, const char* doc, std::string* value, std::
 std::vector<ScenarioField> scenario_fields(Scenario& s) {
   // Limits keep meshes addressable with 32-bit node indices and numbers physical.
   return {
-      choice("mesh.kind", "element layout", &s.mesh.kind, {"rect"}),
-      number("mesh.nx", "nodes along x (periodic, even)", &s.mesh.nx, 4, 4096),
-      number("mesh.ny", "nodes along y (periodic, even)", &s.mesh.ny, 4, 4096),
+      choice("mesh.kind", "element layout: boxes of five tetrahedra, or triangular prisms of three",
+             &s.mesh.kind, {"rect", "hex"}),
+      number("mesh.nx", "nodes along x (periodic; even, a multiple of 3 for hex)", &s.mesh.nx, 4, 4096),
+      number("mesh.ny", "nodes (rows for hex) along y (periodic, even)", &s.mesh.ny, 4, 4096),
       number("mesh.nz", "node layers through the thickness; h = (nz-1) a", &s.mesh.nz, 2, 1024),
-      number("mesh.a", "lattice spacing", &s.mesh.a, 0, 1e6, true),
+      number("mesh.a", "lattice spacing (vertical; in-plane too unless a side is set)", &s.mesh.a, 0, 1e6, true),
+      number("mesh.side_x", "periodic box along x in units of h (0: nx a)", &s.mesh.side_x, 0, 1e4),
+      number("mesh.side_y", "periodic box along y in units of h (0: ny a; hex: ny a sqrt(3)/2)",
+             &s.mesh.side_y, 0, 1e4),
       number("material.mu", "shear modulus", &s.material.mu, 0, 1e9, true),
       number("material.K", "bulk modulus", &s.material.K, 0, 1e9, true),
       number("material.eta", "elemental viscosity", &s.material.eta, 0, 1e9),
@@ -148,7 +152,30 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              9.007199254740992e15),
       flag("contact.enabled", "self-avoidance of the free surface", &s.contact.enabled),
       number("contact.range", "contact range d_c in units of a", &s.contact.range, 0, 1, true),
-      number("run.steps", "steps to run", &s.run.steps, 0, 1e12),
+      choice("protocol.kind",
+             "what the run does: fixed steps, relax to tolerance, a quasistatic ramp, a load/unload cycle, "
+             "or press and release the mold",
+             &s.protocol.kind, {"steps", "relax", "ramp", "cycle", "mold"}),
+      number("protocol.tolerance", "a stage is relaxed once the largest nodal force is below this",
+             &s.protocol.tolerance, 0, 1e9, true),
+      number("protocol.max_steps", "step cap of each relaxation stage", &s.protocol.max_steps, 1, 1e12),
+      number("protocol.target", "final lambda_x of a ramp or cycle", &s.protocol.target, 0, 4, true),
+      number("protocol.turn", "lambda_x where a cycle turns from loading to unloading", &s.protocol.turn, 0, 4,
+             true),
+      number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1, true),
+      number("protocol.strain_ratio", "eps_y/eps_x held by a ramp or cycle (1 isotropic)",
+             &s.protocol.strain_ratio, 0, 1),
+      number("protocol.mold_steps", "steps with the mold pressed before release", &s.protocol.mold_steps, 0,
+             1e12),
+      choice("mold.pattern", "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
+             &s.mold.pattern, {"none", "square", "hex"}),
+      number("mold.spacing", "unit-cell side in units of h (0: the box is one unit cell)", &s.mold.spacing, 0,
+             1e4),
+      number("mold.depth", "ridge depth in units of h", &s.mold.depth, 0, 0.8),
+      number("mold.width", "ridge half-width at the surface in units of a", &s.mold.width, 0, 100, true),
+      number("mold.arm", "I half-length or Y arm length in units of the spacing", &s.mold.arm, 0, 0.5, true),
+      number("mold.stiffness", "stamp penalty stiffness in units of K a", &s.mold.stiffness, 0, 1e3, true),
+      number("run.steps", "the most steps a run takes, whatever its protocol", &s.run.steps, 0, 1e12),
       number("run.tolerance", "stop once the largest nodal force is below this (0: never)", &s.run.tolerance,
              0, 1e9),
       number("output.every", "steps between rows of energy.csv", &s.output.every, 1, 1e12),
@@ -162,12 +189,19 @@ void validate(const Scenario& s_in) {
     if (auto* d = std::get_if<double*>(&f.value)) check_range(f, **d, format_number(**d));
     if (auto* t = std::get_if<std::string*>(&f.value)) assign(f, json(**t));
   }
+  const bool hex = s.mesh.kind == "hex";
   for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
-    if (n % 2)
-      throw ScenarioError(std::string(key) + " = " + std::to_string(n) +
-                          " is invalid: must be even (the reflected 5-tetrahedron split must close "
-                          "across the periodic seam); allowed: an even integer in [4, 4096]");
+    if (n % 2 && !(hex && key[5] == 'x'))
+      throw ScenarioError(std::string(key) + " = " + std::to_string(n) + " is invalid: must be even (" +
+                          (hex ? "offset rows" : "the reflected 5-tetrahedron split") +
+                          " must close across the periodic seam); allowed: an even integer in [4, 4096]");
   }
+  if (hex && (s.mesh.nx % 3 || s.mesh.nx < 6))
+    throw ScenarioError("mesh.nx = " + std::to_string(s.mesh.nx) +
+                        " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
+                        "across the seam; allowed: a multiple of 3 in [6, 4095]");
+  if (s.protocol.kind == "mold" && s.mold.pattern == "none")
+    throw ScenarioError("protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
   if (nodes > 2.0e8)
     throw ScenarioError("mesh.nx * mesh.ny * mesh.nz = " + format_number(nodes) +
@@ -188,7 +222,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
   for (auto& [section, body] : root.items()) {
     if (known_keys(fields, section).empty())
       throw ScenarioError(origin + ": unknown section \"" + section +
-                          "\"; known sections: mesh, material, load, dynamics, perturbation, contact, run, output");
+                          "\"; known sections: mesh, material, load, dynamics, perturbation, contact, protocol, mold, run, output");
     if (!body.is_object()) throw ScenarioError(origin + ": section \"" + section + "\" must be an object");
     for (auto& [name, value] : body.items()) {
       ScenarioField* f = find_field(fields, section + "." + name);
@@ -275,7 +309,8 @@ double estimated_memory_bytes(const Scenario& s) {
   // Per node: position, velocity, force, rest position (4 x 24 bytes); per
   // tetrahedron: its 20-byte record plus per-batch energy; 10% slack.
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
-  const double tets = 5.0 * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
+  const double tets =
+      (s.mesh.kind == "hex" ? 6.0 : 5.0) * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
   return 1.1 * (nodes * 96.0 + tets * 22.0);
 }
 

@@ -21,9 +21,11 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct MeshSpec {
-  std::string kind = "rect";  ///< "rect": cubes split into five tetrahedra
+  std::string kind = "rect";  ///< "rect": boxes split into five tetrahedra; "hex": triangular prisms into three
   std::int64_t nx = 96, ny = 96, nz = 13;
-  double a = 1.0;
+  double a = 1.0;       ///< vertical lattice spacing; h = (nz - 1) a
+  double side_x = 0.0;  ///< periodic box along x in units of h (0: nx a)
+  double side_y = 0.0;  ///< along y in units of h (0: ny a, or ny a sqrt(3)/2 for "hex")
 };
 
 struct MaterialSpec {
@@ -49,13 +51,40 @@ struct PerturbationSpec {
 };
 
 struct RunSpec {
-  std::int64_t steps = 6000;
+  std::int64_t steps = 6000;  ///< the most steps a run takes, whatever its protocol
   double tolerance = 0.0;  ///< stop once the force residual is below it (0: never)
 };
 
 struct ContactSpec {
   bool enabled = true;        ///< self-avoidance of the free surface
   double range = 1.0 / 3.0;   ///< contact range d_c in units of a
+};
+
+/// The paper's protocols (sim/protocol_runner.h runs them).
+struct ProtocolSpec {
+  /// "steps": run.steps steps at fixed stretch; "relax": until the residual
+  /// is below tolerance; "ramp": quasistatic increments of lambda_x to
+  /// target; "cycle": load to turn, then unload to target; "mold": press the
+  /// mold, release it, relax.
+  std::string kind = "steps";
+  double tolerance = 1e-3;          ///< a stage is relaxed once the largest nodal force is below this
+  std::int64_t max_steps = 2000;    ///< step cap of each relaxation stage
+  double target = 0.75;             ///< final lambda_x of a ramp or cycle
+  double turn = 0.54;               ///< lambda_x where a cycle turns from loading to unloading
+  double increment = 0.005;         ///< change of lambda_x per ramp stage
+  double strain_ratio = 1.0;        ///< eps_y / eps_x held during a ramp or cycle
+  std::int64_t mold_steps = 1500;   ///< steps with the mold pressed before it is released
+};
+
+/// The mold: a rigid stamp whose ridges, along the lines of an ordered
+/// sulcus pattern, press into the surface (sim/mold_stamp.h).
+struct MoldSpec {
+  std::string pattern = "none";  ///< "none", "square" (I's of alternating orientation), "hex" (Y's)
+  double spacing = 0.0;    ///< unit-cell side in units of h (0: the box is one unit cell)
+  double depth = 0.3;      ///< ridge depth in units of h
+  double width = 2.0;      ///< ridge half-width at the surface in units of a
+  double arm = 0.35;       ///< I half-length or Y arm length in units of the spacing
+  double stiffness = 1.0;  ///< stamp penalty in units of K a
 };
 
 struct OutputSpec {
@@ -70,6 +99,8 @@ struct Scenario {
   DynamicsSpec dynamics;
   PerturbationSpec perturbation;
   ContactSpec contact;
+  ProtocolSpec protocol;
+  MoldSpec mold;
   RunSpec run;
   OutputSpec output;
 };

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/homogeneous_state.h"
+#include "sim/layer_mesh.h"
 #include "sim/random.h"
 
 namespace sulci {
@@ -13,8 +14,11 @@ namespace sulci {
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   validate(scenario_);
   check_memory_fits(scenario_, physical_memory_bytes());
-  mesh_ = build_rect_lattice(int(scenario_.mesh.nx), int(scenario_.mesh.ny), int(scenario_.mesh.nz),
-                             scenario_.mesh.a);
+  try {
+    mesh_ = build_layer_mesh(scenario_.mesh);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(e.what());
+  }
   force_.assign(3 * std::size_t(mesh_.num_nodes()), 0.0);
   apply_parameters();
   no_contact_.assign(std::size_t(mesh_.nx) * mesh_.ny, 0);
@@ -51,7 +55,8 @@ void Simulation::apply_parameters() {
 void Simulation::update_parameters(const Scenario& scenario) {
   validate(scenario);
   const MeshSpec &a = scenario.mesh, &b = scenario_.mesh;
-  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a)
+  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a || a.side_x != b.side_x ||
+      a.side_y != b.side_y)
     throw ScenarioError("the mesh cannot change without a restart");
   scenario_ = scenario;
   apply_parameters();
@@ -83,8 +88,7 @@ void Simulation::reset_homogeneous(bool perturb) {
 }
 
 double Simulation::reference_energy() const {
-  const double volume = double(mesh_.nx) * double(mesh_.ny) * double(mesh_.nz - 1) *
-                        std::pow(mesh_.a, 3) / (state_.lambda_x * state_.lambda_y);
+  const double volume = mesh_.volume / (state_.lambda_x * state_.lambda_y);
   return homogeneous_energy_density(params_.material, state_.lambda_x, state_.lambda_y) * volume;
 }
 
@@ -93,6 +97,23 @@ void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally
   last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
                                       force_.data(), tally, &batch_energy_);
   if (contact_) contact_->add_forces(state_.x.data(), force_.data(), contact_tally);
+  mold_energy_ = mold_ ? mold_->add_forces(state_.x.data(), force_.data()) : 0.0;
+}
+
+void Simulation::press_mold() {
+  const double lz = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
+  const double top = (mesh_.nz - 1) * mesh_.a * lz;
+  try {
+    mold_ = std::make_unique<MoldStamp>(scenario_.mold, mesh_, top, scenario_.material.K);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(e.what());
+  }
+  state_.mold_pressed = true;
+}
+
+void Simulation::release_mold() {
+  mold_.reset();
+  state_.mold_pressed = false;
 }
 
 const std::vector<double>& Simulation::evaluate_forces() {
@@ -237,7 +258,15 @@ void Simulation::recover(const std::string& reason) {
   state_.recoveries = recoveries;
   last_good_ = state_;
   faults_.push_back(e);
+  // The good state may predate a protocol's change of stretch or mold.
+  set_stretch(state_.lambda_x, state_.lambda_y);
+  sync_mold();
   if (contact_) contact_->invalidate();
+}
+
+void Simulation::sync_mold() {
+  if (state_.mold_pressed && !mold_) press_mold();
+  if (!state_.mold_pressed && mold_) release_mold();
 }
 
 Diagnostics Simulation::diagnostics() {
@@ -256,6 +285,7 @@ Diagnostics Simulation::diagnostics() {
   d.contacts = contact.contacts;
   d.dt = dt();
   d.recoveries = state_.recoveries;
+  d.mold_energy = mold_energy_;
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
@@ -279,6 +309,7 @@ void Simulation::restore(const DynamicState& state) {
   state_ = state;
   last_good_ = state_;
   faults_.clear();
+  sync_mold();
   if (contact_) contact_->invalidate();
 }
 

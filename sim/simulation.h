@@ -12,6 +12,7 @@
 
 #include "sim/contact_model.h"
 #include "sim/elastic_forces.h"
+#include "sim/mold_stamp.h"
 #include "sim/scenario.h"
 #include "sim/tet_mesh.h"
 
@@ -31,6 +32,7 @@ struct Diagnostics {
   std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
   double dt = 0.0;            ///< current time step
   std::int64_t recoveries = 0;  ///< faults recovered from by rollback in the whole run
+  double mold_energy = 0.0;     ///< stamp penalty energy while the mold is pressed
 };
 
 /// A numerical fault the simulation recovered from (or gave up on).
@@ -59,6 +61,11 @@ struct DynamicState {
   double fire_dt_ratio = 1.0;
   double fire_alpha = 0.25;
   std::int64_t fire_positive_steps = 0;
+  // Where a protocol (sim/protocol_runner.h) stands: its stage and the steps
+  // taken in it, and whether the mold is pressed.
+  std::int64_t protocol_stage = 0;
+  std::int64_t protocol_stage_steps = 0;
+  bool mold_pressed = false;
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -129,6 +136,21 @@ class Simulation {
   const GrownShapes& grown_shapes() const { return shapes_; }
   const NeoHookean& material() const { return params_.material; }
 
+  /// Record where a protocol stands (kept in the state and checkpoints).
+  void set_protocol_progress(std::int64_t stage, std::int64_t steps_in_stage) {
+    state_.protocol_stage = stage;
+    state_.protocol_stage_steps = steps_in_stage;
+  }
+
+  /// Press the scenario's mold (mold.*) onto the layer, its flat underside
+  /// at the homogeneous state's top at the current stretch; throws
+  /// ScenarioError when mold.pattern is "none" or cannot fit the box.
+  void press_mold();
+  /// Lift the mold off; the layer keeps its shape and relaxes from there.
+  void release_mold();
+  /// The pressed stamp, or null.
+  const MoldStamp* mold() const { return mold_.get(); }
+
   /// The contact model, or null when contact is disabled.
   const ContactModel* contact() const { return contact_.get(); }
 
@@ -143,6 +165,8 @@ class Simulation {
   /// by v dt, advance the clock; returns the residual of f.
   template <class VelocityUpdate>
   double move_nodes(double dt, VelocityUpdate&& new_velocity);
+  /// Press or lift the mold to match state_.mold_pressed.
+  void sync_mold();
   /// Roll back to the last good state and halve the time step.
   void recover(const std::string& reason);
 
@@ -155,6 +179,8 @@ class Simulation {
   std::vector<double> force_;
   std::vector<double> batch_energy_;
   std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
+  std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
+  double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;
   DynamicState last_good_;
   std::vector<FaultEvent> faults_;

@@ -22,7 +22,15 @@ Eigen::Vector3d corner_offset(int c) { return {double(c & 1), double((c >> 1) & 
 
 }  // namespace
 
-TetMesh build_rect_lattice(int nx, int ny, int nz, double a) {
+std::uint8_t intern_shape(TetMesh& m, const Eigen::Matrix3d& X) {
+  for (std::size_t s = 0; s < m.shapes.size(); ++s)
+    if ((m.shapes[s] - X).norm() <= 1e-12 * X.norm()) return std::uint8_t(s);
+  if (m.shapes.size() >= 255) throw std::logic_error("more than 255 reference shapes");
+  m.shapes.push_back(X);
+  return std::uint8_t(m.shapes.size() - 1);
+}
+
+TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x, double box_y) {
   if (nx < 4 || ny < 4 || nx % 2 || ny % 2)
     throw std::invalid_argument("mesh.nx and mesh.ny must be even and at least 4 (got " +
                                 std::to_string(nx) + " x " + std::to_string(ny) +
@@ -30,22 +38,27 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a) {
                                 "periodic seam");
   if (nz < 2) throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
   if (!(a > 0.0)) throw std::invalid_argument("mesh.a must be positive");
+  if (!(box_x >= 0.0) || !(box_y >= 0.0)) throw std::invalid_argument("the box sides must be positive");
 
   TetMesh m;
   m.nx = nx;
   m.ny = ny;
   m.nz = nz;
   m.a = a;
-  m.box_x = nx * a;
-  m.box_y = ny * a;
+  m.box_x = box_x > 0.0 ? box_x : nx * a;
+  m.box_y = box_y > 0.0 ? box_y : ny * a;
+  m.dx = m.box_x / nx;
+  m.dy = m.box_y / ny;
+  m.volume = m.box_x * m.box_y * (nz - 1) * a;
+  const Eigen::Vector3d spacing(m.dx, m.dy, a);
 
   m.rest.resize(3 * std::size_t(m.num_nodes()));
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const std::size_t n = m.node_index(i, j, k);
-        m.rest[3 * n + 0] = i * a;
-        m.rest[3 * n + 1] = j * a;
+        m.rest[3 * n + 0] = i * m.dx;
+        m.rest[3 * n + 1] = j * m.dy;
         m.rest[3 * n + 2] = k * a;
       }
 
@@ -57,7 +70,7 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a) {
       const int* c = parity ? kOddCube[t] : kEvenCube[t];
       int o[4] = {c[0], c[1], c[2], c[3]};
       Eigen::Matrix3d X;
-      for (int v = 0; v < 3; ++v) X.col(v) = a * (corner_offset(o[v + 1]) - corner_offset(o[0]));
+      for (int v = 0; v < 3; ++v) X.col(v) = spacing.cwiseProduct(corner_offset(o[v + 1]) - corner_offset(o[0]));
       if (X.determinant() < 0.0) {
         std::swap(o[2], o[3]);
         X.col(1).swap(X.col(2));

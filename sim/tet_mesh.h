@@ -32,8 +32,10 @@ struct SurfaceTriangle {
 /// layer k = 0 is clamped, so the free nodes are [first_free_node, num_nodes).
 struct TetMesh {
   int nx = 0, ny = 0, nz = 0;  ///< node counts; x and y periodic
-  double a = 1.0;              ///< lattice spacing
+  double a = 1.0;              ///< vertical lattice spacing; h = (nz - 1) a
+  double dx = 1.0, dy = 1.0;   ///< in-plane spacing of columns and rows
   double box_x = 0.0, box_y = 0.0;
+  double volume = 0.0;         ///< reference volume of the layer before growth
 
   std::vector<double> rest;  ///< reference positions, xyz interleaved
   std::vector<Tet> tets;
@@ -63,10 +65,26 @@ inline Eigen::Vector3d image_offset(const TetMesh& m, std::uint8_t image, int v)
           0.0};
 }
 
-/// Rectangular lattice of nx x ny x nz nodes, spacing a, each cube split into
-/// five tetrahedra with the split reflected between neighbouring cubes
-/// (supplement, "Mesh geometry"). nx and ny must be even and >= 4, nz >= 2;
-/// throws std::invalid_argument otherwise.
-TetMesh build_rect_lattice(int nx, int ny, int nz, double a);
+/// Rectangular lattice of nx x ny x nz nodes, vertical spacing a, each box
+/// split into five tetrahedra with the split reflected between neighbouring
+/// boxes (supplement, "Mesh geometry"). The periodic box is box_x x box_y
+/// (0: nx a x ny a, cubes), so a unit cell's side is independent of the node
+/// count. nx and ny must be even and >= 4, nz >= 2; throws
+/// std::invalid_argument otherwise.
+TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x = 0.0, double box_y = 0.0);
+
+/// The supplement's alternative: nodes on a triangular lattice (rows offset
+/// by half a column, row spacing sqrt(3)/2 of the column spacing by default),
+/// each triangular prism split into three tetrahedra. The split follows the
+/// three-colouring of the lattice's nodes, which every reflection across a
+/// lattice line preserves, so neighbouring prisms are mirror images and
+/// every shared face carries one diagonal; successive layers are mirrored in
+/// z. nx must be a multiple of 3 and >= 6, ny even and >= 4, nz >= 2. The
+/// box defaults to nx a x ny a sqrt(3)/2.
+TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x = 0.0, double box_y = 0.0);
+
+/// Index of a reference shape in m.shapes, added when new (shapes equal
+/// to 1e-12 relative are one).
+std::uint8_t intern_shape(TetMesh& m, const Eigen::Matrix3d& X);
 
 }  // namespace sulci

@@ -1,0 +1,37 @@
+#pragma once
+/// @file step_table.h
+/// A CSV table whose first column is the step at which each row was taken,
+/// kept in memory and rewritten atomically (so the file on disk is always
+/// complete), and read back up to a checkpoint's step to continue a run.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sulci {
+
+class StepTable {
+ public:
+  /// `header` is the first row, without newline; its first column is "step".
+  explicit StepTable(std::string header) : header_(std::move(header)) {}
+
+  const std::string& header() const { return header_; }
+  void add_row(std::string row) { rows_.push_back(std::move(row)); }
+  std::size_t size() const { return rows_.size(); }
+  const std::vector<std::string>& rows() const { return rows_; }
+  /// Drop the rows taken after `step` (a rollback went back before them).
+  void truncate_after(std::int64_t step);
+  /// The whole file's text.
+  std::string text() const;
+  /// Keep the rows of an existing file up to and including `up_to_step`.
+  /// False, with a reason, if the header differs or a row has no step.
+  bool parse(const std::string& text, std::int64_t up_to_step, std::string* error);
+  /// Write the file atomically (throws OutputError).
+  void write(const std::string& path) const;
+
+ private:
+  std::string header_;
+  std::vector<std::string> rows_;
+};
+
+}  // namespace sulci
