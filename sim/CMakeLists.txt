@@ -18,6 +18,7 @@ add_library(sim STATIC
   mold_stamp.cpp
   protocol_runner.cpp
   step_table.cpp
+  sulcus_analysis.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

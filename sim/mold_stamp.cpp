@@ -36,7 +36,10 @@ MoldStamp::MoldStamp(const MoldSpec& spec, const TetMesh& mesh, double top, doub
   if (std::min(px, py / aspect) < 4.0 * width_)
     throw std::invalid_argument("mold.spacing is too small for mold.width: a unit cell must be at least 4 ridge "
                                 "half-widths wide");
-  const double arm = spec.arm * px;
+  // Arms reach `arm` of the way to where neighbouring features meet: the
+  // middle of the next I (half a square cell) or the centre of the triangle
+  // of Y's (a_h / sqrt 3).
+  const double arm = spec.arm * (hex ? px / std::sqrt(3.0) : 0.5 * px);
   for (int cy = 0; cy < cells_y_; ++cy)
     for (int cx = 0; cx < cells_x_; ++cx) {
       const Eigen::Vector2d o(cx * px, cy * py);

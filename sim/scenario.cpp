@@ -173,7 +173,10 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              1e4),
       number("mold.depth", "ridge depth in units of h", &s.mold.depth, 0, 0.8),
       number("mold.width", "ridge half-width at the surface in units of a", &s.mold.width, 0, 100, true),
-      number("mold.arm", "I half-length or Y arm length in units of the spacing", &s.mold.arm, 0, 0.5, true),
+      number("mold.arm",
+             "I half-length or Y arm length as a fraction of the way to the neighbouring feature "
+             "(square: a_s/2; hex: a_h/sqrt(3))",
+             &s.mold.arm, 0, 0.9, true),
       number("mold.stiffness", "stamp penalty stiffness in units of K a", &s.mold.stiffness, 0, 1e3, true),
       number("run.steps", "the most steps a run takes, whatever its protocol", &s.run.steps, 0, 1e12),
       number("run.tolerance", "stop once the largest nodal force is below this (0: never)", &s.run.tolerance,

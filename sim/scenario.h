@@ -83,7 +83,9 @@ struct MoldSpec {
   double spacing = 0.0;    ///< unit-cell side in units of h (0: the box is one unit cell)
   double depth = 0.3;      ///< ridge depth in units of h
   double width = 2.0;      ///< ridge half-width at the surface in units of a
-  double arm = 0.35;       ///< I half-length or Y arm length in units of the spacing
+  /// I half-length or Y arm length as a fraction of the distance to where
+  /// neighbouring features meet (square: a_s / 2; hex: a_h / sqrt 3).
+  double arm = 0.5;
   double stiffness = 1.0;  ///< stamp penalty in units of K a
 };
 

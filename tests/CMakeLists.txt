@@ -2,10 +2,14 @@ add_executable(sim_tests
   sim/checkpoint_test.cpp
   sim/contact_model_test.cpp
   sim/elastic_forces_test.cpp
+  sim/hex_prism_mesh_test.cpp
   sim/homogeneous_state_test.cpp
+  sim/mold_stamp_test.cpp
+  sim/protocol_runner_test.cpp
   sim/ramp_protocol_test.cpp
   sim/scenario_test.cpp
   sim/simulation_test.cpp
+  sim/sulcus_analysis_test.cpp
   sim/tet_mesh_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})

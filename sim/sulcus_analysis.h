@@ -1,0 +1,52 @@
+#pragma once
+/// @file sulcus_analysis.h
+/// Sulci found on the surface and classified: I (a line with no junction),
+/// Y (triple junctions on a tree: two Y's sharing an arm count as two), or
+/// a network (junctions joined into cycles, as on a honeycomb).
+///
+/// The input is a mask on a periodic nx x ny raster of the box (1 where a
+/// sulcus runs: a surface node in self-contact lies there now). It is closed by one
+/// dilation, thinned to a one-node skeleton (Zhang-Suen, periodic), and
+/// stripped of spurs shorter than kSpur nodes. Junctions are clusters of
+/// skeleton nodes where three or more separate branches meet (crossing number); branches are what
+/// is left between them. A component with no junction is an I (a stripe
+/// closing across the box counts as one), a tree with J junctions is J Y's,
+/// and a component with a cycle (E - V + 1 > 0 in the junction graph) is a
+/// network.
+
+#include <cstdint>
+#include <vector>
+
+namespace sulci {
+
+class Simulation;
+
+struct SulcusCounts {
+  int I = 0;          ///< lines without junction
+  int Y = 0;          ///< triple junctions on trees
+  int networks = 0;   ///< connected components with cycles
+  int junctions = 0;  ///< all junctions, networks included
+};
+
+struct SulcusAnalysis {
+  SulcusCounts counts;
+  std::vector<std::uint8_t> skeleton;  ///< the thinned, pruned mask
+  std::vector<std::uint8_t> junction;  ///< 1 on junction nodes
+};
+
+/// Spurs up to this many nodes long are pruned before classification.
+inline constexpr int kSpur = 2;
+
+/// Analyse a periodic nx x ny mask (index j * nx + i).
+SulcusAnalysis analyse_sulci(const std::vector<std::uint8_t>& mask, int nx, int ny);
+
+/// The mask of a simulation's surface on an nx x ny raster of its box: the
+/// cells under surface nodes in self-contact at the last force evaluation
+/// (placed where they are now, so the surface folded into a sulcus falls
+/// onto its line).
+std::vector<std::uint8_t> sulcus_mask(const Simulation& sim);
+
+/// analyse_sulci(sulcus_mask(sim)) after a force evaluation that refreshes the contact flags.
+SulcusCounts count_sulci(Simulation& sim);
+
+}  // namespace sulci
