@@ -1,6 +1,7 @@
 #include "sim/protocol_runner.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -20,7 +21,7 @@ void add_ramp(std::vector<ProtocolStage>& out, double from, double to, const Pro
   while (std::abs(to - l) > 1e-12) {
     l = std::abs(to - l) <= p.increment * (1 + 1e-9) ? to : l + std::copysign(p.increment, to - l);
     out.push_back({l < from ? "load" : "unload", l, lambda_y_for_ratio(l, p.strain_ratio), false, false,
-                   p.max_steps, p.tolerance});
+                   p.max_steps, 0, p.tolerance});
     from = l;
   }
 }
@@ -32,10 +33,10 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   const double l0 = s.load.lambda_x;
   std::vector<ProtocolStage> st;
   if (p.kind == "steps") {
-    st.push_back({"hold", l0, s.load.lambda_y, false, false, std::numeric_limits<std::int64_t>::max(),
+    st.push_back({"hold", l0, s.load.lambda_y, false, false, std::numeric_limits<std::int64_t>::max(), 0,
                   s.run.tolerance});
   } else if (p.kind == "relax") {
-    st.push_back({"relax", l0, s.load.lambda_y, false, false, p.max_steps, p.tolerance});
+    st.push_back({"relax", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
   } else if (p.kind == "ramp" || p.kind == "cycle") {
     const double ly0 = lambda_y_for_ratio(l0, p.strain_ratio);
     if (!(ly0 > 0.0))
@@ -48,16 +49,22 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
       throw ScenarioError("a cycle loads from load.lambda_x down to protocol.turn, then unloads up to "
                           "protocol.target; allowed: protocol.turn < load.lambda_x and protocol.target > "
                           "protocol.turn");
-    st.push_back({cycle ? "load" : "relax", l0, ly0, false, false, p.max_steps, p.tolerance});
+    st.push_back({cycle ? "load" : "relax", l0, ly0, false, false, p.max_steps, 0, p.tolerance});
     if (cycle) {
+      // Quasistatic loading relaxes the noise away and keeps the layer flat
+      // past the Biot point; the turn seeds it again and holds long enough
+      // for sulci to grow.
       add_ramp(st, l0, p.turn, p);
+      st.back().min_steps = p.turn_steps;
+      st.back().perturb = true;
+      st.back().cap = std::max(p.max_steps, p.turn_steps);
       add_ramp(st, p.turn, p.target, p);
     } else {
       add_ramp(st, l0, p.target, p);
     }
   } else if (p.kind == "mold") {
-    st.push_back({"mold", l0, s.load.lambda_y, true, true, p.mold_steps, 0.0});
-    st.push_back({"release", l0, s.load.lambda_y, false, false, p.max_steps, p.tolerance});
+    st.push_back({"mold", l0, s.load.lambda_y, true, true, p.mold_steps, 0, 0.0});
+    st.push_back({"release", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
   }
   return st;
 }
@@ -80,6 +87,7 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
   }
   const ProtocolStage& s = stages_[std::size_t(stage)];
   if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) sim.set_stretch(s.lambda_x, s.lambda_y);
+  if (s.perturb) sim.add_perturbation();
   if (s.mold && !sim.mold()) sim.press_mold();
   if (!s.mold && sim.mold()) sim.release_mold();
 }
@@ -96,7 +104,7 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   const std::int64_t steps = sim.state().protocol_stage_steps + 1;
   sim.set_protocol_progress(stage, steps);
   const ProtocolStage& s = stages_[std::size_t(stage)];
-  const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance;
+  const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
   if (!relaxed && steps < s.cap) return false;
   const Diagnostics d = sim.diagnostics();
   ProtocolPoint p;
@@ -109,6 +117,7 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   p.energy_ref = d.energy_ref;
   p.residual = d.residual;
   p.contacts = d.contacts;
+  p.sulci = d.sulci;
   p.steps = steps;
   p.relaxed = relaxed;
   points_.push_back(p);
@@ -118,15 +127,16 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
 
 std::string ProtocolRunner::csv_header() {
   return "step,stage,phase,lambda_x,lambda_y,lambda_x_sqrt_lambda_y,energy_ratio,energy,energy_ref,residual,"
-         "contacts,steps,relaxed";
+         "contacts,sulci_I,sulci_Y,networks,junctions,steps,relaxed";
 }
 
 std::string ProtocolRunner::format_point(const ProtocolPoint& p) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%lld,%d",
+  std::snprintf(buf, sizeof buf, "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%d",
                 static_cast<long long>(p.step), static_cast<long long>(p.stage), p.phase.c_str(), p.lambda_x,
                 p.lambda_y, p.measure(), p.energy / p.energy_ref, p.energy, p.energy_ref, p.residual,
-                static_cast<long long>(p.contacts), static_cast<long long>(p.steps), p.relaxed ? 1 : 0);
+                static_cast<long long>(p.contacts), p.sulci.I, p.sulci.Y, p.sulci.networks, p.sulci.junctions,
+                static_cast<long long>(p.steps), p.relaxed ? 1 : 0);
   return buf;
 }
 

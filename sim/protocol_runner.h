@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/scenario.h"
+#include "sim/sulcus_analysis.h"
 
 namespace sulci {
 
@@ -24,7 +25,9 @@ struct ProtocolStage {
   bool mold = false;   ///< the mold is pressed during the stage
   bool fixed = false;  ///< runs exactly `cap` steps instead of until relaxed
   std::int64_t cap = 0;      ///< step cap (or the steps of a fixed stage)
+  std::int64_t min_steps = 0;  ///< not relaxed before this many steps (time for sulci to form)
   double tolerance = 0.0;    ///< relaxed once the residual is below it (0: never)
+  bool perturb = false;      ///< the scenario's perturbation is added as the stage begins
 };
 
 /// The state at the end of a stage.
@@ -34,6 +37,7 @@ struct ProtocolPoint {
   double lambda_x = 1.0, lambda_y = 1.0;
   double energy = 0.0, energy_ref = 0.0, residual = 0.0;
   std::int64_t contacts = 0;
+  SulcusCounts sulci;
   std::int64_t steps = 0;  ///< steps the stage took
   bool relaxed = false;    ///< false when the cap ended it
   /// The paper's threshold measure lambda_x sqrt(lambda_y).

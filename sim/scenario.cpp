@@ -165,6 +165,8 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1, true),
       number("protocol.strain_ratio", "eps_y/eps_x held by a ramp or cycle (1 isotropic)",
              &s.protocol.strain_ratio, 0, 1),
+      number("protocol.turn_steps", "least steps a cycle holds at its turn, for sulci to form from the noise",
+             &s.protocol.turn_steps, 0, 1e12),
       number("protocol.mold_steps", "steps with the mold pressed before release", &s.protocol.mold_steps, 0,
              1e12),
       choice("mold.pattern", "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",

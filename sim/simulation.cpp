@@ -78,13 +78,17 @@ void Simulation::reset_homogeneous(bool perturb) {
   state_.x = mesh_.rest;
   for (std::size_t n = 0; n < state_.x.size() / 3; ++n) state_.x[3 * n + 2] *= lz;
   state_.v.assign(state_.x.size(), 0.0);
-  if (perturb && scenario_.perturbation.amplitude > 0.0) {
-    // Surface nodes in index order, so the same seed gives the same field.
-    SplitMix64 rng(std::uint64_t(scenario_.perturbation.seed));
-    const double amp = scenario_.perturbation.amplitude * scenario_.mesh.a;
-    for (int n = mesh_.first_surface_node(); n < mesh_.num_nodes(); ++n)
-      state_.x[3 * std::size_t(n) + 2] += amp * rng.symmetric();
-  }
+  if (perturb) add_perturbation();
+}
+
+void Simulation::add_perturbation() {
+  if (!(scenario_.perturbation.amplitude > 0.0)) return;
+  // Surface nodes in index order, so the same seed gives the same field.
+  SplitMix64 rng(std::uint64_t(scenario_.perturbation.seed));
+  const double amp = scenario_.perturbation.amplitude * scenario_.mesh.a;
+  for (int n = mesh_.first_surface_node(); n < mesh_.num_nodes(); ++n)
+    state_.x[3 * std::size_t(n) + 2] += amp * rng.symmetric();
+  if (contact_) contact_->invalidate();
 }
 
 double Simulation::reference_energy() const {
@@ -233,10 +237,16 @@ double Simulation::advance(std::int64_t n) {
     residual = integrate();
     // integrate() reports the residual of the forces it used: a fault in them
     // means the step just taken is bad too.
-    if (!std::isfinite(residual))
+    // After a rollback return at once: the caller sees the step count go
+    // back and can redo whatever it did since (a protocol's stage, rows).
+    if (!std::isfinite(residual)) {
       recover("non-finite forces");
-    else if (last_inverted_ > 0)
+      break;
+    }
+    if (last_inverted_ > 0) {
       recover(std::to_string(last_inverted_) + " inverted elements");
+      break;
+    }
   }
   return residual;
 }
@@ -286,6 +296,7 @@ Diagnostics Simulation::diagnostics() {
   d.dt = dt();
   d.recoveries = state_.recoveries;
   d.mold_energy = mold_energy_;
+  if (contact_) d.sulci = analyse_sulci(sulcus_mask(*this), mesh_.nx, mesh_.ny).counts;
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {

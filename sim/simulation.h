@@ -13,6 +13,7 @@
 #include "sim/contact_model.h"
 #include "sim/elastic_forces.h"
 #include "sim/mold_stamp.h"
+#include "sim/sulcus_analysis.h"
 #include "sim/scenario.h"
 #include "sim/tet_mesh.h"
 
@@ -33,6 +34,7 @@ struct Diagnostics {
   double dt = 0.0;            ///< current time step
   std::int64_t recoveries = 0;  ///< faults recovered from by rollback in the whole run
   double mold_energy = 0.0;     ///< stamp penalty energy while the mold is pressed
+  SulcusCounts sulci;           ///< I's, Y's, networks and junctions (sim/sulcus_analysis.h)
 };
 
 /// A numerical fault the simulation recovered from (or gave up on).
@@ -87,8 +89,8 @@ class Simulation {
   ///
   /// After every step the forces are checked: non-finite values or inverted
   /// elements roll the state back to the last good one (kept every
-  /// kGoodStateEvery steps), halve the time step and go on; each such event is
-  /// kept in faults(). Below 1/64 of the scenario's time step it throws
+  /// kGoodStateEvery steps), halve the time step and return at once (fewer
+  /// than n steps on); each such event is kept in faults(). Below 1/64 of the scenario's time step it throws
   /// SimulationFault, leaving the last good state in place.
   double advance(std::int64_t n = 1);
 
@@ -116,6 +118,9 @@ class Simulation {
   /// Put the layer in the homogeneous state at the current stretches,
   /// at rest, with the scenario's seeded perturbation (or none).
   void reset_homogeneous(bool perturb);
+
+  /// Add the scenario's seeded random vertical displacements to the surface.
+  void add_perturbation();
 
   double dt() const { return dt_ * state_.dt_scale; }
   double node_mass() const { return mass_; }

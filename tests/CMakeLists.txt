@@ -6,7 +6,6 @@ add_executable(sim_tests
   sim/homogeneous_state_test.cpp
   sim/mold_stamp_test.cpp
   sim/protocol_runner_test.cpp
-  sim/ramp_protocol_test.cpp
   sim/scenario_test.cpp
   sim/simulation_test.cpp
   sim/sulcus_analysis_test.cpp

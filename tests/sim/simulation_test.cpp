@@ -261,7 +261,8 @@ TEST(SimulationFaults, AbsurdTimeStepIsRolledBackAndHalvedUntilStable) {
   Scenario s = testing::small_layer(16, 16, 5, 0.6, 0.05);
   s.dynamics.dt_factor = 10.0;  // about 3x past the explicit scheme's stability limit
   Simulation sim(s);
-  sim.advance(1500);
+  // Each rollback returns early; the caller goes on from the good state.
+  for (int calls = 0; sim.step_count() < 1500 && calls < 100; ++calls) sim.advance(1500 - sim.step_count());
   ASSERT_FALSE(sim.faults().empty());
   EXPECT_LE(sim.state().dt_scale, 0.5);
   EXPECT_GE(sim.state().dt_scale, Simulation::kSmallestDtScale);
@@ -281,7 +282,9 @@ TEST(SimulationFaults, PersistentInversionStopsWithTheLastGoodStateKept) {
   const int n = sim.mesh().node_index(3, 3, 3);
   st.x[3 * n + 2] -= 3.0;  // push a surface node through the layer below it
   sim.restore(st);
-  EXPECT_THROW(sim.advance(100), SimulationFault);
+  // Each call rolls back once and returns; the sixth halving is refused.
+  EXPECT_THROW(
+      for (int i = 0; i < 10; ++i) sim.advance(100), SimulationFault);
   EXPECT_EQ(sim.faults().size(), 6u);  // 1/2 ... 1/64
   EXPECT_TRUE(all_finite(sim.state().x));
 }
