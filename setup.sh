@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev
-          libglfw3-dev libimgui-dev xvfb xauth)
+          libglfw3-dev libimgui-dev xvfb xauth parallel)
 [ "${1:-}" = check ] && PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)
 
 mode=${1:-}
@@ -61,7 +61,7 @@ else
   # The unit tests. The three long physics runs repeat code the quick tests
   # cover and the end-to-end scripts drive whole runs: under the sanitizers
   # they take minutes each.
-  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|cli_end_to_end|gui_smoke"
+  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|HysteresisCycle|MoldedPattern|cli_end_to_end|sweep_end_to_end|gui_smoke"
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j "$jobs"
   ctest --preset tsan

@@ -7,6 +7,7 @@
 #include "app/movie_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#include "app/sweep_command.h"
 #include "sim/scenario.h"
 
 int main(int argc, char** argv) {
@@ -61,6 +62,25 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--out", movie_out, "Video file to write, e.g. movie.mp4")->required();
   movie_cmd->add_option("--fps", fps, "Frames per second (default 30)");
 
+  sulci::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Expand a sweep spec into scenario files and a job list for GNU parallel or a Slurm array");
+  sweep_cmd->add_option("spec", sweep.spec_path, "Sweep spec (JSON: base, set, vary)")->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Folder for jobs/, jobs.txt, slurm.sbatch, sweep.csv")->required();
+  sweep_cmd->add_option("--threads-per-job", sweep.threads_per_job, "Threads each job's run uses (default 1)");
+  sweep_cmd->add_flag("--force", sweep.force, "Write into a folder that already holds files");
+  sweep_cmd->footer(
+      "Spec: {\"base\": \"scenario.json\", \"set\": {\"run.steps\": 3000},\n"
+      "       \"vary\": {\"material.K\": [2, 30], \"load.lambda_x,load.lambda_y\": [0.54, 0.6]}}\n"
+      "Keys joined by commas take the same value; the last varied key changes fastest.");
+
+  sulci::CollectOptions collect;
+  CLI::App* collect_cmd =
+      app.add_subcommand("collect", "Merge the results of a sweep's jobs into one CSV table");
+  collect_cmd->add_option("dir", collect.dir, "Folder written by sulci sweep")->required();
+  collect_cmd->add_option("--out", collect.out, "CSV table to write")->required();
+  collect_cmd->add_flag("--stages", collect.stages, "Every protocol.csv row instead of the final energy.csv row");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -84,6 +104,8 @@ int main(int argc, char** argv) {
     return sulci::render_command(ckpt, png, options);
   }
   if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
+  if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
+  if (collect_cmd->parsed()) return sulci::collect_command(collect);
   if (gui.benchmark_seconds < 0 || gui.threads < 0) {
     std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");
     return 2;

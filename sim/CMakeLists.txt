@@ -19,6 +19,7 @@ add_library(sim STATIC
   protocol_runner.cpp
   step_table.cpp
   sulcus_analysis.cpp
+  sweep_spec.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

@@ -9,6 +9,7 @@ add_executable(sim_tests
   sim/scenario_test.cpp
   sim/simulation_test.cpp
   sim/sulcus_analysis_test.cpp
+  sim/sweep_spec_test.cpp
   sim/tet_mesh_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -31,3 +32,4 @@ gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)

@@ -1,0 +1,148 @@
+#include "app/sweep_command.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "app/output_folder.h"
+#include "sim/atomic_file.h"
+#include "sim/sweep_spec.h"
+
+namespace sulci {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// A value as one CSV cell: a list value's commas would split it.
+std::string cell(std::string v) {
+  for (char& c : v)
+    if (c == ',') c = ';';
+  return v;
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& o) {
+  const char* who = "sulci sweep";
+  if (o.threads_per_job < 1 || o.threads_per_job > 1024) {
+    std::fprintf(stderr, "%s: --threads-per-job = %d is invalid: allowed 1 to 1024\n", who, o.threads_per_job);
+    return 2;
+  }
+  SweepPlan plan;
+  try {
+    std::string text;
+    if (!read_whole_file(o.spec_path, &text)) throw ScenarioError("cannot open sweep spec \"" + o.spec_path + "\"");
+    const std::string base_dir = fs::path(o.spec_path).parent_path().string();
+    plan = expand_sweep(text, o.spec_path, base_dir.empty() ? "." : base_dir);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  try {
+    prepare_output_folder(o.out_dir, o.force);
+    const std::string dir = fs::canonical(o.out_dir).string();
+    std::error_code ec;
+    const std::string exe = fs::canonical("/proc/self/exe", ec).string();
+    std::string jobs, table = "job";
+    for (const auto& v : plan.varied) {
+      table += ',';
+      table += cell(v);
+    }
+    table += "\n";
+    for (const SweepJob& j : plan.jobs) {
+      const std::string jd = dir + "/jobs/" + j.name;
+      fs::create_directories(jd, ec);
+      if (ec) throw OutputError("cannot create " + jd + ": " + ec.message());
+      write_file_atomically(jd + "/scenario.json", to_json(j.scenario));
+      // $SULCI overrides the executable, e.g. on other machines of a cluster.
+      std::ostringstream line;
+      line << "\"${SULCI:-" << exe << "}\" run \"" << jd << "/scenario.json\" --out \"" << jd
+           << "/out\" --force --quiet --threads " << o.threads_per_job << " > \"" << jd << "/log.txt\" 2>&1\n";
+      jobs += line.str();
+      table += j.name;
+      for (const auto& v : j.values) {
+        table += ',';
+        table += cell(v);
+      }
+      table += "\n";
+    }
+    write_file_atomically(dir + "/jobs.txt", jobs);
+    write_file_atomically(dir + "/sweep.csv", table);
+    std::ostringstream slurm;
+    slurm << "#!/bin/bash\n#SBATCH --job-name=sulci-sweep\n#SBATCH --array=1-" << plan.jobs.size()
+          << "\n#SBATCH --cpus-per-task=" << o.threads_per_job << "\n# One line of jobs.txt per array task.\n"
+          << "sed -n \"${SLURM_ARRAY_TASK_ID}p\" \"" << dir << "/jobs.txt\" | bash\n";
+    write_file_atomically(dir + "/slurm.sbatch", slurm.str());
+    std::fprintf(stderr,
+                 "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s/jobs.txt   (or sbatch %s/slurm.sbatch)\n"
+                 "  then:       sulci collect %s --out %s/results.csv\n",
+                 who, plan.jobs.size(), dir.c_str(), 2, dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  return 0;
+}
+
+int collect_command(const CollectOptions& o) {
+  const char* who = "sulci collect";
+  std::string text;
+  if (!read_whole_file(o.dir + "/sweep.csv", &text)) {
+    std::fprintf(stderr, "%s: %s/sweep.csv cannot be read: is %s a folder written by sulci sweep?\n", who,
+                 o.dir.c_str(), o.dir.c_str());
+    return 2;
+  }
+  const auto plan = lines_of(text);
+  if (plan.empty() || plan[0].rfind("job", 0) != 0) {
+    std::fprintf(stderr, "%s: %s/sweep.csv is not a sweep table\n", who, o.dir.c_str());
+    return 2;
+  }
+  const std::string file = o.stages ? "protocol.csv" : "energy.csv";
+  std::string header, out;
+  int missing = 0;
+  for (std::size_t r = 1; r < plan.size(); ++r) {
+    const std::string job = cells_of(plan[r]).at(0);
+    std::string results;
+    const bool found = read_whole_file(o.dir + "/jobs/" + job + "/out/" + file, &results);
+    const auto rows = found ? lines_of(results) : std::vector<std::string>{};
+    if (rows.size() < 2) {
+      ++missing;
+      out += plan[r] + ",missing\n";
+      continue;
+    }
+    if (header.empty()) header = plan[0] + ",status," + rows[0];
+    if (o.stages)
+      for (std::size_t k = 1; k < rows.size(); ++k) out += plan[r] + ",done," + rows[k] + "\n";
+    else
+      out += plan[r] + ",done," + rows.back() + "\n";
+  }
+  if (header.empty()) header = plan[0] + ",status";
+  try {
+    write_file_atomically(o.out, header + "\n" + out);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  std::fprintf(stderr, "%s: %zu jobs, %d without %s; table in %s\n", who, plan.size() - 1, missing, file.c_str(),
+               o.out.c_str());
+  return missing ? 1 : 0;
+}
+
+}  // namespace sulci
