@@ -7,6 +7,7 @@
 #include "app/movie_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
+#include "app/scan_command.h"
 #include "app/sweep_command.h"
 #include "sim/scenario.h"
 
@@ -74,6 +75,16 @@ int main(int argc, char** argv) {
       "       \"vary\": {\"material.K\": [2, 30], \"load.lambda_x,load.lambda_y\": [0.54, 0.6]}}\n"
       "Keys joined by commas take the same value; the last varied key changes fastest.");
 
+  sulci::ScanOptions scan;
+  CLI::App* scan_cmd = app.add_subcommand(
+      "scan", "Run a scenario's protocol on unit cells of several sides; finds the side of lowest energy");
+  scan_cmd->add_option("scenario", scan.scenario_path, "Scenario file (JSON), e.g. a mold protocol")->required();
+  scan_cmd->add_option("--sides", scan.sides, "Cell sides in units of h: 2,2.5,3 or from:to:step")->required();
+  scan_cmd->add_option("--out", scan.out_dir, "Output folder for scan.csv and scenario.json")->required();
+  scan_cmd->add_option("--set", scan.overrides, "Override a scenario key: section.key=value (repeatable)");
+  scan_cmd->add_option("--threads", scan.threads, "Worker threads (default: all cores)");
+  scan_cmd->add_flag("--force", scan.force, "Write into an output folder that already holds files");
+
   sulci::CollectOptions collect;
   CLI::App* collect_cmd =
       app.add_subcommand("collect", "Merge the results of a sweep's jobs into one CSV table");
@@ -105,6 +116,7 @@ int main(int argc, char** argv) {
   }
   if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
   if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
+  if (scan_cmd->parsed()) return sulci::scan_command(scan);
   if (collect_cmd->parsed()) return sulci::collect_command(collect);
   if (gui.benchmark_seconds < 0 || gui.threads < 0) {
     std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");

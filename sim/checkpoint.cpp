@@ -78,6 +78,7 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   put(payload, std::int64_t(state.protocol_stage));
   put(payload, std::int64_t(state.protocol_stage_steps));
   put(payload, std::int64_t(state.mold_pressed ? 1 : 0));
+  put(payload, state.mold_depth);
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
@@ -138,6 +139,9 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     if (c.state.protocol_stage < 0 || c.state.protocol_stage_steps < 0 || (pressed != 0 && pressed != 1))
       throw CheckpointError(origin + " holds an invalid protocol position");
     c.state.mold_pressed = pressed == 1;
+    c.state.mold_depth = r.get<double>();
+    if (!(c.state.mold_depth >= 0.0 && c.state.mold_depth <= 1.0))
+      throw CheckpointError(origin + " holds an invalid mold depth");
   }
   if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
     throw CheckpointError(origin + " holds an invalid time-step scale " + std::to_string(c.state.dt_scale));

@@ -83,8 +83,10 @@ double MoldStamp::underside(double x, double y, Eigen::Vector2d* grad) const {
       away = dist > 0.0 ? Eigen::Vector2d(d / dist) : Eigen::Vector2d::Zero();
     }
   }
-  if (grad) *grad = best < width_ ? Eigen::Vector2d(depth_ / width_ * away) : Eigen::Vector2d::Zero();
-  return top_ - depth_ * std::max(0.0, 1.0 - best / width_);
+  // A knife-edge ridge: a sharp imprint locks in the pattern's topology.
+  const double depth = depth_ * pressed_;
+  if (grad) *grad = best < width_ ? Eigen::Vector2d(depth / width_ * away) : Eigen::Vector2d::Zero();
+  return top_ - depth * std::max(0.0, 1.0 - best / width_);
 }
 
 double MoldStamp::add_forces(const double* x, double* f) const {

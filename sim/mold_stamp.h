@@ -1,8 +1,10 @@
 #pragma once
 /// @file mold_stamp.h
 /// The mold of the paper's Fig. 2: a rigid stamp, flat where it touches the
-/// compressed layer's top, with knife-edge ridges along the lines of an
-/// ordered sulcus pattern. Surface nodes above the stamp's underside are
+/// compressed layer's top, with knife-edge ridges (depth D (1 - d/w) at
+/// distance d < w from a line) along the lines of an ordered sulcus pattern.
+/// The ridges are lowered gradually (set_pressed) so no element is
+/// crushed by a sudden indentation. Surface nodes above the stamp's underside are
 /// pushed out by a one-sided penalty E = k/2 (z - z_s(x, y))^2, so the
 /// ridges indent the surface along the pattern's lines while the flat
 /// part keeps the rest from folding; released, the indentations close into
@@ -42,6 +44,10 @@ class MoldStamp {
   /// returns its energy E. Serial in node order: the same bits on any thread count.
   double add_forces(const double* x, double* f) const;
 
+  /// How far the ridges are lowered, 0 (touching the flat top) to 1 (full depth).
+  void set_pressed(double fraction) { pressed_ = fraction; }
+  double pressed() const { return pressed_; }
+
   const std::vector<MoldSegment>& segments() const { return segments_; }
   /// Unit cells along x and y that the box holds.
   int cells_x() const { return cells_x_; }
@@ -50,7 +56,7 @@ class MoldStamp {
  private:
   const TetMesh& mesh_;
   std::vector<MoldSegment> segments_;
-  double top_ = 0.0, depth_ = 0.0, width_ = 1.0, stiffness_ = 1.0;
+  double top_ = 0.0, depth_ = 0.0, width_ = 1.0, stiffness_ = 1.0, pressed_ = 1.0;
   int cells_x_ = 1, cells_y_ = 1;
 };
 

@@ -88,7 +88,10 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
   const ProtocolStage& s = stages_[std::size_t(stage)];
   if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) sim.set_stretch(s.lambda_x, s.lambda_y);
   if (s.perturb) sim.add_perturbation();
-  if (s.mold && !sim.mold()) sim.press_mold();
+  if (s.mold && !sim.mold()) {
+    sim.set_mold_depth(0.0);
+    sim.press_mold();
+  }
   if (!s.mold && sim.mold()) sim.release_mold();
 }
 
@@ -104,6 +107,8 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   const std::int64_t steps = sim.state().protocol_stage_steps + 1;
   sim.set_protocol_progress(stage, steps);
   const ProtocolStage& s = stages_[std::size_t(stage)];
+  // The mold's ridges go down over the first half of its stage, then hold.
+  if (s.mold) sim.set_mold_depth(std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
   const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
   if (!relaxed && steps < s.cap) return false;
   const Diagnostics d = sim.diagnostics();

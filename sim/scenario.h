@@ -82,7 +82,7 @@ struct ProtocolSpec {
 struct MoldSpec {
   std::string pattern = "none";  ///< "none", "square" (I's of alternating orientation), "hex" (Y's)
   double spacing = 0.0;    ///< unit-cell side in units of h (0: the box is one unit cell)
-  double depth = 0.3;      ///< ridge depth in units of h
+  double depth = 0.6;      ///< ridge depth in units of h
   double width = 2.0;      ///< ridge half-width at the surface in units of a
   /// I half-length or Y arm length as a fraction of the distance to where
   /// neighbouring features meet (square: a_s / 2; hex: a_h / sqrt 3).

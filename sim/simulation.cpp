@@ -112,7 +112,13 @@ void Simulation::press_mold() {
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(e.what());
   }
+  mold_->set_pressed(state_.mold_depth);
   state_.mold_pressed = true;
+}
+
+void Simulation::set_mold_depth(double fraction) {
+  state_.mold_depth = std::clamp(fraction, 0.0, 1.0);
+  if (mold_) mold_->set_pressed(state_.mold_depth);
 }
 
 void Simulation::release_mold() {
@@ -277,6 +283,7 @@ void Simulation::recover(const std::string& reason) {
 void Simulation::sync_mold() {
   if (state_.mold_pressed && !mold_) press_mold();
   if (!state_.mold_pressed && mold_) release_mold();
+  if (mold_) mold_->set_pressed(state_.mold_depth);
 }
 
 Diagnostics Simulation::diagnostics() {

@@ -68,6 +68,7 @@ struct DynamicState {
   std::int64_t protocol_stage = 0;
   std::int64_t protocol_stage_steps = 0;
   bool mold_pressed = false;
+  double mold_depth = 1.0;  ///< fraction of mold.depth the ridges are lowered to
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -151,6 +152,8 @@ class Simulation {
   /// at the homogeneous state's top at the current stretch; throws
   /// ScenarioError when mold.pattern is "none" or cannot fit the box.
   void press_mold();
+  /// Lower the pressed mold's ridges to this fraction (0 to 1) of mold.depth.
+  void set_mold_depth(double fraction);
   /// Lift the mold off; the layer keeps its shape and relaxes from there.
   void release_mold();
   /// The pressed stamp, or null.

@@ -7,6 +7,7 @@ add_executable(sim_tests
   sim/mold_stamp_test.cpp
   sim/protocol_runner_test.cpp
   sim/scenario_test.cpp
+  sim/side_scan_test.cpp
   sim/simulation_test.cpp
   sim/sulcus_analysis_test.cpp
   sim/sweep_spec_test.cpp

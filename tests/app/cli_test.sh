@@ -55,6 +55,36 @@ check "SIGINT leaves a checkpoint" test -s long/state.ckpt
 "$sulci" resume long --quiet --steps 4000
 check "interrupted then resumed equals uninterrupted" cmp -s long_full/energy.csv long/energy.csv
 
+# A protocol run: a ramp writes protocol.csv with monotone lambda in the
+# requested increments, and a run cut short then resumed mid-ramp ends
+# with the same files as one run.
+cat > ramp.json <<'JSON'
+{ "mesh": {"nx": 8, "ny": 8, "nz": 4}, "load": {"lambda_x": 0.8, "lambda_y": 0.8},
+  "perturbation": {"amplitude": 0.01},
+  "protocol": {"kind": "ramp", "target": 0.7, "increment": 0.025, "tolerance": 1e-4, "max_steps": 150},
+  "run": {"steps": 100000}, "output": {"every": 50} }
+JSON
+"$sulci" run ramp.json --out ramp_full --quiet
+check "a ramp writes protocol.csv with a header and 5 stages" test "$(wc -l < ramp_full/protocol.csv)" -eq 6
+check "ramp stages step lambda_x by the increment" awk -F, 'NR > 1 { want = 0.8 - 0.025 * (NR - 2); d = $4 - want; if (d > 1e-12 || d < -1e-12) bad = 1 } END { exit bad }' ramp_full/protocol.csv
+last_step=$(tail -1 ramp_full/protocol.csv | cut -d, -f1)
+"$sulci" run ramp.json --out ramp_part --quiet --set run.steps=$((last_step / 2))
+"$sulci" resume ramp_part --quiet --steps 100000
+check "a ramp resumed mid-way writes the same protocol.csv" cmp -s ramp_full/protocol.csv ramp_part/protocol.csv
+check "a ramp resumed mid-way ends in the same state" cmp -s ramp_full/state.ckpt ramp_part/state.ckpt
+expect_error 2 "the ramp goes nowhere" "$sulci" run ramp.json --out bad_ramp --set protocol.target=0.8
+expect_error 2 "protocol.turn < load.lambda_x" "$sulci" run ramp.json --out bad_cycle --set protocol.kind=cycle \
+  --set protocol.turn=0.9
+expect_error 2 "needs a mold" "$sulci" run ramp.json --out bad_mold --set protocol.kind=mold
+
+# A side scan runs each cell and names the lowest.
+"$sulci" scan ramp.json --sides 1.5,2,2.5 --out scan --set protocol.kind=relax --set protocol.max_steps=20 \
+  2> scan.log || true
+check "a scan writes one row per side" test "$(wc -l < scan/scan.csv)" -eq 4
+check "a scan names its lowest side" grep -q "lowest energy" scan.log
+expect_error 2 "--sides" "$sulci" scan ramp.json --sides 2,x --out bad_scan
+expect_error 2 "from:to:step" "$sulci" scan ramp.json --sides 3:2:0.5 --out bad_scan2
+
 # Bad input: named, with the allowed range, nothing written over.
 expect_error 2 "unknown key \"mesh.nq\"" "$sulci" run small.json --out bad1 --set mesh.nq=3
 expect_error 2 "load.lambda_x = 0 is invalid" "$sulci" run small.json --out bad2 --set load.lambda_x=0

@@ -1,0 +1,113 @@
+#include "app/scan_command.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "app/output_folder.h"
+#include "sim/atomic_file.h"
+#include "sim/side_scan.h"
+
+namespace sulci {
+
+namespace {
+
+bool parse_number(const std::string& s, double* v) {
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(*v);
+}
+
+}  // namespace
+
+bool parse_side_list(const std::string& text, std::vector<double>* sides, std::string* error) {
+  sides->clear();
+  const auto colon = text.find(':');
+  if (colon != std::string::npos) {
+    const auto second = text.find(':', colon + 1);
+    double from, to, step;
+    if (second == std::string::npos || !parse_number(text.substr(0, colon), &from) ||
+        !parse_number(text.substr(colon + 1, second - colon - 1), &to) || !parse_number(text.substr(second + 1), &step) ||
+        !(step > 0.0) || !(to >= from) || (to - from) / step > 1000) {
+      *error = "--sides \"" + text + "\" is invalid: expected from:to:step with 0 < from <= to and step > 0 (at most 1000 sides)";
+      return false;
+    }
+    for (int k = 0; from + k * step <= to + 1e-9 * step; ++k) sides->push_back(from + k * step);
+  } else {
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+      double v;
+      if (!parse_number(item, &v)) {
+        *error = "--sides: \"" + item + "\" is not a number; expected e.g. 2,2.5,3 or 2:3:0.25";
+        return false;
+      }
+      sides->push_back(v);
+    }
+  }
+  for (double v : *sides)
+    if (!(v > 0.0)) {
+      *error = "--sides: every side must be > 0 (in units of h)";
+      return false;
+    }
+  if (sides->empty()) *error = "--sides is empty";
+  return !sides->empty();
+}
+
+int scan_command(const ScanOptions& o) {
+  const char* who = "sulci scan";
+  Scenario base;
+  std::vector<double> sides;
+  std::string error;
+  try {
+    base = load_scenario_file(o.scenario_path);
+    for (const auto& a : o.overrides) apply_override(base, a);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  if (!parse_side_list(o.sides, &sides, &error)) {
+    std::fprintf(stderr, "%s: %s\n", who, error.c_str());
+    return 2;
+  }
+  if (o.threads < 0 || o.threads > 1024) {
+    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024\n", who, o.threads);
+    return 2;
+  }
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  std::string csv = "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,networks,junctions\n";
+  const std::string path = o.out_dir + "/scan.csv";
+  try {
+    prepare_output_folder(o.out_dir, o.force);
+    write_file_atomically(o.out_dir + "/scenario.json", to_json(base));
+    const SideScanResult r = run_side_scan(base, sides, [&](const SideScanPoint& p) {
+      const Diagnostics& d = p.final;
+      char row[512];
+      std::snprintf(row, sizeof row, "%.17g,%.17g,%lld,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d\n", p.side_x,
+                    p.side_y, static_cast<long long>(d.step), d.energy / d.energy_ref, d.energy, d.energy_ref,
+                    d.residual, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks,
+                    d.sulci.junctions);
+      csv += row;
+      write_file_atomically(path, csv);
+      std::fprintf(stderr, "%s: side %.4g h: U/U_ref %.6f after %lld steps, %d I, %d Y\n", who, p.side_x,
+                   d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y);
+    });
+    std::fprintf(stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who, r.best_energy_ratio,
+                 r.best_side, r.interior ? " (parabola through the lowest three)" : " (an end of the scan: widen it)",
+                 path.c_str());
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  } catch (const SimulationFault& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace sulci
