@@ -6,7 +6,6 @@ add_library(sim STATIC
   elastic_forces.cpp
   energy_log.cpp
   homogeneous_state.cpp
-  ramp_protocol.cpp
   scenario.cpp
   simulation.cpp
   surface_geometry.cpp

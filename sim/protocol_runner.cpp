@@ -50,14 +50,19 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
                           "protocol.target; allowed: protocol.turn < load.lambda_x and protocol.target > "
                           "protocol.turn");
     st.push_back({cycle ? "load" : "relax", l0, ly0, false, false, p.max_steps, 0, p.tolerance});
+    if (!cycle) {
+      // A ramp from a freshly perturbed layer: time for its sulci to form.
+      st.back().min_steps = p.hold_steps;
+      st.back().cap = std::max(p.max_steps, p.hold_steps);
+    }
     if (cycle) {
       // Quasistatic loading relaxes the noise away and keeps the layer flat
       // past the Biot point; the turn seeds it again and holds long enough
       // for sulci to grow.
       add_ramp(st, l0, p.turn, p);
-      st.back().min_steps = p.turn_steps;
+      st.back().min_steps = p.hold_steps;
       st.back().perturb = true;
-      st.back().cap = std::max(p.max_steps, p.turn_steps);
+      st.back().cap = std::max(p.max_steps, p.hold_steps);
       add_ramp(st, p.turn, p.target, p);
     } else {
       add_ramp(st, l0, p.target, p);
@@ -69,7 +74,11 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   return st;
 }
 
-ProtocolRunner::ProtocolRunner(Simulation& sim) : stages_(protocol_stages(sim.scenario())) {
+ProtocolRunner::ProtocolRunner(Simulation& sim, Start start) : stages_(protocol_stages(sim.scenario())) {
+  if (start == Start::kNow) {
+    begin_stage(sim, 0);
+    return;
+  }
   if (sim.step_count() == 0 && sim.state().protocol_stage == 0) {
     const ProtocolStage& first = stages_.front();
     const bool moved = first.lambda_x != sim.state().lambda_x || first.lambda_y != sim.state().lambda_y;

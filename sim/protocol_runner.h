@@ -53,9 +53,13 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s);
 
 class ProtocolRunner {
  public:
-  /// Runs sim.scenario()'s protocol. A fresh simulation (step 0) starts the
-  /// first stage; one restored from a checkpoint carries on where it was.
-  explicit ProtocolRunner(Simulation& sim);
+  /// kResume: a fresh simulation (step 0) starts the first stage; one
+  /// restored from a checkpoint carries on where it was. kNow: the first
+  /// stage starts from the current state (a protocol begun in the window).
+  enum class Start { kResume, kNow };
+
+  /// Runs sim.scenario()'s protocol.
+  explicit ProtocolRunner(Simulation& sim, Start start = Start::kResume);
 
   /// Call after each step with its residual. Returns true when a stage
   /// ended: its point is points().back() and the next stage has begun.

@@ -165,8 +165,9 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1, true),
       number("protocol.strain_ratio", "eps_y/eps_x held by a ramp or cycle (1 isotropic)",
              &s.protocol.strain_ratio, 0, 1),
-      number("protocol.turn_steps", "least steps a cycle holds at its turn, for sulci to form from the noise",
-             &s.protocol.turn_steps, 0, 1e12),
+      number("protocol.hold_steps",
+             "least steps of the stage where sulci grow from the noise (a ramp's first stage, a cycle's turn)",
+             &s.protocol.hold_steps, 0, 1e12),
       number("protocol.mold_steps", "steps with the mold pressed before release", &s.protocol.mold_steps, 0,
              1e12),
       choice("mold.pattern", "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
@@ -196,7 +197,7 @@ void validate(const Scenario& s_in) {
   }
   const bool hex = s.mesh.kind == "hex";
   for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
-    if (n % 2 && !(hex && key[5] == 'x'))
+    if (n % 2 && !(hex && std::string(key) == "mesh.nx"))
       throw ScenarioError(std::string(key) + " = " + std::to_string(n) + " is invalid: must be even (" +
                           (hex ? "offset rows" : "the reflected 5-tetrahedron split") +
                           " must close across the periodic seam); allowed: an even integer in [4, 4096]");

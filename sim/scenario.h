@@ -74,7 +74,9 @@ struct ProtocolSpec {
   double increment = 0.005;         ///< change of lambda_x per ramp stage
   double strain_ratio = 1.0;        ///< eps_y / eps_x held during a ramp or cycle
   std::int64_t mold_steps = 1500;   ///< steps with the mold pressed before it is released
-  std::int64_t turn_steps = 4000;   ///< least steps a cycle holds at its turn, for sulci to form
+  /// Least steps of the stage where sulci must grow from the noise: the
+  /// first stage of a ramp, the turn of a cycle.
+  std::int64_t hold_steps = 0;
 };
 
 /// The mold: a rigid stamp whose ridges, along the lines of an ordered

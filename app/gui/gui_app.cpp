@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "app/gui/gui_script.h"
+#include "app/gui/protocol_panel.h"
 #include "app/gui/sim_worker.h"
+#include "app/gui/widgets.h"
 #include "render/png_image.h"
 #include "render/surface_renderer.h"
 #include "sim/atomic_file.h"
@@ -76,39 +78,6 @@ std::vector<Preset> teaching_presets() {
     p.push_back({name, watch, a});
   }
   return p;
-}
-
-void tip(const char* text) {
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
-}
-
-// A small x-y line plot drawn with ImGui's draw list (1.86 has no 2-D plot).
-void xy_plot(const char* label, const std::vector<std::pair<float, float>>& points, float height) {
-  ImGui::TextUnformatted(label);
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float width = ImGui::GetContentRegionAvail().x;
-  ImGui::InvisibleButton(label, ImVec2(width, height));
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRect(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(120, 120, 120, 255));
-  if (points.size() < 2) return;
-  float x0 = points[0].first, x1 = x0, y0 = points[0].second, y1 = y0;
-  for (auto [x, y] : points) {
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  }
-  if (x1 - x0 < 1e-9f) x1 = x0 + 1e-9f;
-  if (y1 - y0 < 1e-9f) y1 = y0 + 1e-9f;
-  auto at = [&](std::pair<float, float> p) {
-    return ImVec2(origin.x + 4 + (width - 8) * (p.first - x0) / (x1 - x0),
-                  origin.y + height - 4 - (height - 8) * (p.second - y0) / (y1 - y0));
-  };
-  for (std::size_t i = 1; i < points.size(); ++i)
-    draw->AddLine(at(points[i - 1]), at(points[i]), IM_COL32(240, 200, 90, 255), 1.5f);
-  char text[96];
-  std::snprintf(text, sizeof text, "y %.4g .. %.4g   x %.4g .. %.4g", double(y0), double(y1), double(x0), double(x1));
-  ImGui::TextDisabled("%s", text);
 }
 
 struct MessageLog {
@@ -201,10 +170,8 @@ int run_gui(const GuiOptions& o) {
     Scenario edit = scenario;
     std::int64_t seed = scenario.perturbation.seed, first_step = -1;
     float strain_ratio = 1.0f;
-    struct {
-      float target_lambda_x = 0.75f, increment = 0.005f, tolerance = 0.02f;
-      int max_steps = 2000;
-    } ramp;
+    ProtocolPanel protocols;
+    std::int64_t wait_protocols_ended = -1;
     char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
          record_dir[256] = "sulci_frames";
     bool recording = false;
@@ -349,42 +316,7 @@ int run_gui(const GuiOptions& o) {
         parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
                   "Time step in units of the supplement's 0.1 a / sqrt(K)");
       }
-      if (ImGui::CollapsingHeader("Protocols", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::SliderFloat("target lambda", &ramp.target_lambda_x, 0.3f, 1.0f, "%.3f");
-        tip("The ramp moves lambda_x here in steps; above 0.73 sulci unfold (paper: 0.729)");
-        ImGui::SliderFloat("increment", &ramp.increment, 0.001f, 0.05f, "%.3f", ImGuiSliderFlags_Logarithmic);
-        tip("Change of lambda_x per relaxation; the rate of the ramp");
-        ImGui::SliderFloat("tolerance", &ramp.tolerance, 1e-4f, 1.0f, "%.4f", ImGuiSliderFlags_Logarithmic);
-        tip("An increment is relaxed when the largest nodal force is below this");
-        ImGui::SliderInt("max steps", &ramp.max_steps, 50, 20000, "%d", ImGuiSliderFlags_Logarithmic);
-        tip("Cap on the steps of one increment");
-        if (!snap.ramp_running) {
-          if (ImGui::Button("Start ramp")) {
-            RampSpec spec;
-            spec.target_lambda_x = ramp.target_lambda_x;
-            spec.increment = ramp.increment;
-            spec.tolerance = ramp.tolerance;
-            spec.max_steps = ramp.max_steps;
-            spec.strain_ratio = isotropic ? 1.0 : strain_ratio;
-            worker->commands().push(StartRamp{spec});
-          }
-          tip("Load or unload quasistatically from the current state, keeping the strain ratio");
-        } else if (ImGui::Button("Stop ramp")) {
-          worker->commands().push(StopRamp{});
-        }
-        const char* integrators[] = {"damped (paper)", "FIRE"};
-        int integrator = edit.dynamics.integrator == "fire" ? 1 : 0;
-        if (ImGui::Combo("minimiser", &integrator, integrators, 2)) {
-          edit.dynamics.integrator = integrator ? "fire" : "damped";
-          push_scenario();
-        }
-        tip("The supplement's damped dynamics, or FIRE 2.0, which relaxes in far fewer steps");
-        if (!snap.ramp_points.empty()) {
-          std::vector<std::pair<float, float>> pts;
-          for (const RampPoint& p : snap.ramp_points) pts.push_back({float(p.lambda_x), float(p.energy_ratio)});
-          xy_plot("ramp: U/U_ref of relaxed increments against lambda_x", pts, 80 * ui_scale);
-        }
-      }
+      protocols.draw(snap, edit, isotropic ? 1.0 : double(strain_ratio), *worker, ui_scale);
       if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};
         int field = int(settings.field);
@@ -539,6 +471,26 @@ int run_gui(const GuiOptions& o) {
         } else if (s.verb == "tile") {
           settings.tile = s.args[0] == "on";
           framed = false;
+        } else if (s.verb == "ramp" || s.verb == "cycle") {
+          // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
+          if (s.verb == "ramp") {
+            protocols.target = std::stof(s.args[0]);
+            if (s.args.size() > 1) protocols.increment = std::stof(s.args[1]);
+          } else {
+            protocols.turn = std::stof(s.args[0]);
+            protocols.target = std::stof(s.args[1]);
+          }
+          worker->commands().push(
+              StartProtocol{protocols.protocol_scenario(edit, s.verb, isotropic ? 1.0 : double(strain_ratio))});
+          wait_protocols_ended = snap.protocols_ended + 1;
+        } else if (s.verb == "mold") {
+          if (s.args.size() > 1) protocols.spacing = std::stof(s.args[1]);
+          worker->commands().push(PressMold{protocols.mold_spec(s.args[0])});
+        } else if (s.verb == "release") {
+          worker->commands().push(ReleaseMold{});
+        } else if (s.verb == "wait") {
+          // Until the protocol the script started last has ended.
+          if (snap.protocols_ended < wait_protocols_ended) break;
         } else if (s.verb == "pause") {
           worker->paused = true;
         } else if (s.verb == "run") {

@@ -4,6 +4,8 @@
 /// `--script "steps 200; lambda 0.6; pause; screenshot a.png; quit"`.
 /// Commands: steps N (wait until N more steps ran), frames N (wait N
 /// frames), lambda L, lambdas LX LY, preset K (0-based), field NAME, view oblique|top, tile on|off,
+/// ramp TARGET [INCREMENT], cycle TURN TARGET, wait (until the protocol the
+/// script started last has ended), mold square|hex [SPACING], release,
 /// pause, run, screenshot PATH, save PATH (checkpoint), scenario PATH, quit.
 
 #include <string>

@@ -26,8 +26,10 @@ void SimulationWorker::apply(SimCommand& command) {
   try {
     if (auto* a = std::get_if<ApplyScenario>(&command)) {
       const MeshSpec &m = a->scenario.mesh, &o = scenario_.mesh;
-      if (m.nx != o.nx || m.ny != o.ny || m.nz != o.nz || m.a != o.a || m.kind != o.kind) {
+      if (m.nx != o.nx || m.ny != o.ny || m.nz != o.nz || m.a != o.a || m.kind != o.kind ||
+          m.side_x != o.side_x || m.side_y != o.side_y) {
         sim_ = std::make_unique<Simulation>(a->scenario);  // a new mesh starts afresh
+        protocol_.reset();
         history_.clear();
         messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " + std::to_string(m.ny) + " x " +
                             std::to_string(m.nz) + " mesh");
@@ -38,6 +40,7 @@ void SimulationWorker::apply(SimCommand& command) {
     } else if (auto* r = std::get_if<ResetSimulation>(&command)) {
       if (r->seed >= 0) scenario_.perturbation.seed = r->seed;
       sim_ = std::make_unique<Simulation>(scenario_);
+      protocol_.reset();
       history_.clear();
     } else if (auto* s = std::get_if<SaveCheckpoint>(&command)) {
       save_checkpoint(s->path, *sim_);
@@ -47,18 +50,40 @@ void SimulationWorker::apply(SimCommand& command) {
       auto loaded = std::make_unique<Simulation>(c.scenario);
       loaded->restore(c.state);
       sim_ = std::move(loaded);
+      protocol_.reset();
       scenario_ = c.scenario;
       scenario_.load.lambda_x = c.state.lambda_x;
       scenario_.load.lambda_y = c.state.lambda_y;
       history_.clear();
       messages_.push_back("loaded " + l->path);
-    } else if (auto* ramp = std::get_if<StartRamp>(&command)) {
-      ramp_ = std::make_unique<RampProtocol>(ramp->spec, *sim_);
+    } else if (auto* p = std::get_if<StartProtocol>(&command)) {
+      sim_->update_parameters(p->scenario);
+      scenario_ = p->scenario;
+      protocol_ = std::make_unique<ProtocolRunner>(*sim_, ProtocolRunner::Start::kNow);
+      protocol_kind_ = scenario_.protocol.kind;
+      mold_lowering_ = -1;
       paused = false;
-      messages_.push_back("ramp to lambda_x = " + std::to_string(ramp->spec.target_lambda_x) + " started");
-    } else if (std::holds_alternative<StopRamp>(command)) {
-      if (ramp_) messages_.push_back("ramp stopped");
-      ramp_.reset();
+      messages_.push_back(protocol_kind_ + " started: " + std::to_string(protocol_->stages().size()) + " stages");
+    } else if (std::holds_alternative<StopProtocol>(command)) {
+      if (protocol_) {
+        messages_.push_back(protocol_kind_ + " stopped");
+        last_points_ = protocol_->points();
+        ++protocols_ended_;
+      }
+      protocol_.reset();
+    } else if (auto* m = std::get_if<PressMold>(&command)) {
+      scenario_.mold = m->mold;
+      sim_->update_parameters(scenario_);
+      sim_->release_mold();
+      sim_->set_mold_depth(0.0);
+      sim_->press_mold();
+      mold_lowering_ = 0;
+      messages_.push_back("mold (" + m->mold.pattern + ") pressed: " + std::to_string(sim_->mold()->cells_x()) +
+                          " x " + std::to_string(sim_->mold()->cells_y()) + " unit cells");
+    } else if (std::holds_alternative<ReleaseMold>(command)) {
+      if (sim_->mold()) messages_.push_back("mold released");
+      sim_->release_mold();
+      mold_lowering_ = -1;
     } else if (auto* j = std::get_if<SaveScenario>(&command)) {
       write_file_atomically(j->path, to_json(scenario_));
       messages_.push_back("saved " + j->path);
@@ -80,8 +105,13 @@ void SimulationWorker::publish(double steps_per_second) {
     history_.push_back({d.time, std::sqrt(d.lambda_x * d.lambda_y), d.energy / d.energy_ref});
   if (history_.size() > 4000) history_.erase(history_.begin(), history_.begin() + 2000);
   g.history = history_;
-  g.ramp_running = ramp_ != nullptr;
-  g.ramp_points = ramp_ ? ramp_->points() : last_ramp_;
+  g.protocol_running = protocol_ != nullptr;
+  g.protocol_kind = protocol_kind_;
+  g.protocol_points = protocol_ ? protocol_->points() : last_points_;
+  g.protocol_stage = sim_->state().protocol_stage;
+  g.protocol_stages = protocol_ ? std::int64_t(protocol_->stages().size()) : 0;
+  g.mold_pressed = sim_->mold() != nullptr;
+  g.protocols_ended = protocols_ended_;
   g.messages = std::move(messages_);
   messages_.clear();
   g.serial = ++serial_;
@@ -109,20 +139,25 @@ void SimulationWorker::loop() {
     if (stepping) {
       try {
         const double residual = sim_->advance(1);
-        if (ramp_ && ramp_->after_step(*sim_, residual)) {
-          const RampPoint& p = ramp_->points().back();
+        if (mold_lowering_ >= 0 && !protocol_) {
+          sim_->set_mold_depth(double(++mold_lowering_) / kMoldLoweringSteps);
+          if (mold_lowering_ >= kMoldLoweringSteps) mold_lowering_ = -1;
+        }
+        if (protocol_ && protocol_->after_step(*sim_, residual)) {
+          const ProtocolPoint& p = protocol_->points().back();
           scenario_.load.lambda_x = sim_->state().lambda_x;
           scenario_.load.lambda_y = sim_->state().lambda_y;
-          char text[160];
-          std::snprintf(text, sizeof text, "ramp: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %lld contacts",
-                        p.lambda_x, p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps),
-                        p.energy_ratio, static_cast<long long>(p.contacts));
+          char text[200];
+          std::snprintf(text, sizeof text, "%s: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %d I, %d Y",
+                        p.phase.c_str(), p.lambda_x, p.relaxed ? "relaxed" : "capped",
+                        static_cast<long long>(p.steps), p.energy / p.energy_ref, p.sulci.I, p.sulci.Y);
           messages_.push_back(text);
         }
-        if (ramp_ && ramp_->done()) {
-          messages_.push_back("ramp finished");
-          last_ramp_ = ramp_->points();
-          ramp_.reset();
+        if (protocol_ && protocol_->done(*sim_)) {
+          messages_.push_back(protocol_kind_ + " finished");
+          last_points_ = protocol_->points();
+          ++protocols_ended_;
+          protocol_.reset();
         }
       } catch (const SimulationFault& e) {
         messages_.push_back(std::string("paused: ") + e.what());

@@ -15,7 +15,7 @@
 
 #include "app/command_queue.h"
 #include "app/snapshot_exchange.h"
-#include "sim/ramp_protocol.h"
+#include "sim/protocol_runner.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/surface_snapshot.h"
@@ -39,13 +39,24 @@ struct LoadCheckpoint {
 struct SaveScenario {
   std::string path;
 };
-/// Start a quasistatic ramp of lambda from the current state.
-struct StartRamp {
-  RampSpec spec;
+/// Run a protocol (a ramp, a load/unload cycle, mold then release, relax)
+/// from the current state: the scenario's protocol and mold sections say
+/// which; its other parameters are applied first.
+struct StartProtocol {
+  Scenario scenario;
 };
-struct StopRamp {};
-using SimCommand =
-    std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario, StartRamp, StopRamp>;
+struct StopProtocol {};
+/// Press a mold onto the layer now, its ridges lowered over
+/// kMoldLoweringSteps steps; it stays until ReleaseMold.
+struct PressMold {
+  MoldSpec mold;
+};
+struct ReleaseMold {};
+using SimCommand = std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario,
+                                StartProtocol, StopProtocol, PressMold, ReleaseMold>;
+
+/// Steps over which a mold pressed from the window lowers its ridges.
+inline constexpr int kMoldLoweringSteps = 600;
 
 /// One point of the energy history.
 struct HistoryPoint {
@@ -60,8 +71,12 @@ struct GuiSnapshot {
   double steps_per_second = 0;
   std::vector<HistoryPoint> history;
   std::vector<std::string> messages;  ///< errors and notices since the previous snapshot
-  bool ramp_running = false;
-  std::vector<RampPoint> ramp_points;  ///< of the current or last ramp
+  bool protocol_running = false;
+  std::string protocol_kind;          ///< of the current or last protocol
+  std::int64_t protocol_stage = 0, protocol_stages = 0;
+  std::vector<ProtocolPoint> protocol_points;  ///< of the current or last protocol
+  bool mold_pressed = false;
+  std::int64_t protocols_ended = 0;  ///< protocols finished or stopped so far
   std::int64_t serial = 0;    ///< counts published snapshots
 };
 
@@ -86,8 +101,11 @@ class SimulationWorker {
   void publish(double steps_per_second);
 
   std::unique_ptr<Simulation> sim_;
-  std::unique_ptr<RampProtocol> ramp_;
-  std::vector<RampPoint> last_ramp_;
+  std::unique_ptr<ProtocolRunner> protocol_;
+  std::vector<ProtocolPoint> last_points_;
+  std::string protocol_kind_;
+  std::int64_t protocols_ended_ = 0;
+  int mold_lowering_ = -1;  ///< steps since a window press, while lowering
   Scenario scenario_;
   CommandQueue<SimCommand> commands_;
   SnapshotExchange<GuiSnapshot> snapshots_;

@@ -16,7 +16,8 @@ cat > small.json <<'JSON'
 JSON
 timeout 180 xvfb-run -a -s "-screen 0 1280x720x24" "$sulci" --scenario small.json --script \
   "steps 100; lambda 0.6; field height; steps 20; pause; frames 5; screenshot shot.png; save state.ckpt; \
-   scenario saved.json; preset 3; frames 10; run; steps 10; scenario preset.json; frames 30; quit" > log.txt 2>&1
+   scenario saved.json; run; mold hex; steps 50; scenario molded.json; release; ramp 0.62 0.02; wait; \
+   scenario ramped.json; preset 3; frames 10; run; steps 10; scenario preset.json; frames 30; quit" > log.txt 2>&1
 rc=$?
 passed=0
 failed=0
@@ -31,6 +32,8 @@ check "the screenshot is 1280 x 720 (got $size)" "[ \"$size\" = ' 0 0 5 0 0 0 2 
 check "the screenshot is not blank" "[ \$(stat -c %s shot.png) -gt 40000 ]"
 check "the saved scenario has the new lambda" "grep -q '\"lambda_x\": 0.6' saved.json"
 check "the checkpoint holds the new lambda" "grep -aq '\"lambda_x\": 0.6' state.ckpt"
+check "the mold pressed from the script is in the scenario" "grep -q '\"pattern\": \"hex\"' molded.json"
+check "the scripted ramp ended at its target" "grep -q '\"lambda_x\": 0.62' ramped.json"
 check "the plane-strain preset loads (lambda_y = 1)" "grep -q '\"lambda_y\": 1.0' preset.json"
 check "the checkpoint renders headless" "\"$sulci\" render state.ckpt --out again.png --width 160 --height 120 2>/dev/null"
 check "a bad script is refused" "! \"$sulci\" --script 'jump 3' 2>/dev/null"

@@ -139,6 +139,8 @@ TEST(HexPrismMesh, CountsThatCannotCloseAreRefusedWithTheReason) {
     EXPECT_NE(std::string(e.what()).find("multiple of 3"), std::string::npos);
   }
   EXPECT_THROW(build_hex_prism_lattice(9, 5, 3, 1.0), std::invalid_argument);
+  // An odd multiple of 3 closes: the scenario accepts it.
+  EXPECT_NO_THROW(Simulation(hex_layer(9, 6, 3, 0.6, 0.0)));
   try {
     Simulation sim(hex_layer(8, 6, 3, 0.6, 0.0));
     FAIL() << "scenario with nx = 8 accepted";

@@ -120,7 +120,7 @@ TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
   s.protocol.increment = 0.03;
   s.protocol.tolerance = 1e-3;
   s.protocol.max_steps = 1000;
-  s.protocol.turn_steps = 2500;
+  s.protocol.hold_steps = 2500;
   s.run.steps = 1000000;
   Simulation sim(s);
   ProtocolRunner p(sim);
