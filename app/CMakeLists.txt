@@ -2,11 +2,12 @@
 # The window and the headless commands in one executable. GL is reached only
 # through the current context's GetProcAddress (GLFW's or OSMesa's).
 add_executable(sulci main.cpp run_command.cpp render_command.cpp movie_command.cpp frame_renderer.cpp
-                     frame_options_cli.cpp progress_bar.cpp output_folder.cpp sweep_command.cpp scan_command.cpp
-                     gui/gui_app.cpp gui/gui_script.cpp gui/sim_worker.cpp gui/protocol_panel.cpp gui/widgets.cpp)
+                     frame_options_cli.cpp progress_bar.cpp output_folder.cpp sweep_command.cpp scan_command.cpp export_command.cpp
+                     gui/gui_app.cpp gui/gui_script.cpp gui/sim_worker.cpp gui/protocol_panel.cpp gui/widgets.cpp gui/paper_presets.cpp)
 target_include_directories(sulci PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sulci PRIVATE SULCI_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_include_directories(sulci SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
-target_link_libraries(sulci PRIVATE sim render_offscreen CLI11::CLI11 PkgConfig::IMGUI PkgConfig::GLFW
+target_link_libraries(sulci PRIVATE sim render_offscreen CLI11::CLI11 PkgConfig::IMGUI PkgConfig::GLFW nlohmann_json::nlohmann_json
                                     Threads::Threads sulci_warnings)
 
 add_executable(sulci_bench bench_main.cpp)

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/export_command.h"
 #include "app/frame_options_cli.h"
 #include "app/gui/gui_app.h"
 #include "app/movie_command.h"
@@ -63,6 +64,11 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--out", movie_out, "Video file to write, e.g. movie.mp4")->required();
   movie_cmd->add_option("--fps", fps, "Frames per second (default 30)");
 
+  std::string export_ckpt, export_vtu;
+  CLI::App* export_cmd = app.add_subcommand("export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
+  export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
+  export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
+
   sulci::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "Expand a sweep spec into scenario files and a job list for GNU parallel or a Slurm array");
@@ -116,6 +122,7 @@ int main(int argc, char** argv) {
   }
   if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
   if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
+  if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
   if (scan_cmd->parsed()) return sulci::scan_command(scan);
   if (collect_cmd->parsed()) return sulci::collect_command(collect);
   if (gui.benchmark_seconds < 0 || gui.threads < 0) {

@@ -20,6 +20,7 @@ add_library(sim STATIC
   sulcus_analysis.cpp
   sweep_spec.cpp
   side_scan.cpp
+  vtu_export.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

@@ -164,15 +164,20 @@ SulcusAnalysis analyse_sulci(const std::vector<std::uint8_t>& mask, int nx, int 
 }
 
 std::vector<std::uint8_t> sulcus_mask(const Simulation& sim) {
-  // In-contact nodes placed where they are now: the surface folded into a
-  // sulcus lies under its line, so the line comes out thin.
+  // In-contact nodes and nodes sunk well below the mean surface, placed
+  // where they are now: the surface folded into a sulcus lies under its
+  // line, so the line comes out thin.
   const TetMesh& m = sim.mesh();
   const auto& flags = sim.contact_flags();
   const auto& x = sim.state().x;
   std::vector<std::uint8_t> mask(flags.size(), 0);
   const int s0 = m.first_surface_node();
+  double mean = 0.0;
+  for (std::size_t k = 0; k < flags.size(); ++k) mean += x[3 * (s0 + k) + 2];
+  mean /= double(flags.size());
+  const double deep = mean - kSulcusDepth * m.a;
   for (std::size_t k = 0; k < flags.size(); ++k) {
-    if (!flags[k]) continue;
+    if (!flags[k] && !(x[3 * (s0 + k) + 2] < deep)) continue;
     const double px = x[3 * (s0 + k)], py = x[3 * (s0 + k) + 1];
     const int i = int(std::floor(px / m.dx + 0.5)), j = int(std::floor(py / m.dy + 0.5));
     mask[std::size_t(((j % m.ny) + m.ny) % m.ny) * m.nx + std::size_t(((i % m.nx) + m.nx) % m.nx)] = 1;

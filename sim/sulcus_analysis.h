@@ -5,7 +5,8 @@
 /// a network (junctions joined into cycles, as on a honeycomb).
 ///
 /// The input is a mask on a periodic nx x ny raster of the box (1 where a
-/// sulcus runs: a surface node in self-contact lies there now). It is closed by one
+/// sulcus runs: a surface node in self-contact, or sunk well below the mean
+/// surface, lies there now). It is closed by one
 /// dilation, thinned to a one-node skeleton (Zhang-Suen, periodic), and
 /// stripped of spurs shorter than kSpur nodes. Junctions are clusters of
 /// skeleton nodes where three or more separate branches meet (crossing number); branches are what
@@ -34,6 +35,10 @@ struct SulcusAnalysis {
   std::vector<std::uint8_t> junction;  ///< 1 on junction nodes
 };
 
+/// Surface nodes this many lattice spacings below the mean surface count as
+/// in a sulcus even where its walls do not touch yet.
+inline constexpr double kSulcusDepth = 0.5;
+
 /// Spurs up to this many nodes long are pruned before classification.
 inline constexpr int kSpur = 2;
 
@@ -42,6 +47,7 @@ SulcusAnalysis analyse_sulci(const std::vector<std::uint8_t>& mask, int nx, int 
 
 /// The mask of a simulation's surface on an nx x ny raster of its box: the
 /// cells under surface nodes in self-contact at the last force evaluation
+/// or sunk more than kSulcusDepth a below the mean surface
 /// (placed where they are now, so the surface folded into a sulcus falls
 /// onto its line).
 std::vector<std::uint8_t> sulcus_mask(const Simulation& sim);

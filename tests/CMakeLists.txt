@@ -12,6 +12,7 @@ add_executable(sim_tests
   sim/sulcus_analysis_test.cpp
   sim/sweep_spec_test.cpp
   sim/tet_mesh_test.cpp
+  sim/vtu_export_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main sulci_warnings)

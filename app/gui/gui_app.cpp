@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "app/gui/gui_script.h"
+#include "app/gui/paper_presets.h"
 #include "app/gui/protocol_panel.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/widgets.h"
@@ -36,48 +37,6 @@ Scenario interactive_scenario() {
   s.mesh.nz = 9;
   s.perturbation.amplitude = 1e-2;
   return s;
-}
-
-// lambda_x with lambda_x sqrt(lambda_y) = measure on the line lambda_y = 1 + r (lambda_x - 1).
-double lambda_x_for_measure(double measure, double ratio) {
-  double lo = 0.05, hi = 1.0;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (mid * std::sqrt(1.0 + ratio * (mid - 1.0)) < measure ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-// One-click starting points for teaching, each with what to watch for.
-struct Preset {
-  const char* name;
-  const char* watch;
-  Scenario scenario;
-};
-
-std::vector<Preset> teaching_presets() {
-  std::vector<Preset> p;
-  Scenario base = interactive_scenario();
-  p.push_back({"Sulcify (lambda 0.54)", "Watch the flat surface fold into sulci within about a minute.", base});
-  Scenario fig1;
-  p.push_back({"Paper Fig. 1 start (96 x 96 x 13)",
-               "The paper's start at interactive size: sulci form near step 3000; then ramp towards 0.73.", fig1});
-  Scenario soft = base;
-  soft.material.K = 2.0;
-  p.push_back({"Compressible, K = 2 mu (Fig. 5a)", "Sulci join into a connected network of hexagons.", soft});
-  for (double ratio : {0.0, 0.5, 0.85}) {
-    Scenario a = base;
-    a.load.lambda_x = lambda_x_for_measure(0.4, ratio);
-    a.load.lambda_y = 1.0 + ratio * (a.load.lambda_x - 1.0);
-    const char* name = ratio == 0.0 ? "Plane strain, eps_y/eps_x = 0 (Fig. 4)"
-                       : ratio == 0.5 ? "eps_y/eps_x = 0.5 (Fig. 4)"
-                                      : "eps_y/eps_x = 0.85 (Fig. 4)";
-    const char* watch = ratio == 0.0   ? "Straight stripes, perpendicular to x."
-                        : ratio == 0.5 ? "Stripes that start to break up."
-                                       : "Mostly Y-shaped junctions.";
-    p.push_back({name, watch, a});
-  }
-  return p;
 }
 
 struct MessageLog {
@@ -160,7 +119,8 @@ int run_gui(const GuiOptions& o) {
       std::fprintf(stderr, "sulci: %s\n", e.what());
       exit_code = 2;
     }
-    const std::vector<Preset> presets = teaching_presets();
+    std::string preset_error;
+    const std::vector<Preset> presets = teaching_presets(interactive_scenario(), &preset_error);
     RenderSettings settings;
     settings.caption = false;  // the panel shows the figures
     settings.samples = 0;      // software GL (Xvfb, llvmpipe) cannot afford multisampling at 30 fps
@@ -171,6 +131,7 @@ int run_gui(const GuiOptions& o) {
     std::int64_t seed = scenario.perturbation.seed, first_step = -1;
     float strain_ratio = 1.0f;
     ProtocolPanel protocols;
+    if (!o.scenario_path.empty()) protocols.take_settings(scenario);
     std::int64_t wait_protocols_ended = -1;
     char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
          record_dir[256] = "sulci_frames";
@@ -192,9 +153,15 @@ int run_gui(const GuiOptions& o) {
       worker->commands().push(ResetSimulation{});
       isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
       if (!isotropic) strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
+      // The paper's experiments run their protocol from the fresh layer.
+      if (p.scenario.protocol.kind != "steps") {
+        worker->commands().push(StartProtocol{edit});
+        wait_protocols_ended = worker->snapshots().front().protocols_ended + 1;
+      }
       framed = false;
-      log.add(std::string(p.name) + ": " + p.watch);
+      log.add(p.name + ": " + p.watch);
     };
+    if (!preset_error.empty()) log.add("error: " + preset_error);
     auto save_frame = [&](const std::string& path, int w, int h) {
       try {
         write_png(path, {w, h, renderer->read_pixels(w, h)});
@@ -255,11 +222,15 @@ int run_gui(const GuiOptions& o) {
       ImGui::Text("residual %.3g   contacts %lld   inverted %lld", d.residual, static_cast<long long>(d.contacts),
                   static_cast<long long>(d.inverted));
       ImGui::Text("dt %.4g   recoveries %lld", d.dt, static_cast<long long>(d.recoveries));
+      ImGui::Text("sulci: %d I   %d Y   %d networks   %d junctions", d.sulci.I, d.sulci.Y, d.sulci.networks,
+                  d.sulci.junctions);
+      tip("Sulci found from self-contact: I = a line without junction, Y = a triple junction on a tree, network = "
+          "junctions joined into cycles");
 
       if (ImGui::CollapsingHeader("Presets")) {
         for (const Preset& p : presets) {
-          if (ImGui::Button(p.name)) load_preset(p);
-          tip(p.watch);
+          if (ImGui::Button(p.name.c_str())) load_preset(p);
+          tip(p.watch.c_str());
         }
       }
       if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/gui/widgets.h"
@@ -21,6 +22,20 @@ Scenario ProtocolPanel::protocol_scenario(const Scenario& edit, const std::strin
   s.protocol.strain_ratio = ratio;
   s.mold = mold_spec(pattern ? "hex" : "square");
   return s;
+}
+
+void ProtocolPanel::take_settings(const Scenario& s) {
+  const ProtocolSpec& p = s.protocol;
+  target = float(p.target);
+  increment = float(p.increment);
+  tolerance = float(p.tolerance);
+  max_steps = int(std::min<std::int64_t>(p.max_steps, 1000000));
+  turn = float(p.turn);
+  if (p.hold_steps > 0) hold_steps = int(std::min<std::int64_t>(p.hold_steps, 1000000));
+  mold_steps = int(std::min<std::int64_t>(p.mold_steps, 1000000));
+  if (s.mold.pattern != "none") pattern = s.mold.pattern == "hex" ? 1 : 0;
+  spacing = float(s.mold.spacing);
+  depth = float(s.mold.depth);
 }
 
 MoldSpec ProtocolPanel::mold_spec(const std::string& name) const {

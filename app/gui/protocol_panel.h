@@ -22,6 +22,9 @@ class ProtocolPanel {
   Scenario protocol_scenario(const Scenario& edit, const std::string& kind, double ratio) const;
   MoldSpec mold_spec(const std::string& pattern) const;
 
+  /// Start from a scenario file's protocol and mold settings.
+  void take_settings(const Scenario& s);
+
   // Settings, also set by the window's script.
   float target = 0.67f, increment = 0.005f, tolerance = 0.02f, turn = 0.54f;
   int max_steps = 2000, hold_steps = 4000, mold_steps = 1500;  ///< hold_steps: a cycle's turn

@@ -77,6 +77,13 @@ expect_error 2 "protocol.turn < load.lambda_x" "$sulci" run ramp.json --out bad_
   --set protocol.turn=0.9
 expect_error 2 "needs a mold" "$sulci" run ramp.json --out bad_mold --set protocol.kind=mold
 
+# VTU export of a saved state; bad input named.
+"$sulci" export ramp_full/state.ckpt --vtu state.vtu 2>/dev/null
+check "export writes a VTU grid with one cell per tetrahedron" grep -q 'NumberOfCells="960"' state.vtu
+printf 'junk' > junk.ckpt
+expect_error 2 "not a Sulci checkpoint" "$sulci" export junk.ckpt --vtu x.vtu
+expect_error 2 "cannot" "$sulci" export ramp_full/state.ckpt --vtu /nonexistent-dir/x.vtu
+
 # A side scan runs each cell and names the lowest.
 "$sulci" scan ramp.json --sides 1.5,2,2.5 --out scan --set protocol.kind=relax --set protocol.max_steps=20 \
   2> scan.log || true

@@ -17,7 +17,7 @@ JSON
 timeout 180 xvfb-run -a -s "-screen 0 1280x720x24" "$sulci" --scenario small.json --script \
   "steps 100; lambda 0.6; field height; steps 20; pause; frames 5; screenshot shot.png; save state.ckpt; \
    scenario saved.json; run; mold hex; steps 50; scenario molded.json; release; ramp 0.62 0.02; wait; \
-   scenario ramped.json; preset 3; frames 10; run; steps 10; scenario preset.json; frames 30; quit" > log.txt 2>&1
+   scenario ramped.json; preset 4; frames 10; run; steps 10; scenario preset.json; frames 30; quit" > log.txt 2>&1
 rc=$?
 passed=0
 failed=0
@@ -35,6 +35,8 @@ check "the checkpoint holds the new lambda" "grep -aq '\"lambda_x\": 0.6' state.
 check "the mold pressed from the script is in the scenario" "grep -q '\"pattern\": \"hex\"' molded.json"
 check "the scripted ramp ended at its target" "grep -q '\"lambda_x\": 0.62' ramped.json"
 check "the plane-strain preset loads (lambda_y = 1)" "grep -q '\"lambda_y\": 1.0' preset.json"
+check "the paper's Fig. 4 preset runs its ramp" "grep -q '\"kind\": \"ramp\"' preset.json"
+check "the preset is sized for the window" "grep -q '\"nx\": 64' preset.json"
 check "the checkpoint renders headless" "\"$sulci\" render state.ckpt --out again.png --width 160 --height 120 2>/dev/null"
 check "a bad script is refused" "! \"$sulci\" --script 'jump 3' 2>/dev/null"
 [ $failed -eq 0 ] || cat log.txt

@@ -1,0 +1,26 @@
+#include "app/export_command.h"
+
+#include <cstdio>
+
+#include "sim/atomic_file.h"
+#include "sim/checkpoint.h"
+#include "sim/vtu_export.h"
+
+namespace sulci {
+
+int export_command(const std::string& checkpoint, const std::string& vtu_path) {
+  try {
+    const Checkpoint c = load_checkpoint(checkpoint);
+    Simulation sim(c.scenario);
+    sim.restore(c.state);
+    sim.evaluate_forces();  // fills the self-contact flags
+    write_vtu(vtu_path, sim);
+    std::fprintf(stderr, "sulci export: wrote %s (%zu tetrahedra)\n", vtu_path.c_str(), sim.mesh().tets.size());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sulci export: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace sulci
