@@ -69,9 +69,52 @@ int bench_contact(const std::string& path, int repeats, int steps) {
   return 0;
 }
 
+// Steps and seconds each minimiser needs to bring the same out-of-equilibrium
+// layer (thickened by 10 %, surface roughened by 0.2 a, at lambda = 0.8 where
+// the flat state is the minimum) within 0.1 % of the relaxed energy U_ref.
+int bench_relax(int nx, int ny, int nz) {
+  std::printf("sulci_bench --relax: %d x %d x %d nodes, lambda 0.8, 2 threads; energy checked every 10 steps\n", nx,
+              ny, nz);
+  std::printf("%-10s %10s %10s %14s\n", "minimiser", "steps", "seconds", "U/U_ref - 1");
+  omp_set_num_threads(2);
+  for (const char* integrator : {"damped", "fire"}) {
+    sulci::Scenario s;
+    s.mesh.nx = nx;
+    s.mesh.ny = ny;
+    s.mesh.nz = nz;
+    s.load.lambda_x = s.load.lambda_y = 0.8;
+    s.perturbation.amplitude = 0.2;
+    s.dynamics.integrator = integrator;
+    sulci::Simulation sim(s);
+    sulci::DynamicState st = sim.state();
+    for (std::size_t n = 0; n < st.x.size(); n += 3) st.x[n + 2] *= 1.1;
+    sim.restore(st);
+    const auto start = std::chrono::steady_clock::now();
+    double excess = 1.0;
+    while (sim.step_count() < 400000) {
+      sim.advance(10);
+      const sulci::Diagnostics d = sim.diagnostics();
+      excess = d.energy / d.energy_ref - 1.0;
+      if (excess < 1e-3) break;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-10s %10lld %10.1f %14.2e\n", integrator, static_cast<long long>(sim.step_count()), seconds, excess);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--relax") {
+    int dims[3] = {96, 96, 13};
+    for (int i = 2; i < argc && i < 5; ++i) dims[i - 2] = std::atoi(argv[i]);
+    if (dims[0] < 4 || dims[1] < 4 || dims[2] < 2) {
+      std::fprintf(stderr, "usage: sulci_bench --relax [NX NY NZ]\n");
+      return 2;
+    }
+    return bench_relax(dims[0], dims[1], dims[2]);
+  }
   int nx = 100, ny = 100, nz = 21, repeats = 7, steps = 5;
   std::string state;
   for (int i = 1; i + 1 < argc; i += 2) {
