@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/analyse_command.h"
 #include "app/export_command.h"
 #include "app/frame_options_cli.h"
 #include "app/gui/gui_app.h"
@@ -69,6 +70,15 @@ int main(int argc, char** argv) {
   export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
   export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
 
+  sulci::AnalyseOptions analyse;
+  CLI::App* analyse_cmd = app.add_subcommand(
+      "analyse", "Sulcus counts, spacing, a surface profile and energy maps of a saved state (state.ckpt)");
+  analyse_cmd->add_option("state", analyse.checkpoint, "Checkpoint written by sulci run")->required();
+  analyse_cmd->add_option("--out", analyse.out_dir, "Output folder")->required();
+  analyse_cmd->add_option("--profile-y", analyse.profile_y, "Reference y of the profile line in units of h (default: mid-box)");
+  analyse_cmd->add_option("--map-scale", analyse.map_scale, "Pixels per column cell in energy_map.png (1 to 64; default 4)");
+  analyse_cmd->add_flag("--force", analyse.force, "Write into an output folder that already holds files");
+
   sulci::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
       "sweep", "Expand a sweep spec into scenario files and a job list for GNU parallel or a Slurm array");
@@ -123,6 +133,7 @@ int main(int argc, char** argv) {
   if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
   if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
   if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
+  if (analyse_cmd->parsed()) return sulci::analyse_command(analyse);
   if (scan_cmd->parsed()) return sulci::scan_command(scan);
   if (collect_cmd->parsed()) return sulci::collect_command(collect);
   if (gui.benchmark_seconds < 0 || gui.threads < 0) {

@@ -21,6 +21,7 @@ add_library(sim STATIC
   sweep_spec.cpp
   side_scan.cpp
   vtu_export.cpp
+  surface_analysis.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

@@ -10,6 +10,7 @@ add_executable(sim_tests
   sim/side_scan_test.cpp
   sim/simulation_test.cpp
   sim/sulcus_analysis_test.cpp
+  sim/surface_analysis_test.cpp
   sim/sweep_spec_test.cpp
   sim/tet_mesh_test.cpp
   sim/vtu_export_test.cpp

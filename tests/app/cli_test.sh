@@ -84,6 +84,16 @@ printf 'junk' > junk.ckpt
 expect_error 2 "not a Sulci checkpoint" "$sulci" export junk.ckpt --vtu x.vtu
 expect_error 2 "cannot" "$sulci" export ramp_full/state.ckpt --vtu /nonexistent-dir/x.vtu
 
+# Analysis of a saved state: every file, numbers in them.
+"$sulci" analyse full/state.ckpt --out analysed 2>/dev/null
+check "analyse writes its five files" test -s analysed/analysis.json -a -s analysed/profile.csv -a -s analysed/energy_map.csv \
+  -a -s analysed/energy_map.png -a -s analysed/energy_depth.csv
+check "the energy map has one row per column cell" test "$(wc -l < analysed/energy_map.csv)" -eq 257
+check "the depth profile has one row per element layer" test "$(wc -l < analysed/energy_depth.csv)" -eq 5
+check "analysis.json holds the spacing" grep -q '"spacing_over_h"' analysed/analysis.json
+expect_error 2 "--map-scale = 0 is invalid" "$sulci" analyse full/state.ckpt --out analysed2 --map-scale 0
+expect_error 2 "already holds files" "$sulci" analyse full/state.ckpt --out analysed
+
 # A side scan runs each cell and names the lowest.
 "$sulci" scan ramp.json --sides 1.5,2,2.5 --out scan --set protocol.kind=relax --set protocol.max_steps=20 \
   2> scan.log || true
