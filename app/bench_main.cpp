@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/checkpoint.h"
+#include "sim/cube_kernel.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -135,23 +136,40 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!state.empty()) return bench_contact(state, repeats, steps);
+  // The reference pass and the fast cube kernel, side by side in one run.
   sulci::Scenario s;
   s.mesh.nx = nx;
   s.mesh.ny = ny;
   s.mesh.nz = nz;
   sulci::Simulation sim(s);
+  sulci::Scenario sf = s;
+  sf.dynamics.kernel = "fast";
+  sulci::Simulation fast(sf);
+  sulci::CubeKernel kernel(fast.mesh());
+  kernel.set_shapes(fast.grown_shapes(), fast.material());
+  std::vector<double> f(fast.state().x.size());
   const double tets = double(sim.mesh().tets.size());
   std::printf("sulci_bench: %d x %d x %d nodes, %.0f tetrahedra, median of %d repeats of %d steps\n", nx,
               ny, nz, tets, repeats, steps);
-  std::printf("%-28s %8s %14s\n", "benchmark", "threads", "ns/tet/step");
+  std::printf("%-34s %8s %14s\n", "benchmark", "threads", "ns/tet/step");
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     const double force = median_seconds(repeats, [&] {
       for (int i = 0; i < steps; ++i) sim.evaluate_forces();
     });
     const double step = median_seconds(repeats, [&] { sim.advance(steps); });
-    std::printf("%-28s %8d %14.2f\n", "force pass (elastic)", threads, force / steps / tets * 1e9);
-    std::printf("%-28s %8d %14.2f\n", "whole step (damped)", threads, step / steps / tets * 1e9);
+    const double fast_force = median_seconds(repeats, [&] {
+      for (int i = 0; i < steps; ++i) {
+        std::fill(f.begin(), f.end(), 0.0);
+        kernel.add_forces(fast.state().x.data(), f.data());
+      }
+    });
+    const double fast_step = median_seconds(repeats, [&] { fast.advance(steps); });
+    std::printf("%-34s %8d %14.2f\n", "force pass, reference (double)", threads, force / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "force pass, fast cube kernel", threads, fast_force / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, reference", threads, step / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, fast", threads, fast_step / steps / tets * 1e9);
   }
+  std::printf("fast kernel's own storage: %.1f bytes per tetrahedron\n", kernel.bytes_per_tet());
   return 0;
 }

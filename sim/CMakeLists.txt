@@ -22,6 +22,7 @@ add_library(sim STATIC
   side_scan.cpp
   vtu_export.cpp
   surface_analysis.cpp
+  cube_kernel.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim

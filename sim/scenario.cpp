@@ -144,6 +144,10 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       choice("dynamics.integrator",
              "energy minimiser: the supplement's damped dynamics, or FIRE 2.0 (ignores gamma)",
              &s.dynamics.integrator, {"damped", "fire"}),
+      choice("dynamics.kernel",
+             "force pass of the steps: double-precision reference, or the single-precision cube kernel "
+             "(rect mesh, no viscosity; energies stay double)",
+             &s.dynamics.kernel, {"reference", "fast"}),
       number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor, 0, 10, true),
       number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0, 1e6),
       number("perturbation.amplitude", "largest random vertical surface displacement, in units of a",
@@ -206,6 +210,10 @@ void validate(const Scenario& s_in) {
     throw ScenarioError("mesh.nx = " + std::to_string(s.mesh.nx) +
                         " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
                         "across the seam; allowed: a multiple of 3 in [6, 4095]");
+  if (s.dynamics.kernel == "fast" && (hex || s.material.eta > 0.0))
+    throw ScenarioError("dynamics.kernel = \"fast\" is invalid with " +
+                        std::string(hex ? "mesh.kind = \"hex\"" : "material.eta > 0") +
+                        "; allowed: the rect mesh without viscosity, or \"reference\"");
   if (s.protocol.kind == "mold" && s.mold.pattern == "none")
     throw ScenarioError("protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);

@@ -33,6 +33,12 @@ Simulation::~Simulation() = default;
 void Simulation::apply_parameters() {
   params_.material = {scenario_.material.mu, scenario_.material.K};
   params_.eta = scenario_.material.eta;
+  if (scenario_.dynamics.kernel == "fast") {
+    if (!fast_) fast_ = std::make_unique<CubeKernel>(mesh_);
+    if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material);
+  } else {
+    fast_.reset();
+  }
   const double a = scenario_.mesh.a;
   mass_ = a * a * a;
   gamma_ = scenario_.dynamics.gamma * mass_;
@@ -71,6 +77,7 @@ void Simulation::set_stretch(double lambda_x, double lambda_y) {
   state_.lambda_x = lambda_x;
   state_.lambda_y = lambda_y;
   shapes_ = grow_shapes(mesh_, Eigen::Vector3d(1.0 / lambda_x, 1.0 / lambda_y, 1.0));
+  if (fast_) fast_->set_shapes(shapes_, params_.material);
 }
 
 void Simulation::reset_homogeneous(bool perturb) {
@@ -96,10 +103,13 @@ double Simulation::reference_energy() const {
   return homogeneous_energy_density(params_.material, state_.lambda_x, state_.lambda_y) * volume;
 }
 
-void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally) {
+void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step) {
   std::fill(force_.begin(), force_.end(), 0.0);
-  last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
-                                      force_.data(), tally, &batch_energy_);
+  if (for_step && fast_ && !tally)
+    last_inverted_ = fast_->add_forces(state_.x.data(), force_.data());
+  else
+    last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
+                                        force_.data(), tally, &batch_energy_);
   if (contact_) contact_->add_forces(state_.x.data(), force_.data(), contact_tally);
   mold_energy_ = mold_ ? mold_->add_forces(state_.x.data(), force_.data()) : 0.0;
 }
@@ -239,7 +249,7 @@ double Simulation::advance(std::int64_t n) {
   const std::int64_t target = state_.step + n;
   while (state_.step < target) {
     if (state_.step % kGoodStateEvery == 0 || last_good_.x.empty()) last_good_ = state_;
-    compute_forces(nullptr, nullptr);
+    compute_forces(nullptr, nullptr, true);
     residual = integrate();
     // integrate() reports the residual of the forces it used: a fault in them
     // means the step just taken is bad too.

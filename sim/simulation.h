@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/contact_model.h"
+#include "sim/cube_kernel.h"
 #include "sim/elastic_forces.h"
 #include "sim/mold_stamp.h"
 #include "sim/sulcus_analysis.h"
@@ -163,7 +164,9 @@ class Simulation {
   const ContactModel* contact() const { return contact_.get(); }
 
  private:
-  void compute_forces(ElasticTally* tally, ContactTally* contact_tally);
+  /// Forces at the current state; `for_step` lets the fast kernel serve
+  /// (energies, diagnostics and checks keep the reference pass).
+  void compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step = false);
   /// Material, time step, damping and contact from scenario_.
   void apply_parameters();
   double integrate();
@@ -188,6 +191,7 @@ class Simulation {
   std::vector<double> batch_energy_;
   std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
   std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
+  std::unique_ptr<CubeKernel> fast_;       ///< dynamics.kernel = "fast"; refers to mesh_
   double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;
   DynamicState last_good_;
