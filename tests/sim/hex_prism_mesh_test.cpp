@@ -14,6 +14,7 @@
 #include "sim/layer_mesh.h"
 #include "sim/simulation.h"
 #include "sim/tet_mesh.h"
+#include "mesh_checks.h"
 #include "test_scenarios.h"
 
 namespace sulci {
@@ -63,28 +64,7 @@ TEST(HexPrismMesh, CountsVolumeAndShapesMatchTheTriangularLattice) {
 }
 
 TEST(HexPrismMesh, FacesAreSharedByTwoTetsExceptTopAndBottom) {
-  const int nx = 6, ny = 4, nz = 4;
-  const TetMesh m = build_hex_prism_lattice(nx, ny, nz, 1.0);
-  std::map<std::array<int, 3>, int> faces;
-  for (const Tet& t : m.tets)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f{};
-      int k = 0;
-      for (int v = 0; v < 4; ++v)
-        if (v != skip) f[k++] = t.node[v];
-      std::sort(f.begin(), f.end());
-      ++faces[f];
-    }
-  int boundary = 0;
-  for (const auto& [f, count] : faces) {
-    ASSERT_LE(count, 2);
-    if (count == 1) {
-      ++boundary;
-      const int k0 = f[0] / (nx * ny), k1 = f[1] / (nx * ny), k2 = f[2] / (nx * ny);
-      EXPECT_TRUE(k0 == k1 && k1 == k2 && (k0 == 0 || k0 == nz - 1));
-    }
-  }
-  EXPECT_EQ(boundary, 2 * 2 * nx * ny);
+  testing::expect_faces_shared_except_top_and_bottom(build_hex_prism_lattice(6, 4, 4, 1.0));
 }
 
 TEST(HexPrismMesh, BatchesOfOneColourShareNoNodeAndSurfaceTilesTheTop) {
@@ -168,21 +148,9 @@ TEST(HexPrismMesh, HomogeneousStateIsInEquilibriumWithTheAnalyticEnergy) {
 
 TEST(HexPrismMesh, MeshForcesAreMinusGradientOfTotalEnergyAcrossTheSeam) {
   Simulation sim(hex_layer(6, 4, 4, 0.7, 0.3));
-  const DynamicState base = sim.state();
-  const std::vector<double> f = sim.evaluate_forces();
   const auto& m = sim.mesh();
-  for (int node : {m.node_index(0, 1, 1), m.node_index(5, 0, 2), m.node_index(5, 3, 3), m.node_index(2, 2, 1)})
-    for (int d = 0; d < 3; ++d) {
-      const double h = 1e-6;
-      DynamicState p = base, q = base;
-      p.x[3 * node + d] += h;
-      q.x[3 * node + d] -= h;
-      sim.restore(p);
-      const double ep = sim.diagnostics().energy;
-      sim.restore(q);
-      const double eq = sim.diagnostics().energy;
-      EXPECT_NEAR(f[3 * node + d], -(ep - eq) / (2 * h), 1e-6) << "node " << node << " dim " << d;
-    }
+  testing::expect_forces_are_minus_energy_gradient(
+      sim, {m.node_index(0, 1, 1), m.node_index(5, 0, 2), m.node_index(5, 3, 3), m.node_index(2, 2, 1)});
 }
 
 TEST(HexPrismMesh, MirroredPerturbationAcrossARowGivesTheMirroredResult) {

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/homogeneous_state.h"
+#include "mesh_checks.h"
 #include "test_scenarios.h"
 
 namespace sulci {
@@ -67,23 +68,10 @@ TEST(Simulation, LayerReleasedFromNonEquilibriumRelaxesToReferenceEnergy) {
 
 TEST(Simulation, MeshForcesAreMinusGradientOfTotalEnergyAcrossTheSeam) {
   Simulation sim(small_layer(6, 6, 4, 0.7, 0.3));
-  const DynamicState base = sim.state();
-  const std::vector<double> f = sim.evaluate_forces();
   const auto& m = sim.mesh();
   // Nodes on the x and y seams, an interior node and a surface corner.
-  for (int node : {m.node_index(0, 2, 1), m.node_index(5, 0, 2), m.node_index(2, 3, 1),
-                   m.node_index(5, 5, 3)})
-    for (int d = 0; d < 3; ++d) {
-      const double h = 1e-6;
-      DynamicState p = base, q = base;
-      p.x[3 * node + d] += h;
-      q.x[3 * node + d] -= h;
-      sim.restore(p);
-      const double ep = sim.diagnostics().energy;
-      sim.restore(q);
-      const double eq = sim.diagnostics().energy;
-      EXPECT_NEAR(f[3 * node + d], -(ep - eq) / (2 * h), 1e-6) << "node " << node << " dim " << d;
-    }
+  testing::expect_forces_are_minus_energy_gradient(
+      sim, {m.node_index(0, 2, 1), m.node_index(5, 0, 2), m.node_index(2, 3, 1), m.node_index(5, 5, 3)});
 }
 
 // Runs `steps` and returns the positions.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh_checks.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <map>
@@ -52,29 +54,7 @@ TEST(TetMesh, ElementShapesMatchTheirUnwrappedVertexPositions) {
 }
 
 TEST(TetMesh, FacesAreSharedByTwoTetsExceptTopAndBottom) {
-  const int nx = 6, ny = 4, nz = 4;
-  const TetMesh m = build_rect_lattice(nx, ny, nz, 1.0);
-  std::map<std::array<int, 3>, int> faces;
-  for (const Tet& t : m.tets)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f{};
-      int k = 0;
-      for (int v = 0; v < 4; ++v)
-        if (v != skip) f[k++] = t.node[v];
-      std::sort(f.begin(), f.end());
-      ++faces[f];
-    }
-  int boundary = 0;
-  for (const auto& [f, count] : faces) {
-    ASSERT_LE(count, 2);
-    if (count == 1) {
-      ++boundary;
-      // A boundary face lies wholly in the base or the top layer.
-      const int k0 = f[0] / (nx * ny), k1 = f[1] / (nx * ny), k2 = f[2] / (nx * ny);
-      EXPECT_TRUE(k0 == k1 && k1 == k2 && (k0 == 0 || k0 == nz - 1));
-    }
-  }
-  EXPECT_EQ(boundary, 2 * 2 * nx * ny);
+  testing::expect_faces_shared_except_top_and_bottom(build_rect_lattice(6, 4, 4, 1.0));
 }
 
 TEST(TetMesh, BatchesOfOneColourShareNoNode) {
