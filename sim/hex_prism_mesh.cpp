@@ -33,20 +33,9 @@ TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x, 
     throw std::invalid_argument("mesh.ny = " + std::to_string(ny) +
                                 " is invalid for mesh.kind \"hex\": must be even and at least 4 (offset rows "
                                 "must close across the periodic seam)");
-  if (nz < 2) throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
-  if (!(a > 0.0)) throw std::invalid_argument("mesh.a must be positive");
   if (!(box_x >= 0.0) || !(box_y >= 0.0)) throw std::invalid_argument("the box sides must be positive");
-
-  TetMesh m;
-  m.nx = nx;
-  m.ny = ny;
-  m.nz = nz;
-  m.a = a;
-  m.box_x = box_x > 0.0 ? box_x : nx * a;
-  m.box_y = box_y > 0.0 ? box_y : ny * a * std::sqrt(3.0) / 2.0;
-  m.dx = m.box_x / nx;
-  m.dy = m.box_y / ny;
-  m.volume = m.box_x * m.box_y * (nz - 1) * a;
+  TetMesh m = empty_layer_mesh(nx, ny, nz, a, box_x > 0.0 ? box_x : nx * a,
+                               box_y > 0.0 ? box_y : ny * a * std::sqrt(3.0) / 2.0);
 
   m.rest.resize(3 * std::size_t(m.num_nodes()));
   for (int k = 0; k < nz; ++k)

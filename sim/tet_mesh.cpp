@@ -30,26 +30,31 @@ std::uint8_t intern_shape(TetMesh& m, const Eigen::Matrix3d& X) {
   return std::uint8_t(m.shapes.size() - 1);
 }
 
+TetMesh empty_layer_mesh(int nx, int ny, int nz, double a, double box_x, double box_y) {
+  if (nz < 2) throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
+  if (!(a > 0.0)) throw std::invalid_argument("mesh.a must be positive");
+  if (!(box_x > 0.0) || !(box_y > 0.0)) throw std::invalid_argument("the box sides must be positive");
+  TetMesh m;
+  m.nx = nx;
+  m.ny = ny;
+  m.nz = nz;
+  m.a = a;
+  m.box_x = box_x;
+  m.box_y = box_y;
+  m.dx = box_x / nx;
+  m.dy = box_y / ny;
+  m.volume = box_x * box_y * (nz - 1) * a;
+  return m;
+}
+
 TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x, double box_y) {
   if (nx < 4 || ny < 4 || nx % 2 || ny % 2)
     throw std::invalid_argument("mesh.nx and mesh.ny must be even and at least 4 (got " +
                                 std::to_string(nx) + " x " + std::to_string(ny) +
                                 "): the reflected 5-tetrahedron split must close across the "
                                 "periodic seam");
-  if (nz < 2) throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
-  if (!(a > 0.0)) throw std::invalid_argument("mesh.a must be positive");
   if (!(box_x >= 0.0) || !(box_y >= 0.0)) throw std::invalid_argument("the box sides must be positive");
-
-  TetMesh m;
-  m.nx = nx;
-  m.ny = ny;
-  m.nz = nz;
-  m.a = a;
-  m.box_x = box_x > 0.0 ? box_x : nx * a;
-  m.box_y = box_y > 0.0 ? box_y : ny * a;
-  m.dx = m.box_x / nx;
-  m.dy = m.box_y / ny;
-  m.volume = m.box_x * m.box_y * (nz - 1) * a;
+  TetMesh m = empty_layer_mesh(nx, ny, nz, a, box_x > 0.0 ? box_x : nx * a, box_y > 0.0 ? box_y : ny * a);
   const Eigen::Vector3d spacing(m.dx, m.dy, a);
 
   m.rest.resize(3 * std::size_t(m.num_nodes()));

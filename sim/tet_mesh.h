@@ -83,6 +83,11 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x = 0.0,
 /// box defaults to nx a x ny a sqrt(3)/2.
 TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x = 0.0, double box_y = 0.0);
 
+/// A mesh with its counts, spacing, box (both sides > 0) and volume set and
+/// no nodes or elements yet: the common start of the lattice builders.
+/// Throws std::invalid_argument for nz < 2 or a non-positive a or side.
+TetMesh empty_layer_mesh(int nx, int ny, int nz, double a, double box_x, double box_y);
+
 /// Index of a reference shape in m.shapes, added when new (shapes equal
 /// to 1e-12 relative are one).
 std::uint8_t intern_shape(TetMesh& m, const Eigen::Matrix3d& X);
