@@ -79,16 +79,7 @@ TEST(HexPrismMesh, BatchesOfOneColourShareNoNodeAndSurfaceTilesTheTop) {
       for (int n : mine) EXPECT_TRUE(seen.insert(n).second) << "colour " << c << " node " << n;
     }
   }
-  double area = 0.0;
-  for (const SurfaceTriangle& tri : m.surface) {
-    Eigen::Vector3d p[3];
-    for (int v = 0; v < 3; ++v)
-      p[v] = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * tri.node[v]]) + image_offset(m, tri.image, v);
-    const double z = (p[1] - p[0]).cross(p[2] - p[0]).z();
-    EXPECT_GT(z, 0.0);
-    area += 0.5 * z;
-  }
-  EXPECT_NEAR(area, m.box_x * m.box_y, 1e-9);
+  testing::expect_surface_tiles_top_counter_clockwise(m);
 }
 
 // Reflections across lattice lines keep the three-colouring, so the mesh is

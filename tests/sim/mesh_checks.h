@@ -2,6 +2,8 @@
 // Checks every mesh layout must pass, shared by the rect and hex mesh tests.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -36,6 +38,24 @@ inline void expect_faces_shared_except_top_and_bottom(const TetMesh& m) {
     }
   }
   EXPECT_EQ(boundary, 2 * int(m.surface.size()));
+}
+
+/// The top surface's triangles lie on the top layer, run counter-clockwise
+/// seen from above and tile the periodic box exactly once.
+inline void expect_surface_tiles_top_counter_clockwise(const TetMesh& m) {
+  double area = 0.0;
+  for (const SurfaceTriangle& tri : m.surface) {
+    Eigen::Vector3d p[3];
+    for (int v = 0; v < 3; ++v) {
+      ASSERT_GE(tri.node[std::size_t(v)], m.first_surface_node());
+      p[v] = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * std::size_t(tri.node[std::size_t(v)])]) +
+             image_offset(m, tri.image, v);
+    }
+    const double z = (p[1] - p[0]).cross(p[2] - p[0]).z();
+    EXPECT_GT(z, 0.0);
+    area += 0.5 * z;
+  }
+  EXPECT_NEAR(area, m.box_x * m.box_y, 1e-9 * m.box_x * m.box_y);
 }
 
 /// The simulation's forces at `nodes` equal minus the central difference of

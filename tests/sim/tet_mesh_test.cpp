@@ -108,19 +108,7 @@ TEST(TetMesh, MeshIsSymmetricUnderReflectionsInXYZ) {
 }
 
 TEST(TetMesh, SurfaceTrianglesTileTheTopFaceCounterClockwise) {
-  const TetMesh m = build_rect_lattice(4, 6, 3, 1.0);
-  double area = 0.0;
-  for (const SurfaceTriangle& tri : m.surface) {
-    Eigen::Vector3d p[3];
-    for (int v = 0; v < 3; ++v) {
-      ASSERT_GE(tri.node[v], m.first_surface_node());
-      p[v] = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * tri.node[v]]) + image_offset(m, tri.image, v);
-    }
-    const double z = (p[1] - p[0]).cross(p[2] - p[0]).z();
-    EXPECT_GT(z, 0.0);
-    area += 0.5 * z;
-  }
-  EXPECT_NEAR(area, m.box_x * m.box_y, 1e-12);
+  testing::expect_surface_tiles_top_counter_clockwise(build_rect_lattice(4, 6, 3, 1.0));
 }
 
 TEST(TetMesh, OddOrTinyLateralCountsAreRefusedWithTheReason) {
