@@ -35,6 +35,14 @@ if(SULCI_NATIVE)
   if(SULCI_HAS_NO_AVX512)
     add_compile_options(-mno-avx512f)
   endif()
+  # Whether this machine has AVX-512 at all (sim/cube_lanes.cpp then uses it).
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -march=native)
+  check_cxx_source_compiles("#ifndef __AVX512F__
+#error no AVX-512
+#endif
+int main() { return 0; }" SULCI_NATIVE_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
 endif()
 
 if(SULCI_THREAD_TEST_ONLY)

@@ -23,8 +23,14 @@ add_library(sim STATIC
   vtu_export.cpp
   surface_analysis.cpp
   cube_kernel.cpp
+  cube_lanes.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+# The fast pass's lanes (Eigen-free) use AVX-512 where the building machine
+# has it, though the rest of the program stays without (see ../CMakeLists.txt).
+if(SULCI_NATIVE_AVX512)
+  set_source_files_properties(cube_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
+endif()
 target_link_libraries(sim
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE nlohmann_json::nlohmann_json sulci_warnings)

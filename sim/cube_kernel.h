@@ -1,14 +1,16 @@
 #pragma once
 /// @file cube_kernel.h
 /// The fast elastic force pass of the rectangular lattice: the five
-/// tetrahedra of a cube are evaluated together from its eight corners, eight
-/// cubes of one parity along a row at a time in vector lanes (GCC vector
-/// extensions), in single precision (edge vectors formed in double first,
-/// forces added to the double force array). Cubes of one parity share the
-/// five reference shapes, so no per-element data is stored or streamed.
-/// Threads take slabs of rows, even slabs then odd ones: slabs running at
-/// once share no node, and each node's additions come in one order for any
-/// thread count.
+/// tetrahedra of a cube are evaluated together from its eight corners, one
+/// cube of one parity along a row per vector lane (sim/cube_lanes.h), in
+/// single precision. A thread copies a slab of node rows into float
+/// structure-of-arrays rows (offsets from the lattice, so small numbers keep
+/// their precision), so a cube's corners are the even and odd columns of
+/// four rows; its forces gather the same way and are added to the double
+/// force array. Cubes of one parity share the five reference shapes, so no
+/// per-element data is stored or streamed. Slabs run even then odd: slabs
+/// running at once share no node, and each node's additions come in one
+/// order for any thread count.
 ///
 /// Forces only: energies and diagnostics keep the double-precision
 /// reference pass (sim/elastic_forces.h). No viscosity (eta must be 0).
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/cube_lanes.h"
 #include "sim/elastic_forces.h"
 #include "sim/tet_mesh.h"
 
@@ -40,10 +43,8 @@ class CubeKernel {
 
  private:
   const TetMesh& mesh_;
-  int local_[2][5][4] = {};                           ///< per parity: each tet's corners
-  float dm_inv_[2][5][9] = {};  ///< per parity and tet: row-major (G X)^-1
-  float volume_[2][5] = {};     ///< grown reference volumes
-  float mu_ = 1.0f, K_ = 30.0f;
+  CubeLattice lattice_;
+  CubeShapes shapes_;
 };
 
 }  // namespace sulci

@@ -21,32 +21,47 @@ struct Case {
 };
 
 // A rough layer at the stretches given, every node moved up to `noise`.
-Case rough_layer(int nx, int ny, int nz, double lx, double ly, double noise) {
-  Case c{build_rect_lattice(nx, ny, nz, 1.0), {}, {}};
+Case rough_layer(int nx, int ny, int nz, double lx, double ly, double noise, double box_x = 0.0,
+                 double box_y = 0.0) {
+  Case c{build_rect_lattice(nx, ny, nz, 1.0, box_x, box_y), {}, {}};
   c.shapes = grow_shapes(c.mesh, Eigen::Vector3d(1.0 / lx, 1.0 / ly, 1.0));
   c.x = c.mesh.rest;
   SplitMix64 rng(7);
-  for (std::size_t n = 3 * std::size_t(c.mesh.first_free_node()); n < c.x.size(); ++n) c.x[n] += noise * rng.symmetric();
+  for (std::size_t n = 3 * std::size_t(c.mesh.first_free_node()); n < c.x.size(); ++n)
+    c.x[n] += noise * rng.symmetric();
   return c;
 }
 
+// Small and wide rows (partly filled vectors, several per row), a box that
+// is not nx by ny, and one far from the origin (float offsets keep precision).
+struct Layout {
+  int nx, ny, nz;
+  double box_x, box_y;
+};
+constexpr Layout kLayouts[] = {
+    {8, 6, 5, 0.0, 0.0}, {34, 10, 6, 0.0, 0.0}, {20, 8, 4, 30.0, 6.0}, {96, 4, 4, 0.0, 0.0}};
+
 TEST(CubeKernel, ForcesMatchTheReferencePassToSinglePrecision) {
-  for (auto [lx, ly, noise] : {std::tuple{0.54, 0.54, 0.2}, {0.8, 0.6, 0.3}, {1.0, 1.0, 0.05}}) {
-    Case c = rough_layer(8, 6, 5, lx, ly, noise);
-    const NeoHookean mat{1.0, 30.0};
-    std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
-    ElasticParams params{mat, 0.0};
-    const auto inv_ref = add_elastic_forces(c.mesh, c.shapes, params, c.x.data(), nullptr, ref.data(), nullptr, nullptr);
-    CubeKernel kernel(c.mesh);
-    kernel.set_shapes(c.shapes, mat);
-    const auto inv_fast = kernel.add_forces(c.x.data(), fast.data());
-    EXPECT_EQ(inv_fast, inv_ref);
-    double scale = 0.0, worst = 0.0;
-    for (std::size_t i = 0; i < ref.size(); ++i) scale = std::max(scale, std::abs(ref[i]));
-    for (std::size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(fast[i] - ref[i]));
-    EXPECT_GT(scale, 1.0);
-    EXPECT_LT(worst, 2e-5 * scale) << "lambda " << lx << "," << ly;
-  }
+  for (const Layout& lay : kLayouts)
+    for (auto [lx, ly, noise] : {std::tuple{0.54, 0.54, 0.2}, {0.8, 0.6, 0.2}, {1.0, 1.0, 0.05}}) {
+      Case c = rough_layer(lay.nx, lay.ny, lay.nz, lx, ly, noise, lay.box_x, lay.box_y);
+      const NeoHookean mat{1.0, 30.0};
+      std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
+      ElasticParams params{mat, 0.0};
+      const auto inv_ref = add_elastic_forces(c.mesh, c.shapes, params, c.x.data(), nullptr,
+                                              ref.data(), nullptr, nullptr);
+      CubeKernel kernel(c.mesh);
+      kernel.set_shapes(c.shapes, mat);
+      const auto inv_fast = kernel.add_forces(c.x.data(), fast.data());
+      EXPECT_EQ(inv_fast, inv_ref);
+      double scale = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < ref.size(); ++i) scale = std::max(scale, std::abs(ref[i]));
+      for (std::size_t i = 0; i < ref.size(); ++i)
+        worst = std::max(worst, std::abs(fast[i] - ref[i]));
+      EXPECT_GT(scale, 1.0);
+      EXPECT_LT(worst, 5e-6 * scale)
+          << lay.nx << " x " << lay.ny << " x " << lay.nz << ", lambda " << lx << "," << ly;
+    }
 }
 
 TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
@@ -55,8 +70,8 @@ TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
   c.x[3 * std::size_t(n) + 2] -= 2.5;  // through the layer below
   const NeoHookean mat{1.0, 30.0};
   std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
-  const auto inv_ref =
-      add_elastic_forces(c.mesh, c.shapes, ElasticParams{mat, 0.0}, c.x.data(), nullptr, ref.data(), nullptr, nullptr);
+  const auto inv_ref = add_elastic_forces(c.mesh, c.shapes, ElasticParams{mat, 0.0}, c.x.data(),
+                                          nullptr, ref.data(), nullptr, nullptr);
   CubeKernel kernel(c.mesh);
   kernel.set_shapes(c.shapes, mat);
   EXPECT_GT(inv_ref, 0);
