@@ -41,11 +41,14 @@ int bench_contact(const std::string& path, int repeats, int steps) {
   sim.restore(c.state);
   const sulci::Diagnostics d = sim.diagnostics();
   const double tets = double(sim.mesh().tets.size());
-  sulci::ContactModel model(sim.mesh(), sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
+  sulci::ContactModel model(sim.mesh(),
+                            sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
   std::vector<double> f(sim.state().x.size());
-  std::printf("sulci_bench: state %s, %d x %d x %d nodes, %.0f tetrahedra, %lld contacts, median of %d repeats\n",
-              path.c_str(), sim.mesh().nx, sim.mesh().ny, sim.mesh().nz, tets, static_cast<long long>(d.contacts),
-              repeats);
+  std::printf(
+      "sulci_bench: state %s, %d x %d x %d nodes, %.0f tetrahedra, %lld contacts, median of %d "
+      "repeats\n",
+      path.c_str(), sim.mesh().nx, sim.mesh().ny, sim.mesh().nz, tets,
+      static_cast<long long>(d.contacts), repeats);
   std::printf("%-34s %8s %14s %14s\n", "benchmark", "threads", "ms/call", "ns/tet");
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -53,11 +56,16 @@ int bench_contact(const std::string& path, int repeats, int steps) {
       model.invalidate();
       model.add_forces(sim.state().x.data(), f.data(), nullptr);
     });
-    const double pairs = median_seconds(repeats, [&] { model.add_forces(sim.state().x.data(), f.data(), nullptr); });
+    const double pairs =
+        median_seconds(repeats, [&] { model.add_forces(sim.state().x.data(), f.data(), nullptr); });
     const double elastic = median_seconds(repeats, [&] { sim.evaluate_forces(); });
     sulci::Simulation stepper(c.scenario);
     stepper.restore(c.state);
+    const sulci::ContactModel* cm = stepper.contact();
+    const std::int64_t built = cm ? cm->rebuilds() : 0, picked = cm ? cm->near_refreshes() : 0;
     const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
+    const std::int64_t rebuilt = (cm ? cm->rebuilds() : 0) - built,
+                       repicked = (cm ? cm->near_refreshes() : 0) - picked;
     auto row = [&](const char* name, double seconds) {
       std::printf("%-34s %8d %14.3f %14.2f\n", name, threads, seconds * 1e3, seconds / tets * 1e9);
     };
@@ -65,8 +73,20 @@ int bench_contact(const std::string& path, int repeats, int steps) {
     row("contact: pairs only", pairs);
     row("force pass (elastic + contact)", elastic);
     row("whole step (as run)", step);
+    // The same state under the other integrator, for comparison.
+    sulci::Scenario other = c.scenario;
+    other.dynamics.integrator = other.dynamics.integrator == "fire" ? "damped" : "fire";
+    sulci::Simulation stepper2(other);
+    stepper2.restore(c.state);
+    const double step2 = median_seconds(repeats, [&] { stepper2.advance(steps); }) / steps;
+    row(other.dynamics.integrator == "fire" ? "whole step (FIRE)" : "whole step (damped)", step2);
+    std::printf("%-34s %8d %14lld   in %d steps\n", "contact grid rebuilds", threads,
+                static_cast<long long>(rebuilt), repeats * steps);
+    std::printf("%-34s %8d %14lld   in %d steps\n", "near-pair list refreshes", threads,
+                static_cast<long long>(repicked), repeats * steps);
   }
-  std::printf("candidate pairs: %zu\n", model.candidate_pairs());
+  std::printf("candidate pairs: %zu, near pairs: %zu\n", model.candidate_pairs(),
+              model.near_pairs());
   return 0;
 }
 
@@ -74,8 +94,10 @@ int bench_contact(const std::string& path, int repeats, int steps) {
 // layer (thickened by 10 %, surface roughened by 0.2 a, at lambda = 0.8 where
 // the flat state is the minimum) within 0.1 % of the relaxed energy U_ref.
 int bench_relax(int nx, int ny, int nz) {
-  std::printf("sulci_bench --relax: %d x %d x %d nodes, lambda 0.8, 2 threads; energy checked every 10 steps\n", nx,
-              ny, nz);
+  std::printf(
+      "sulci_bench --relax: %d x %d x %d nodes, lambda 0.8, 2 threads; energy checked every 10 "
+      "steps\n",
+      nx, ny, nz);
   std::printf("%-10s %10s %10s %14s\n", "minimiser", "steps", "seconds", "U/U_ref - 1");
   omp_set_num_threads(2);
   for (const char* integrator : {"damped", "fire"}) {
@@ -98,8 +120,35 @@ int bench_relax(int nx, int ny, int nz) {
       excess = d.energy / d.energy_ref - 1.0;
       if (excess < 1e-3) break;
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-10s %10lld %10.1f %14.2e\n", integrator, static_cast<long long>(sim.step_count()), seconds, excess);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-10s %10lld %10.1f %14.2e\n", integrator,
+                static_cast<long long>(sim.step_count()), seconds, excess);
+  }
+  return 0;
+}
+
+// The pattern each integrator reaches from the same perturbed layer: the
+// default scenario (96 x 96 x 13 at lambda 0.54, fast kernel) for `steps`.
+int bench_patterns(std::int64_t steps) {
+  std::printf("sulci_bench --patterns: default scenario, fast kernel, %lld steps each, 2 threads\n",
+              static_cast<long long>(steps));
+  std::printf("%-10s %10s %12s %10s %6s %6s %9s\n", "minimiser", "seconds", "U/U_ref", "contacts",
+              "I", "Y", "networks");
+  omp_set_num_threads(2);
+  for (const char* integrator : {"damped", "fire"}) {
+    sulci::Scenario s;
+    s.dynamics.integrator = integrator;
+    s.dynamics.kernel = "fast";
+    sulci::Simulation sim(s);
+    const auto start = std::chrono::steady_clock::now();
+    while (sim.step_count() < steps) sim.advance(steps - sim.step_count());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const sulci::Diagnostics d = sim.diagnostics();
+    std::printf("%-10s %10.1f %12.6f %10lld %6d %6d %9d\n", integrator, seconds,
+                d.energy / d.energy_ref, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y,
+                d.sulci.networks);
   }
   return 0;
 }
@@ -107,6 +156,14 @@ int bench_relax(int nx, int ny, int nz) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "--patterns") {
+    const std::int64_t steps = argc >= 3 ? std::atoll(argv[2]) : 6000;
+    if (steps < 1) {
+      std::fprintf(stderr, "usage: sulci_bench --patterns [STEPS]\n");
+      return 2;
+    }
+    return bench_patterns(steps);
+  }
   if (argc >= 2 && std::string(argv[1]) == "--relax") {
     int dims[3] = {96, 96, 13};
     for (int i = 2; i < argc && i < 5; ++i) dims[i - 2] = std::atoi(argv[i]);
@@ -121,21 +178,30 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const int v = std::atoi(argv[i + 1]);
-    if (k == "--nx") nx = v;
-    else if (k == "--ny") ny = v;
-    else if (k == "--nz") nz = v;
-    else if (k == "--repeats") repeats = v;
-    else if (k == "--state") state = argv[i + 1];
+    if (k == "--nx")
+      nx = v;
+    else if (k == "--ny")
+      ny = v;
+    else if (k == "--nz")
+      nz = v;
+    else if (k == "--repeats")
+      repeats = v;
+    else if (k == "--state")
+      state = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
+      std::fprintf(
+          stderr,
+          "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
       return 2;
     }
   }
   if (argc % 2 == 0) {
-    std::fprintf(stderr, "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
+    std::fprintf(
+        stderr,
+        "usage: sulci_bench [--nx N] [--ny N] [--nz N] [--repeats R] [--state STATE.ckpt]\n");
     return 2;
   }
-  if (!state.empty()) return bench_contact(state, repeats, steps);
+  if (!state.empty()) return bench_contact(state, repeats, 20);
   // The reference pass and the fast cube kernel, side by side in one run.
   sulci::Scenario s;
   s.mesh.nx = nx;
@@ -149,8 +215,9 @@ int main(int argc, char** argv) {
   kernel.set_shapes(fast.grown_shapes(), fast.material());
   std::vector<double> f(fast.state().x.size());
   const double tets = double(sim.mesh().tets.size());
-  std::printf("sulci_bench: %d x %d x %d nodes, %.0f tetrahedra, median of %d repeats of %d steps\n", nx,
-              ny, nz, tets, repeats, steps);
+  std::printf(
+      "sulci_bench: %d x %d x %d nodes, %.0f tetrahedra, median of %d repeats of %d steps\n", nx,
+      ny, nz, tets, repeats, steps);
   std::printf("%-34s %8s %14s\n", "benchmark", "threads", "ns/tet/step");
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -165,8 +232,10 @@ int main(int argc, char** argv) {
       }
     });
     const double fast_step = median_seconds(repeats, [&] { fast.advance(steps); });
-    std::printf("%-34s %8d %14.2f\n", "force pass, reference (double)", threads, force / steps / tets * 1e9);
-    std::printf("%-34s %8d %14.2f\n", "force pass, fast cube kernel", threads, fast_force / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "force pass, reference (double)", threads,
+                force / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "force pass, fast cube kernel", threads,
+                fast_force / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "whole step, reference", threads, step / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "whole step, fast", threads, fast_step / steps / tets * 1e9);
   }

@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
+#include "sim/periodic.h"
 #include "sim/surface_geometry.h"
 
 namespace sulci {
@@ -13,10 +15,13 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-Vec3 node_position(const double* x, std::int32_t n) { return Eigen::Map<const Vec3>(x + 3 * std::size_t(n)); }
+Vec3 node_position(const double* x, std::int32_t n) {
+  return Eigen::Map<const Vec3>(x + 3 * std::size_t(n));
+}
 
 // Vertex v of a feature, unwrapped by its image bits.
-Vec3 feature_vertex(const TetMesh& m, const double* x, std::int32_t node, std::uint8_t image, int v) {
+Vec3 feature_vertex(const TetMesh& m, const double* x, std::int32_t node, std::uint8_t image,
+                    int v) {
   return node_position(x, node) + image_offset(m, image, v);
 }
 
@@ -24,8 +29,8 @@ Vec3 feature_vertex(const TetMesh& m, const double* x, std::int32_t node, std::u
 // are matched by feature centroids: features in range are far closer than
 // half a box, so the choice of image never flips between neighbouring states.
 Vec3 nearest_image(const TetMesh& m, Vec3 p, const Vec3& ref) {
-  p.x() -= m.box_x * std::round((p.x() - ref.x()) / m.box_x);
-  p.y() -= m.box_y * std::round((p.y() - ref.y()) / m.box_y);
+  p.x() -= m.box_x * nearest_periods(p.x() - ref.x(), m.box_x);
+  p.y() -= m.box_y * nearest_periods(p.y() - ref.y(), m.box_y);
   return p;
 }
 
@@ -43,23 +48,45 @@ TriangleGeom triangle_geometry(const TetMesh& m, const double* x, const SurfaceT
 }
 
 EdgeGeom edge_geometry(const TetMesh& m, const double* x, const SurfaceEdge& e) {
-  return {{feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
+  return {
+      {feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
 }
 
-PairContact vertex_triangle(const TetMesh& m, const double* x, std::int32_t vertex, const SurfaceTriangle& t,
-                            const ContactParams& params) {
+// A pair's unwrapped corners (the second feature moved to its image nearest
+// the first) and a lower bound on their distance that needs no closest
+// point: the rebuild keeps pairs by it, each step skips pairs by it.
+struct PairGeom {
+  Vec3 v[4];
+  double lower;
+};
+
+// Vertex p and triangle (a, b, c): |p - centroid| less the centroid's
+// distance to its farthest corner.
+PairGeom vertex_triangle_geometry(const TetMesh& m, const double* x, std::int32_t vertex,
+                                  const SurfaceTriangle& t) {
   const TriangleGeom g = triangle_geometry(m, x, t);
-  const Vec3 p = nearest_image(m, node_position(x, vertex), (g.v[0] + g.v[1] + g.v[2]) / 3.0);
-  return vertex_triangle_contact(p, g.v[0], g.v[1], g.v[2], params);
+  const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0;
+  const Vec3 p = nearest_image(m, node_position(x, vertex), c);
+  const double r2 = std::max(
+      {(g.v[0] - c).squaredNorm(), (g.v[1] - c).squaredNorm(), (g.v[2] - c).squaredNorm()});
+  return {{p, g.v[0], g.v[1], g.v[2]}, (p - c).norm() - std::sqrt(r2)};
 }
 
-PairContact edge_edge(const TetMesh& m, const double* x, const SurfaceEdge& e1, const SurfaceEdge& e2,
-                      const ContactParams& params) {
+// Edges p0-p1 and q0-q1: their midpoints' distance less both half-lengths.
+PairGeom edge_edge_geometry(const TetMesh& m, const double* x, const SurfaceEdge& e1,
+                            const SurfaceEdge& e2) {
   const EdgeGeom a = edge_geometry(m, x, e1);
   const EdgeGeom b = edge_geometry(m, x, e2);
-  const Vec3 cb = 0.5 * (b.v[0] + b.v[1]);
-  const Vec3 shift = nearest_image(m, cb, 0.5 * (a.v[0] + a.v[1])) - cb;
-  return edge_edge_contact(a.v[0], a.v[1], b.v[0] + shift, b.v[1] + shift, params);
+  const Vec3 ca = 0.5 * (a.v[0] + a.v[1]), cb = 0.5 * (b.v[0] + b.v[1]);
+  const Vec3 shift = nearest_image(m, cb, ca) - cb;
+  const double half = 0.5 * ((a.v[1] - a.v[0]).norm() + (b.v[1] - b.v[0]).norm());
+  return {{a.v[0], a.v[1], b.v[0] + shift, b.v[1] + shift}, (cb + shift - ca).norm() - half};
+}
+
+PairContact far_apart() {
+  PairContact r;
+  r.distance = std::numeric_limits<double>::infinity();
+  return r;
 }
 
 // Forces from separation vector diff (first feature minus second) with the
@@ -104,7 +131,8 @@ PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, co
   return pair_result((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0)), weights, params);
 }
 
-ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params) : mesh_(mesh), params_(params) {
+ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params)
+    : mesh_(mesh), params_(params) {
   // Unique edges of the surface triangles, in order of their node pair.
   std::map<std::pair<std::int32_t, std::int32_t>, SurfaceEdge> unique;
   for (const SurfaceTriangle& t : mesh.surface)
@@ -127,16 +155,66 @@ void ContactModel::set_params(const ContactParams& p) {
   built_ = false;
 }
 
-bool ContactModel::needs_rebuild(const double* x) const {
-  if (!built_) return true;
-  const double limit2 = 0.25 * params_.skin * params_.skin;
+bool ContactModel::moved_past(const double* x, const std::vector<double>& at, double skin) const {
+  // The two features of a pair share no node, and a motion common to all
+  // nodes changes no distance: measured from the mean displacement u, a
+  // pair's distance has shrunk by at most the sum of the two largest
+  // |u_i - u| since `at` was taken.
   const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
-  for (std::size_t i = 0; i < built_at_.size(); i += 3) {
-    const double dx = x[s0 + i] - built_at_[i], dy = x[s0 + i + 1] - built_at_[i + 1],
-                 dz = x[s0 + i + 2] - built_at_[i + 2];
-    if (dx * dx + dy * dy + dz * dz > limit2) return true;
+  const std::size_t n = at.size() / 3;
+  double mean[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < 3 * n; i += 3)
+    for (int d = 0; d < 3; ++d) mean[d] += x[s0 + i + d] - at[i + d];
+  for (double& m : mean) m /= double(std::max<std::size_t>(n, 1));
+  double first = 0.0, second = 0.0;  // the two largest squared departures
+  for (std::size_t i = 0; i < 3 * n; i += 3) {
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double u = x[s0 + i + d] - at[i + d] - mean[d];
+      d2 += u * u;
+    }
+    if (!(d2 <= first)) {
+      if (!std::isfinite(d2)) return true;
+      second = first;
+      first = d2;
+    } else if (d2 > second) {
+      second = d2;
+    }
   }
-  return false;
+  return std::sqrt(first) + std::sqrt(second) > skin;
+}
+
+PairContact ContactModel::evaluate(const double* x, std::int64_t i, double beyond) const {
+  const std::int64_t nvt = std::int64_t(vt_.size());
+  if (i < nvt) {
+    const PairGeom g = vertex_triangle_geometry(mesh_, x, vt_[std::size_t(i)].a,
+                                                mesh_.surface[std::size_t(vt_[std::size_t(i)].b)]);
+    return g.lower < beyond ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
+                            : far_apart();
+  }
+  const Pair& q = ee_[std::size_t(i - nvt)];
+  const PairGeom g =
+      edge_edge_geometry(mesh_, x, edges_[std::size_t(q.a)], edges_[std::size_t(q.b)]);
+  return g.lower < beyond ? edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
+                          : far_apart();
+}
+
+void ContactModel::refresh_near(const double* x) {
+  // The candidates within range + near skin now: until the nodes move past
+  // the near skin, no other candidate can come within range.
+  const double reach = params_.range + params_.near_skin;
+  const std::int64_t total = std::int64_t(vt_.size() + ee_.size());
+  std::vector<std::uint8_t> keep(static_cast<std::size_t>(total));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < total; ++i)
+    keep[std::size_t(i)] = evaluate(x, i, reach).distance < reach;
+  near_.clear();
+  for (std::int64_t i = 0; i < total; ++i)
+    if (keep[std::size_t(i)]) near_.push_back(std::int32_t(i));
+  const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
+  near_at_.assign(x + s0, x + s0 + built_at_.size());
+  near_built_ = true;
+  ++near_refreshes_;
 }
 
 void ContactModel::rebuild(const double* x) {
@@ -162,22 +240,32 @@ void ContactModel::rebuild(const double* x) {
   }
   zmin -= 2 * cutoff;
   zmax += 2 * cutoff;
+  // Cells of 2.5 cutoffs: measured fastest here (fewer cells per feature
+  // and per query, against more features per cell).
+  const double cell = 2.5 * cutoff;
+  const int gx = std::max(1, int(m.box_x / cell)), gy = std::max(1, int(m.box_y / cell));
+  const double cx = m.box_x / gx, cy = m.box_y / gy;
   // A runaway node (caught by the simulation's fault check) must not make the
   // grid explode: past a few million cells they grow taller instead.
-  const int gx = std::max(1, int(m.box_x / cutoff)), gy = std::max(1, int(m.box_y / cutoff));
-  const double cx = m.box_x / gx, cy = m.box_y / gy;
   const double max_layers = std::max(16.0, 4.0e6 / (double(gx) * gy));
-  const double cz = std::max(cutoff, (zmax - zmin) / max_layers);
+  const double cz = std::max(cell, (zmax - zmin) / max_layers);
   const int gz = std::max(1, int((zmax - zmin) / cz) + 1);
   auto wrap = [](long i, int n) { return int(((i % n) + n) % n); };
   auto cell_range = [&](Vec3 lo, Vec3 hi, auto&& visit) {
-    const long x0 = long(std::floor(lo.x() / cx)), x1 = std::min(long(std::floor(hi.x() / cx)), x0 + gx - 1);
-    const long y0 = long(std::floor(lo.y() / cy)), y1 = std::min(long(std::floor(hi.y() / cy)), y0 + gy - 1);
+    const long x0 = long(std::floor(lo.x() / cx)),
+               x1 = std::min(long(std::floor(hi.x() / cx)), x0 + gx - 1);
+    const long y0 = long(std::floor(lo.y() / cy)),
+               y1 = std::min(long(std::floor(hi.y() / cy)), y0 + gy - 1);
     const long z0 = std::max(0L, long(std::floor((lo.z() - zmin) / cz)));
     const long z1 = std::min(long(gz - 1), long(std::floor((hi.z() - zmin) / cz)));
+    // Wrapped once per axis: a modulo per visited cell would dominate.
+    const int wx0 = wrap(x0, gx), wy0 = wrap(y0, gy);
     for (long k = z0; k <= z1; ++k)
-      for (long j = y0; j <= y1; ++j)
-        for (long i = x0; i <= x1; ++i) visit((std::int64_t(k) * gy + wrap(j, gy)) * gx + wrap(i, gx));
+      for (int j = wy0, nj = 0; nj <= y1 - y0; ++nj, j = (j + 1 == gy ? 0 : j + 1)) {
+        const std::int64_t row = (std::int64_t(k) * gy + j) * gx;
+        for (int i = wx0, ni = 0; ni <= x1 - x0; ++ni, i = (i + 1 == gx ? 0 : i + 1))
+          visit(row + i);
+      }
   };
 
   // Cells -> triangles and cells -> edges (by their own boxes), as compressed
@@ -194,7 +282,8 @@ void ContactModel::rebuild(const double* x) {
         for (std::int64_t c = 0; c < ncells; ++c) idx.start[c + 1] += idx.start[c];
         idx.items.resize(idx.start[ncells]);
       }
-      std::vector<std::int32_t> fill(pass == 1 ? idx.start.begin() : idx.start.end(), idx.start.end());
+      std::vector<std::int32_t> fill(pass == 1 ? idx.start.begin() : idx.start.end(),
+                                     idx.start.end());
       for (std::size_t k = 0; k < count; ++k) {
         Vec3 lo, hi;
         box_of(k, lo, hi);
@@ -271,7 +360,10 @@ void ContactModel::rebuild(const double* x) {
         const SurfaceTriangle& t = m.surface[t_index];
         if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
         if (!boxes_near(tri_lo[t_index], tri_hi[t_index], p, p)) continue;
-        if (vertex_triangle(m, x, vertex, t, params_).distance < cutoff) vt.push_back({vertex, t_index});
+        const PairGeom g = vertex_triangle_geometry(m, x, vertex, t);
+        if (g.lower < cutoff &&
+            vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
+          vt.push_back({vertex, t_index});
       }
     }
 #pragma omp for schedule(dynamic, 64) nowait
@@ -285,7 +377,10 @@ void ContactModel::rebuild(const double* x) {
             e1.node[1] == e2.node[1])
           continue;
         if (!boxes_near(edge_lo[e], edge_hi[e], edge_lo[other], edge_hi[other])) continue;
-        if (edge_edge(m, x, e1, e2, params_).distance < cutoff) ee.push_back({std::int32_t(e), other});
+        const PairGeom g = edge_edge_geometry(m, x, e1, e2);
+        if (g.lower < cutoff &&
+            edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
+          ee.push_back({std::int32_t(e), other});
       }
     }
 #pragma omp critical
@@ -295,25 +390,30 @@ void ContactModel::rebuild(const double* x) {
     }
   }
   auto tidy = [](std::vector<Pair>& v) {
-    std::sort(v.begin(), v.end(), [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
-    v.erase(std::unique(v.begin(), v.end(), [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; }), v.end());
+    std::sort(v.begin(), v.end(),
+              [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
+    v.erase(
+        std::unique(v.begin(), v.end(), [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; }),
+        v.end());
   };
   tidy(vt_);
   tidy(ee_);
 }
 
 void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
-  if (needs_rebuild(x)) rebuild(x);
-  const std::int64_t nvt = std::int64_t(vt_.size()), total = nvt + std::int64_t(ee_.size());
-  pair_.resize(total);
+  if (!built_ || moved_past(x, built_at_, params_.skin)) {
+    rebuild(x);
+    near_built_ = false;
+  }
+  if (!near_built_ || moved_past(x, near_at_, params_.near_skin)) refresh_near(x);
+  const std::int64_t nvt = std::int64_t(vt_.size()), total = std::int64_t(near_.size());
+  pair_.resize(std::size_t(total));
   std::fill(in_contact_.begin(), in_contact_.end(), 0);
 
-  // Each pair's forces into its own slot, in parallel...
+  // Each near pair's forces into its own slot, in parallel...
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < total; ++i) {
-    pair_[i] = i < nvt ? vertex_triangle(mesh_, x, vt_[i].a, mesh_.surface[vt_[i].b], params_)
-                       : edge_edge(mesh_, x, edges_[ee_[i - nvt].a], edges_[ee_[i - nvt].b], params_);
-  }
+  for (std::int64_t i = 0; i < total; ++i)
+    pair_[std::size_t(i)] = evaluate(x, near_[std::size_t(i)], params_.range);
   // ...then added to the nodes in pair order, the same whatever the thread count.
   double energy = 0.0;
   std::int64_t contacts = 0;
@@ -321,14 +421,15 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
   for (std::int64_t i = 0; i < total; ++i) {
     if (!(pair_[i].distance < params_.range)) continue;
     std::int32_t nodes[4];
-    if (i < nvt) {
-      const SurfaceTriangle& t = mesh_.surface[vt_[i].b];
-      nodes[0] = vt_[i].a;
+    const std::int64_t c = near_[std::size_t(i)];  // the candidate's index
+    if (c < nvt) {
+      const SurfaceTriangle& t = mesh_.surface[vt_[c].b];
+      nodes[0] = vt_[c].a;
       nodes[1] = t.node[0];
       nodes[2] = t.node[1];
       nodes[3] = t.node[2];
     } else {
-      const SurfaceEdge &e1 = edges_[ee_[i - nvt].a], &e2 = edges_[ee_[i - nvt].b];
+      const SurfaceEdge &e1 = edges_[ee_[c - nvt].a], &e2 = edges_[ee_[c - nvt].b];
       nodes[0] = e1.node[0];
       nodes[1] = e1.node[1];
       nodes[2] = e2.node[0];

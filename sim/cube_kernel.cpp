@@ -59,4 +59,8 @@ std::int64_t CubeKernel::add_forces(const double* x, double* f) const {
   return add_cube_forces(lattice_, shapes_, x, f);
 }
 
+std::int64_t CubeKernel::set_forces(const double* x, double* f) const {
+  return add_cube_forces(lattice_, shapes_, x, f, ForceMode::kAssign);
+}
+
 }  // namespace sulci

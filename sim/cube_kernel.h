@@ -38,6 +38,9 @@ class CubeKernel {
   /// inverted elements (which get no force).
   std::int64_t add_forces(const double* x, double* f) const;
 
+  /// As add_forces, but overwrites f (no need to clear it first).
+  std::int64_t set_forces(const double* x, double* f) const;
+
   /// Bytes the kernel keeps per tetrahedron.
   double bytes_per_tet() const;
 

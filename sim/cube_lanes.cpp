@@ -143,8 +143,8 @@ double cube_buffer_bytes(const CubeLattice& lattice) {
   return 2.0 * 3 * double(p.max_rows) * lattice.nz * p.row_length * sizeof(float);
 }
 
-std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
-                             double* f) {
+std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x, double* f,
+                             ForceMode mode) {
   const int nx = m.nx, ny = m.ny, nz = m.nz, half = nx / 2;
   const SlabPlan plan = slab_plan(m);
   const int groups = plan.groups, L = plan.row_length, slabs = plan.slabs, max_rows = plan.max_rows;
@@ -232,18 +232,29 @@ std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const do
               }
             }
           }
-        // The slab's forces into f; the periodic copy's onto node 0.
+        // The slab's forces into f; the periodic copy's onto node 0. Even
+        // slabs reach every row first, odd ones only their inner rows
+        // first: those rows may be overwritten when f is not to be added to.
         for (int jj = 0; jj < R; ++jj) {
           const int j = (j0 + jj) % ny;
+          const bool first_touch =
+              mode == ForceMode::kAssign && (phase == 0 || (jj > 0 && jj < R - 1));
           for (int k = 0; k < nz; ++k) {
             double* fr = f + 3 * (std::size_t(k) * ny + j) * nx;
             const float* X = frc.data() + std::size_t(jj * nz + k) * L;
             const float *Y = X + plane, *Z = X + 2 * plane;
-            for (int i = 0; i < nx; ++i) {
-              fr[3 * i] += double(X[i]);
-              fr[3 * i + 1] += double(Y[i]);
-              fr[3 * i + 2] += double(Z[i]);
-            }
+            if (first_touch)
+              for (int i = 0; i < nx; ++i) {
+                fr[3 * i] = double(X[i]);
+                fr[3 * i + 1] = double(Y[i]);
+                fr[3 * i + 2] = double(Z[i]);
+              }
+            else
+              for (int i = 0; i < nx; ++i) {
+                fr[3 * i] += double(X[i]);
+                fr[3 * i + 1] += double(Y[i]);
+                fr[3 * i + 2] += double(Z[i]);
+              }
             fr[0] += double(X[nx]);
             fr[1] += double(Y[nx]);
             fr[2] += double(Z[nx]);

@@ -24,10 +24,14 @@ struct CubeShapes {
   float mu = 1.0f, K = 30.0f;
 };
 
-/// Adds the elastic forces at positions x to f; returns the number of
-/// inverted elements (which get no force).
+/// Whether the pass adds to f or overwrites it (every node is reached, so
+/// overwriting saves clearing f first).
+enum class ForceMode { kAdd, kAssign };
+
+/// Adds the elastic forces at positions x to f (or stores them); returns
+/// the number of inverted elements (which get no force).
 std::int64_t add_cube_forces(const CubeLattice& lattice, const CubeShapes& shapes, const double* x,
-                             double* f);
+                             double* f, ForceMode mode = ForceMode::kAdd);
 
 /// Float lanes per vector in this build (16 with AVX-512, else 8).
 int cube_lanes();

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/periodic.h"
+
 namespace sulci {
 
 namespace {
@@ -71,8 +73,8 @@ double MoldStamp::underside(double x, double y, Eigen::Vector2d* grad) const {
   for (const MoldSegment& s : segments_) {
     const Eigen::Vector2d mid = 0.5 * (s.p + s.q);
     Eigen::Vector2d r(x - mid.x(), y - mid.y());
-    r.x() -= mesh_.box_x * std::round(r.x() / mesh_.box_x);
-    r.y() -= mesh_.box_y * std::round(r.y() / mesh_.box_y);
+    r.x() -= mesh_.box_x * nearest_periods(r.x(), mesh_.box_x);
+    r.y() -= mesh_.box_y * nearest_periods(r.y(), mesh_.box_y);
     const Eigen::Vector2d e = s.q - s.p;
     const Eigen::Vector2d from_p = r + 0.5 * e;
     const double t = std::clamp(from_p.dot(e) / e.squaredNorm(), 0.0, 1.0);

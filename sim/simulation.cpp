@@ -10,7 +10,6 @@
 
 namespace sulci {
 
-
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   validate(scenario_);
   check_memory_fits(scenario_, physical_memory_bytes());
@@ -49,6 +48,7 @@ void Simulation::apply_parameters() {
     cp.stiffness = scenario_.material.K * a * a;
     cp.range = scenario_.contact.range * a;
     cp.skin = 0.3 * a;
+    cp.near_skin = 0.08 * a;
     if (contact_)
       contact_->set_params(cp);
     else
@@ -61,8 +61,8 @@ void Simulation::apply_parameters() {
 void Simulation::update_parameters(const Scenario& scenario) {
   validate(scenario);
   const MeshSpec &a = scenario.mesh, &b = scenario_.mesh;
-  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a || a.side_x != b.side_x ||
-      a.side_y != b.side_y)
+  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a ||
+      a.side_x != b.side_x || a.side_y != b.side_y)
     throw ScenarioError("the mesh cannot change without a restart");
   scenario_ = scenario;
   apply_parameters();
@@ -104,12 +104,13 @@ double Simulation::reference_energy() const {
 }
 
 void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step) {
-  std::fill(force_.begin(), force_.end(), 0.0);
-  if (for_step && fast_ && !tally)
-    last_inverted_ = fast_->add_forces(state_.x.data(), force_.data());
-  else
+  if (for_step && fast_ && !tally) {
+    last_inverted_ = fast_->set_forces(state_.x.data(), force_.data());  // every node: no clearing
+  } else {
+    std::fill(force_.begin(), force_.end(), 0.0);
     last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
                                         force_.data(), tally, &batch_energy_);
+  }
   if (contact_) contact_->add_forces(state_.x.data(), force_.data(), contact_tally);
   mold_energy_ = mold_ ? mold_->add_forces(state_.x.data(), force_.data()) : 0.0;
 }
@@ -274,7 +275,8 @@ void Simulation::recover(const std::string& reason) {
   e.reason = reason;
   e.new_dt_scale = 0.5 * last_good_.dt_scale;
   if (e.new_dt_scale < kSmallestDtScale)
-    throw SimulationFault("step " + std::to_string(e.step) + ": " + reason + " even with the time step cut to 1/" +
+    throw SimulationFault("step " + std::to_string(e.step) + ": " + reason +
+                          " even with the time step cut to 1/" +
                           std::to_string(int(1.0 / last_good_.dt_scale)) +
                           " of dynamics.dt_factor; the last good state (step " +
                           std::to_string(last_good_.step) + ") is kept");
@@ -331,8 +333,8 @@ Diagnostics Simulation::diagnostics() {
 
 void Simulation::restore(const DynamicState& state) {
   if (state.x.size() != state_.x.size() || state.v.size() != state_.v.size())
-    throw ScenarioError("state has " + std::to_string(state.x.size() / 3) + " nodes but the mesh has " +
-                        std::to_string(state_.x.size() / 3));
+    throw ScenarioError("state has " + std::to_string(state.x.size() / 3) +
+                        " nodes but the mesh has " + std::to_string(state_.x.size() / 3));
   set_stretch(state.lambda_x, state.lambda_y);
   state_ = state;
   last_good_ = state_;

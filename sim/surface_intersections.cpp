@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/surface_geometry.h"
+#include "sim/periodic.h"
 
 namespace sulci {
 
@@ -27,8 +28,8 @@ std::int64_t count_surface_intersections(const TetMesh& m, const double* x) {
       // Move b to its periodic image nearest to a (by box centres), then reject by boxes.
       const Eigen::Vector3d gap = 0.5 * (lo[b] + hi[b] - lo[a] - hi[a]);
       Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-      shift.x() = -m.box_x * std::round(gap.x() / m.box_x);
-      shift.y() = -m.box_y * std::round(gap.y() / m.box_y);
+      shift.x() = -m.box_x * nearest_periods(gap.x(), m.box_x);
+      shift.y() = -m.box_y * nearest_periods(gap.y(), m.box_y);
       if (((lo[b] + shift).array() > hi[a].array()).any() || ((hi[b] + shift).array() < lo[a].array()).any())
         continue;
       const auto& ta = m.surface[a].node;

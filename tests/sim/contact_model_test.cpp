@@ -1,9 +1,9 @@
 #include "sim/contact_model.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/Dense>
-#include <omp.h>
 
 #include "sim/random.h"
 #include "sim/simulation.h"
@@ -20,7 +20,8 @@ const ContactParams kParams{30.0, 1.0 / 3.0, 0.3};
 
 // Central differences of a pair energy against its analytic forces.
 template <class Energy>
-void expect_forces_match_gradient(const Pts& x, const Pts& force, Energy&& energy, const char* what) {
+void expect_forces_match_gradient(const Pts& x, const Pts& force, Energy&& energy,
+                                  const char* what) {
   const double h = 1e-7;
   for (int v = 0; v < 4; ++v)
     for (int d = 0; d < 3; ++d) {
@@ -28,14 +29,17 @@ void expect_forces_match_gradient(const Pts& x, const Pts& force, Energy&& energ
       p(d, v) += h;
       m(d, v) -= h;
       const double fd = -(energy(p) - energy(m)) / (2 * h);
-      EXPECT_NEAR(force(d, v), fd, 1e-5 * (1.0 + std::abs(fd))) << what << " vertex " << v << " dim " << d;
+      EXPECT_NEAR(force(d, v), fd, 1e-5 * (1.0 + std::abs(fd)))
+          << what << " vertex " << v << " dim " << d;
     }
 }
 
 double vt_energy(const Pts& x) {
   return vertex_triangle_contact(x.col(0), x.col(1), x.col(2), x.col(3), kParams).energy;
 }
-double ee_energy(const Pts& x) { return edge_edge_contact(x.col(0), x.col(1), x.col(2), x.col(3), kParams).energy; }
+double ee_energy(const Pts& x) {
+  return edge_edge_contact(x.col(0), x.col(1), x.col(2), x.col(3), kParams).energy;
+}
 
 Pts vertex_over_triangle(const Vec3& p) {
   Pts x;
@@ -98,7 +102,8 @@ TEST(SurfaceGeometry, ClosestPointsAgreeWithBruteForceSampling) {
   SplitMix64 rng(3);
   for (int trial = 0; trial < 200; ++trial) {
     Vec3 p, a, b, c, q0, q1;
-    for (Vec3* v : {&p, &a, &b, &c, &q0, &q1}) *v = Vec3(rng.symmetric(), rng.symmetric(), rng.symmetric());
+    for (Vec3* v : {&p, &a, &b, &c, &q0, &q1})
+      *v = Vec3(rng.symmetric(), rng.symmetric(), rng.symmetric());
     const Vec3 w = closest_point_on_triangle(p, a, b, c);
     const double d = (p - (w[0] * a + w[1] * b + w[2] * c)).norm();
     double best = 1e9;
@@ -114,7 +119,8 @@ TEST(SurfaceGeometry, ClosestPointsAgreeWithBruteForceSampling) {
     double best_s = 1e9;
     for (int i = 0; i <= 400; ++i)
       for (int j = 0; j <= 400; ++j)
-        best_s = std::min(best_s, ((a + i / 400.0 * (b - a)) - (q0 + j / 400.0 * (q1 - q0))).norm());
+        best_s =
+            std::min(best_s, ((a + i / 400.0 * (b - a)) - (q0 + j / 400.0 * (q1 - q0))).norm());
     EXPECT_LE(ds, best_s + 1e-12);
     EXPECT_GT(ds, best_s - 1e-2);
   }
@@ -205,6 +211,79 @@ TEST(ContactModel, WholeModelForcesAreMinusGradientOnAFoldAcrossTheSeam) {
       }
     }
   EXPECT_GT(checked, 10) << "the fold must load the seam nodes";
+}
+
+// Every pair in range, by brute force over all vertex-triangle and edge-edge
+// pairs (nearest images as the model takes them): energy and count.
+ContactTally brute_force_contacts(const TetMesh& m, const ContactModel& c,
+                                  const std::vector<double>& x) {
+  auto pos = [&](std::int32_t n, std::uint8_t image, int v) {
+    return Vec3(Eigen::Map<const Vec3>(&x[3 * std::size_t(n)]) + image_offset(m, image, v));
+  };
+  auto nearest = [&](Vec3 p, const Vec3& ref) {
+    p.x() -= m.box_x * std::floor((p.x() - ref.x()) / m.box_x + 0.5);
+    p.y() -= m.box_y * std::floor((p.y() - ref.y()) / m.box_y + 0.5);
+    return p;
+  };
+  ContactTally t;
+  auto add = [&](const PairContact& r) {
+    if (r.distance < c.params().range) {
+      t.energy += r.energy;
+      ++t.contacts;
+    }
+  };
+  for (int n = m.first_surface_node(); n < m.num_nodes(); ++n)
+    for (const SurfaceTriangle& tri : m.surface) {
+      if (tri.node[0] == n || tri.node[1] == n || tri.node[2] == n) continue;
+      const Vec3 a = pos(tri.node[0], tri.image, 0), b = pos(tri.node[1], tri.image, 1),
+                 d = pos(tri.node[2], tri.image, 2);
+      add(vertex_triangle_contact(nearest(pos(n, 0, 0), (a + b + d) / 3.0), a, b, d, c.params()));
+    }
+  const auto& edges = c.edges();
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    for (std::size_t o = e + 1; o < edges.size(); ++o) {
+      const SurfaceEdge &e1 = edges[e], &e2 = edges[o];
+      if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
+          e1.node[1] == e2.node[1])
+        continue;
+      const Vec3 p0 = pos(e1.node[0], e1.image, 0), p1 = pos(e1.node[1], e1.image, 1);
+      const Vec3 q0 = pos(e2.node[0], e2.image, 0), q1 = pos(e2.node[1], e2.image, 1);
+      const Vec3 shift = nearest(0.5 * (q0 + q1), 0.5 * (p0 + p1)) - 0.5 * (q0 + q1);
+      add(edge_edge_contact(p0, p1, q0 + shift, q1 + shift, c.params()));
+    }
+  return t;
+}
+
+// The kept lists (candidates, and the near pairs evaluated each step) must
+// miss no pair in range while the surface drifts as a whole and its nodes
+// wander: each step against brute force, with the lists reused on some
+// steps and refreshed on others.
+TEST(ContactModel, KeptListsMissNoPairInRangeAsTheSurfaceMoves) {
+  Simulation sim(testing::small_layer(12, 10, 4, 0.7, 0.0));
+  std::vector<double> x = folded_state(sim).x;
+  const TetMesh& m = sim.mesh();
+  ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
+  SplitMix64 rng(11);
+  std::vector<double> f(x.size());
+  int in_range_steps = 0;
+  for (int step = 0; step < 60; ++step) {
+    ContactTally tally;
+    c.add_forces(x.data(), f.data(), &tally);
+    const ContactTally truth = brute_force_contacts(m, c, x);
+    ASSERT_EQ(tally.contacts, truth.contacts) << "step " << step;
+    ASSERT_NEAR(tally.energy, truth.energy, 1e-9 * (1.0 + truth.energy)) << "step " << step;
+    in_range_steps += truth.contacts > 0;
+    for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
+      x[3 * std::size_t(n)] += 0.31 + 0.012 * rng.symmetric();
+      x[3 * std::size_t(n) + 1] -= 0.17 + 0.012 * rng.symmetric();
+      x[3 * std::size_t(n) + 2] += 0.05 + 0.012 * rng.symmetric();
+    }
+  }
+  EXPECT_EQ(in_range_steps, 60);
+  EXPECT_GT(c.near_refreshes(), 2);
+  EXPECT_LT(c.near_refreshes(), 40);
+  EXPECT_GE(c.rebuilds(), 1);
+  EXPECT_LT(c.rebuilds(), c.near_refreshes());
 }
 
 TEST(ContactModel, ForcesAreBitIdenticalWithOneAndTwoThreads) {
