@@ -30,14 +30,14 @@ int analyse_command(const AnalyseOptions& o) {
     prepare_output_folder(o.out_dir, o.force);
     char buf[512];
 
-    const double spacing = dominant_spacing(sim);
+    const double spacing = dominant_spacing(sim), anisotropy = surface_anisotropy(sim);
     std::snprintf(buf, sizeof buf,
                   "{\n  \"step\": %lld,\n  \"lambda_x\": %.17g,\n  \"lambda_y\": %.17g,\n  \"energy_ratio\": %.17g,\n"
                   "  \"contacts\": %lld,\n  \"sulci_I\": %d,\n  \"sulci_Y\": %d,\n  \"networks\": %d,\n"
-                  "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g\n}\n",
+                  "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g,\n  \"anisotropy\": %.6g\n}\n",
                   static_cast<long long>(d.step), d.lambda_x, d.lambda_y, d.energy / d.energy_ref,
                   static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions,
-                  spacing);
+                  spacing, anisotropy);
     write_file_atomically(o.out_dir + "/analysis.json", buf);
 
     const double y = o.profile_y < 0 ? 0.5 * m.box_y : o.profile_y * h;
@@ -88,9 +88,10 @@ int analyse_command(const AnalyseOptions& o) {
     }
     write_file_atomically(o.out_dir + "/energy_depth.csv", depth);
     std::fprintf(stderr,
-                 "%s: step %lld, U/U_ref %.6f, %d I, %d Y, %d networks, %d junctions, spacing %.3g h; files in %s/\n",
+                 "%s: step %lld, U/U_ref %.6f, %d I, %d Y, %d networks, %d junctions, spacing %.3g h, anisotropy %.2f; "
+                 "files in %s/\n",
                  who, static_cast<long long>(d.step), d.energy / d.energy_ref, d.sulci.I, d.sulci.Y, d.sulci.networks,
-                 d.sulci.junctions, spacing, o.out_dir.c_str());
+                 d.sulci.junctions, spacing, anisotropy, o.out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;

@@ -3,31 +3,60 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <utility>
 
 #include "sim/simulation.h"
 
 namespace sulci {
 
-double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double box_x, double box_y) {
+namespace {
+
+// |DFT|^2 of the height field less its mean, index l * nx + k (separable:
+// rows, then columns).
+std::vector<double> power_spectrum(const std::vector<double>& h, int nx, int ny) {
   double mean = 0.0;
   for (double v : h) mean += v;
   mean /= double(h.size());
-  // Separable DFT: rows, then columns.
   using C = std::complex<double>;
   std::vector<C> a(h.size());
   for (int j = 0; j < ny; ++j)
     for (int k = 0; k < nx; ++k) {
       C s = 0;
-      for (int i = 0; i < nx; ++i) s += (h[std::size_t(j) * nx + i] - mean) * std::polar(1.0, -2 * M_PI * k * i / nx);
+      for (int i = 0; i < nx; ++i)
+        s += (h[std::size_t(j) * nx + i] - mean) * std::polar(1.0, -2 * M_PI * k * i / nx);
       a[std::size_t(j) * nx + k] = s;
     }
   std::vector<double> power(h.size());
   for (int k = 0; k < nx; ++k)
     for (int l = 0; l < ny; ++l) {
       C s = 0;
-      for (int j = 0; j < ny; ++j) s += a[std::size_t(j) * nx + k] * std::polar(1.0, -2 * M_PI * l * j / ny);
+      for (int j = 0; j < ny; ++j)
+        s += a[std::size_t(j) * nx + k] * std::polar(1.0, -2 * M_PI * l * j / ny);
       power[std::size_t(l) * nx + k] = std::norm(s);
     }
+  return power;
+}
+
+// The wavevector of spectrum entry (k, l).
+std::pair<double, double> wavevector(int k, int l, int nx, int ny, double box_x, double box_y) {
+  const int kk = k <= nx / 2 ? k : k - nx, ll = l <= ny / 2 ? l : l - ny;
+  return {2 * M_PI * kk / box_x, 2 * M_PI * ll / box_y};
+}
+
+// The top surface's heights, index j * nx + i.
+std::vector<double> surface_heights(const Simulation& sim) {
+  const TetMesh& m = sim.mesh();
+  const int s0 = m.first_surface_node();
+  std::vector<double> h(std::size_t(m.nx) * m.ny);
+  for (std::size_t k = 0; k < h.size(); ++k) h[k] = sim.state().x[3 * (s0 + k) + 2];
+  return h;
+}
+
+}  // namespace
+
+double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double box_x,
+                           double box_y) {
+  const std::vector<double> power = power_spectrum(h, nx, ny);
   // Radial average in bins of 2 pi / box_x.
   const double dq = 2 * M_PI / box_x;
   const int bins = int(std::hypot(nx / 2 + 1, ny / 2 + 1)) + 2;
@@ -35,8 +64,8 @@ double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double 
   std::vector<int> count(std::size_t(bins), 0);
   for (int l = 0; l < ny; ++l)
     for (int k = 0; k < nx; ++k) {
-      const int kk = k <= nx / 2 ? k : k - nx, ll = l <= ny / 2 ? l : l - ny;
-      const double q = std::hypot(2 * M_PI * kk / box_x, 2 * M_PI * ll / box_y);
+      const auto [qx, qy] = wavevector(k, l, nx, ny, box_x, box_y);
+      const double q = std::hypot(qx, qy);
       const int b = int(std::lround(q / dq));
       if (b <= 0 || b >= bins) continue;
       sum[std::size_t(b)] += power[std::size_t(l) * nx + k];
@@ -61,10 +90,27 @@ double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double 
 
 double dominant_spacing(const Simulation& sim) {
   const TetMesh& m = sim.mesh();
-  const int s0 = m.first_surface_node();
-  std::vector<double> h(std::size_t(m.nx) * m.ny);
-  for (std::size_t k = 0; k < h.size(); ++k) h[k] = sim.state().x[3 * (s0 + k) + 2];
-  return dominant_wavelength(h, m.nx, m.ny, m.box_x, m.box_y) / ((m.nz - 1) * m.a);
+  return dominant_wavelength(surface_heights(sim), m.nx, m.ny, m.box_x, m.box_y) /
+         ((m.nz - 1) * m.a);
+}
+
+double wavevector_anisotropy(const std::vector<double>& h, int nx, int ny, double box_x,
+                             double box_y) {
+  const std::vector<double> power = power_spectrum(h, nx, ny);
+  double along = 0.0, total = 0.0;
+  for (int l = 0; l < ny; ++l)
+    for (int k = 0; k < nx; ++k) {
+      const auto [qx, qy] = wavevector(k, l, nx, ny, box_x, box_y);
+      const double p = power[std::size_t(l) * nx + k];
+      along += p * (qx * qx - qy * qy);
+      total += p * (qx * qx + qy * qy);
+    }
+  return total > 1e-24 ? along / total : 0.0;
+}
+
+double surface_anisotropy(const Simulation& sim) {
+  const TetMesh& m = sim.mesh();
+  return wavevector_anisotropy(surface_heights(sim), m.nx, m.ny, m.box_x, m.box_y);
 }
 
 std::vector<ProfilePoint> surface_profile(const Simulation& sim, double y_ref) {
@@ -104,7 +150,8 @@ std::vector<double> column_energy_map(const Simulation& sim) {
   for_each_density(sim, [&](const Tet& t, double w, double v) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k)
-      c += Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * std::size_t(t.node[k])]) + image_offset(m, t.image, k);
+      c += Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * std::size_t(t.node[k])]) +
+           image_offset(m, t.image, k);
     c /= 4.0;
     const int i = int(std::floor(c.x() / m.dx)) % m.nx, j = int(std::floor(c.y() / m.dy)) % m.ny;
     const std::size_t cell = std::size_t(j) * m.nx + std::size_t(i);

@@ -17,10 +17,21 @@ class Simulation;
 /// radially averaged power spectrum (bins 2 pi / box_x wide), refined by
 /// the power-weighted mean over the peak bin and its neighbours. Returns 0
 /// for a flat field.
-double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double box_x, double box_y);
+double dominant_wavelength(const std::vector<double>& h, int nx, int ny, double box_x,
+                           double box_y);
 
 /// The dominant spacing of the simulation's top surface in units of h.
 double dominant_spacing(const Simulation& sim);
+
+/// How the height field's variation is oriented: the power-weighted mean of
+/// (q_x^2 - q_y^2) / |q|^2 over its spectrum. +1 when the height varies only
+/// along x (stripes, the sulci, run along y, perpendicular to x), -1 when
+/// only along y, 0 for an isotropic pattern or a flat field.
+double wavevector_anisotropy(const std::vector<double>& h, int nx, int ny, double box_x,
+                             double box_y);
+
+/// wavevector_anisotropy of the simulation's top surface.
+double surface_anisotropy(const Simulation& sim);
 
 /// One point of a surface profile: where a top node of the row is now.
 struct ProfilePoint {

@@ -91,6 +91,7 @@ check "analyse writes its five files" test -s analysed/analysis.json -a -s analy
 check "the energy map has one row per column cell" test "$(wc -l < analysed/energy_map.csv)" -eq 257
 check "the depth profile has one row per element layer" test "$(wc -l < analysed/energy_depth.csv)" -eq 5
 check "analysis.json holds the spacing" grep -q '"spacing_over_h"' analysed/analysis.json
+check "analysis.json holds the anisotropy" grep -q '"anisotropy"' analysed/analysis.json
 expect_error 2 "--map-scale = 0 is invalid" "$sulci" analyse full/state.ckpt --out analysed2 --map-scale 0
 expect_error 2 "already holds files" "$sulci" analyse full/state.ckpt --out analysed
 

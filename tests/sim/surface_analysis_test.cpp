@@ -11,23 +11,55 @@
 namespace sulci {
 namespace {
 
-std::vector<double> field(int nx, int ny, double box, double (*f)(double, double, double), double wavelength) {
+std::vector<double> field(int nx, int ny, double box, double (*f)(double, double, double),
+                          double wavelength) {
   std::vector<double> h(std::size_t(nx) * ny);
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) h[std::size_t(j) * nx + i] = f(i * box / nx, j * box / ny, wavelength);
+    for (int i = 0; i < nx; ++i)
+      h[std::size_t(j) * nx + i] = f(i * box / nx, j * box / ny, wavelength);
   return h;
 }
 
 TEST(SurfaceAnalysis, DominantWavelengthOfStripesEggCratesAndAFlatSurface) {
   const double box = 48.0;
   auto stripes = [](double x, double, double L) { return 0.3 * std::sin(2 * M_PI * x / L) + 2.0; };
-  auto crate = [](double x, double y, double L) { return std::cos(2 * M_PI * x / L) * std::cos(2 * M_PI * y / L); };
+  auto crate = [](double x, double y, double L) {
+    return std::cos(2 * M_PI * x / L) * std::cos(2 * M_PI * y / L);
+  };
   auto flat = [](double, double, double) { return 1.5; };
   EXPECT_NEAR(dominant_wavelength(field(48, 48, box, stripes, 12.0), 48, 48, box, box), 12.0, 1e-6);
   EXPECT_NEAR(dominant_wavelength(field(48, 48, box, stripes, 8.0), 48, 48, box, box), 8.0, 1e-6);
   // cos cos has wave vectors (+-q, +-q): wavelength L / sqrt(2), between bins.
-  EXPECT_NEAR(dominant_wavelength(field(48, 48, box, crate, 16.0), 48, 48, box, box), 16.0 / std::sqrt(2.0), 0.3);
+  EXPECT_NEAR(dominant_wavelength(field(48, 48, box, crate, 16.0), 48, 48, box, box),
+              16.0 / std::sqrt(2.0), 0.3);
   EXPECT_EQ(dominant_wavelength(field(32, 32, 32.0, flat, 1.0), 32, 32, 32.0, 32.0), 0.0);
+}
+
+TEST(SurfaceAnalysis, AnisotropyTellsStripesAcrossXFromStripesAlongXAndFromIsotropicPatterns) {
+  const double box = 48.0;
+  auto across_x = [](double x, double, double L) { return 0.3 * std::sin(2 * M_PI * x / L); };
+  auto along_x = [](double, double y, double L) { return 0.3 * std::sin(2 * M_PI * y / L); };
+  auto crate = [](double x, double y, double L) {
+    return std::cos(2 * M_PI * x / L) * std::cos(2 * M_PI * y / L);
+  };
+  auto dimples = [](double x, double y, double L) {
+    return std::cos(2 * M_PI * x / L) + std::cos(2 * M_PI * y / L);
+  };
+  auto mostly_x = [](double x, double y, double L) {
+    return std::sin(2 * M_PI * x / L) + 0.5 * std::sin(2 * M_PI * y / L);
+  };
+  auto flat = [](double, double, double) { return 1.5; };
+  EXPECT_NEAR(wavevector_anisotropy(field(48, 48, box, across_x, 12.0), 48, 48, box, box), 1.0,
+              1e-9);
+  EXPECT_NEAR(wavevector_anisotropy(field(48, 48, box, along_x, 8.0), 48, 48, box, box), -1.0,
+              1e-9);
+  EXPECT_NEAR(wavevector_anisotropy(field(48, 48, box, crate, 16.0), 48, 48, box, box), 0.0, 1e-9);
+  EXPECT_NEAR(wavevector_anisotropy(field(48, 48, box, dimples, 12.0), 48, 48, box, box), 0.0,
+              1e-9);
+  // Powers 1 and 1/4 at the same |q|: (1 - 1/4) / (1 + 1/4).
+  EXPECT_NEAR(wavevector_anisotropy(field(48, 48, box, mostly_x, 12.0), 48, 48, box, box), 0.6,
+              1e-9);
+  EXPECT_EQ(wavevector_anisotropy(field(32, 32, 32.0, flat, 1.0), 32, 32, 32.0, 32.0), 0.0);
 }
 
 TEST(SurfaceAnalysis, HomogeneousStateHasUniformEnergyMapsAndAFlatProfile) {
