@@ -59,31 +59,27 @@ int bench_contact(const std::string& path, int repeats, int steps) {
     const double pairs =
         median_seconds(repeats, [&] { model.add_forces(sim.state().x.data(), f.data(), nullptr); });
     const double elastic = median_seconds(repeats, [&] { sim.evaluate_forces(); });
-    sulci::Simulation stepper(c.scenario);
-    stepper.restore(c.state);
-    const sulci::ContactModel* cm = stepper.contact();
-    const std::int64_t built = cm ? cm->rebuilds() : 0, picked = cm ? cm->near_refreshes() : 0;
-    const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
-    const std::int64_t rebuilt = (cm ? cm->rebuilds() : 0) - built,
-                       repicked = (cm ? cm->near_refreshes() : 0) - picked;
     auto row = [&](const char* name, double seconds) {
       std::printf("%-34s %8d %14.3f %14.2f\n", name, threads, seconds * 1e3, seconds / tets * 1e9);
     };
     row("contact: rebuild + pairs", rebuild);
-    row("contact: pairs only", pairs);
+    row("contact: near pairs only", pairs);
     row("force pass (elastic + contact)", elastic);
-    row("whole step (as run)", step);
-    // The same state under the other integrator, for comparison.
-    sulci::Scenario other = c.scenario;
-    other.dynamics.integrator = other.dynamics.integrator == "fire" ? "damped" : "fire";
-    sulci::Simulation stepper2(other);
-    stepper2.restore(c.state);
-    const double step2 = median_seconds(repeats, [&] { stepper2.advance(steps); }) / steps;
-    row(other.dynamics.integrator == "fire" ? "whole step (FIRE)" : "whole step (damped)", step2);
-    std::printf("%-34s %8d %14lld   in %d steps\n", "contact grid rebuilds", threads,
-                static_cast<long long>(rebuilt), repeats * steps);
-    std::printf("%-34s %8d %14lld   in %d steps\n", "near-pair list refreshes", threads,
-                static_cast<long long>(repicked), repeats * steps);
+    // Whole steps from the state under each integrator, with how often the
+    // contact lists were made again.
+    for (const char* integrator : {"damped", "fire"}) {
+      sulci::Scenario run = c.scenario;
+      run.dynamics.integrator = integrator;
+      sulci::Simulation stepper(run);
+      stepper.restore(c.state);
+      const sulci::ContactModel* cm = stepper.contact();
+      const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
+      const std::string name = std::string("whole step (") + integrator + ")";
+      row(name.c_str(), step);
+      std::printf("%-34s %8d %14lld   grid rebuilds, %lld near-list picks in %d steps\n", "",
+                  threads, static_cast<long long>(cm ? cm->rebuilds() : 0),
+                  static_cast<long long>(cm ? cm->near_refreshes() : 0), repeats * steps);
+    }
   }
   std::printf("candidate pairs: %zu, near pairs: %zu\n", model.candidate_pairs(),
               model.near_pairs());
