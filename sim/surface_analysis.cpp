@@ -101,9 +101,10 @@ double wavevector_anisotropy(const std::vector<double>& h, int nx, int ny, doubl
   for (int l = 0; l < ny; ++l)
     for (int k = 0; k < nx; ++k) {
       const auto [qx, qy] = wavevector(k, l, nx, ny, box_x, box_y);
-      const double p = power[std::size_t(l) * nx + k];
-      along += p * (qx * qx - qy * qy);
-      total += p * (qx * qx + qy * qy);
+      const double p = power[std::size_t(l) * nx + k], q2 = qx * qx + qy * qy;
+      if (!(q2 > 0.0)) continue;
+      along += p * (qx * qx - qy * qy) / q2;
+      total += p;
     }
   return total > 1e-24 ? along / total : 0.0;
 }

@@ -6,6 +6,7 @@ add_executable(sim_tests
   sim/hex_prism_mesh_test.cpp
   sim/homogeneous_state_test.cpp
   sim/mold_stamp_test.cpp
+  sim/paper_bounds_test.cpp
   sim/protocol_runner_test.cpp
   sim/scenario_test.cpp
   sim/side_scan_test.cpp

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# Regenerates docs/reproduction.md: runs the paper's scenarios
+# (assets/scenarios/paper/) with the release build, analyses and renders
+# their states, plots their protocol tables (gnuplot) and writes the report
+# with the paper's numbers beside the measured ones.
+#   tools/reproduce.sh [EXPERIMENT...]   (default: all, quickest first)
+# Experiments: resolution fig3 fig1 fig5 fig2 fig4 cycle fig1hex.
+# Runs already complete in build/reproduction/ are reused (delete a run's
+# folder to redo it); the report always covers every experiment, marking
+# those not run yet.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SULCI=${SULCI:-build/release/app/sulci}
+RUNS=${RUNS:-build/reproduction}
+DOC=docs/reproduction.md
+IMG=docs/reproduction
+mkdir -p "$RUNS" "$IMG"
+[ -x "$SULCI" ] || { echo "reproduce: build first (./setup.sh run builds $SULCI)" >&2; exit 1; }
+command -v gnuplot >/dev/null || { echo "reproduce: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
+
+# run NAME SCENARIO [--set KEY=VALUE ...]: a headless run into $RUNS/NAME,
+# its wall time in NAME/seconds; skipped when done before.
+run() {
+  local name=$1 scenario=$2
+  shift 2
+  local dir=$RUNS/$name
+  if [ -f "$dir/seconds" ]; then return 0; fi
+  echo "reproduce: running $name ($scenario $*)"
+  local start
+  start=$(date +%s)
+  "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" --frames "${FRAMES:-500}" --width 960 --height 540
+  echo $(($(date +%s) - start)) > "$dir/seconds"
+}
+
+# column FILE NAME: the index of a CSV column.
+column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+
+# unfolding FILE [PHASE]: the first stage's lambda_x sqrt(lambda_y) at which,
+# after sulci were seen, no contact and no sulcus is left.
+unfolding() {
+  local f=$1 phase=${2:-}
+  awk -F, -v c="$(column "$f" contacts)" -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" \
+    -v n="$(column "$f" networks)" -v l="$(column "$f" lambda_x_sqrt_lambda_y)" -v p="$(column "$f" phase)" \
+    -v want="$phase" 'NR > 1 && (want == "" || $p == want) {
+      folded = $c > 0 || $i + $y + $n > 0
+      if (folded) seen = 1
+      else if (seen) { printf "%.3f", $l; found = 1; exit }
+    } END { if (!found) printf "none" }' "$f"
+}
+
+# stage_table FILE: the protocol's stages as a Markdown table.
+stage_table() {
+  local f=$1
+  echo "| stage | phase | lambda_x | lambda_y | U/U_ref | contacts | I | Y | networks | steps |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  awk -F, -v s="$(column "$f" stage)" -v p="$(column "$f" phase)" -v lx="$(column "$f" lambda_x)" \
+    -v ly="$(column "$f" lambda_y)" -v u="$(column "$f" energy_ratio)" -v c="$(column "$f" contacts)" \
+    -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" -v n="$(column "$f" networks)" \
+    -v st="$(column "$f" steps)" 'NR > 1 {
+      printf "| %d | %s | %.3f | %.3f | %.5f | %d | %d | %d | %d | %d |\n", $s, $p, $lx, $ly, $u, $c, $i, $y, $n, $st }' "$f"
+}
+
+# frame_at DIR STEP: the frame written nearest before STEP.
+frame_at() {
+  local best="" f
+  for f in "$1"/frames/frame_*.png; do
+    [ -e "$f" ] || continue
+    local s=${f##*frame_}
+    s=$((10#${s%.png}))
+    [ "$s" -le "$2" ] && best=$f
+  done
+  echo "$best"
+}
+
+# stage_step FILE LAMBDA: the step at which the stage at lambda_x ended.
+stage_step() {
+  awk -F, -v lx="$(column "$1" lambda_x)" -v st="$(column "$1" step)" -v want="$2" \
+    'NR > 1 && ($lx - want < 1e-6 && want - $lx < 1e-6) { print $st; exit }' "$1"
+}
+
+# plot_stages FILE PNG TITLE XCOL: U/U_ref and sulcus counts against a lambda column.
+plot_stages() {
+  local f=$1 png=$2 title=$3 x=${4:-lambda_x}
+  gnuplot <<GP
+set terminal pngcairo size 900,420 font "DejaVu Sans,11"
+set output "$png"
+set datafile separator ","
+set key autotitle columnhead outside right
+set multiplot layout 1,2 title "$title"
+set xlabel "$x"
+set ylabel "U / U_ref"
+plot "$f" using (column("$x")):(column("energy_ratio")) with linespoints pt 7 ps 0.6 title "U/U_ref"
+set ylabel "count"
+plot "$f" using (column("$x")):(column("sulci_I")) with linespoints pt 7 ps 0.6 title "I", \
+     "" using (column("$x")):(column("sulci_Y")) with linespoints pt 5 ps 0.6 title "Y", \
+     "" using (column("$x")):(column("networks")) with linespoints pt 9 ps 0.6 title "networks"
+unset multiplot
+GP
+}
+
+copy_frame() {  # copy_frame DIR FILE LAMBDA NAME: the frame at the end of a stage
+  local step frame
+  step=$(stage_step "$2" "$3")
+  [ -n "$step" ] || return 0
+  frame=$(frame_at "$1" "$step")
+  [ -n "$frame" ] && cp "$frame" "$IMG/$4"
+  echo "$4"
+}
+
+want() { [ $# -eq 0 ] && return 0; local e; for e in "${SELECTED[@]}"; do [ "$e" = "$1" ] && return 0; done; return 1; }
+SELECTED=("$@")
+if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig4 cycle fig1hex); fi
+
+# Rectangular-lattice runs use the fast force pass (matches the reference
+# pass to 5e-6 of the largest force; README); the hexagonal mesh has only
+# the reference pass.
+FAST=(--set dynamics.kernel=fast)
+for e in "${SELECTED[@]}"; do
+  case $e in
+    resolution)
+      for f in assets/scenarios/paper/resolution/unload_nz*.json; do
+        n=$(basename "$f" .json)
+        run "res_$n" "$f"
+      done ;;
+    fig3) run fig3 assets/scenarios/default.json "${FAST[@]}" ;;
+    fig1) run fig1 assets/scenarios/paper/fig1_unloading.json "${FAST[@]}" ;;
+    fig5) run fig5 assets/scenarios/paper/fig5_K2.json "${FAST[@]}" ;;
+    fig2)
+      FRAMES=100000 run fig2_square assets/scenarios/paper/fig2_square_I.json "${FAST[@]}"
+      FRAMES=100000 run fig2_hex assets/scenarios/paper/fig2_hex_Y.json "${FAST[@]}" ;;
+    fig4)
+      for r in 0 0.5 0.85; do run "fig4_$r" "assets/scenarios/paper/fig4_ratio_$r.json" "${FAST[@]}"; done ;;
+    cycle)
+      run cycle_rect assets/scenarios/paper/supplement_cycle_rect.json "${FAST[@]}"
+      run cycle_hex assets/scenarios/paper/supplement_cycle_hex.json ;;
+    fig1hex) run fig1hex assets/scenarios/paper/fig1_unloading_hex.json ;;
+    *) echo "reproduce: unknown experiment $e" >&2; exit 2 ;;
+  esac
+done
+
+source tools/reproduce_report.sh
