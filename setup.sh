@@ -4,6 +4,8 @@
 #   ./setup.sh test   build with warnings as errors and run the whole test suite
 #   ./setup.sh check  the unit tests under ASan+UBSan, the thread hand-off test
 #                     under TSan, and each libFuzzer target for a bounded time
+#   ./setup.sh report [EXPERIMENT...]  build Release, run the paper's experiments
+#                     and write docs/reproduction.md (tools/reproduce.sh; hours)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -11,11 +13,12 @@ PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libc
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev
           libglfw3-dev libimgui-dev xvfb xauth parallel)
 [ "${1:-}" = check ] && PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)
+[ "${1:-}" = report ] && PACKAGES+=(gnuplot-nox)
 
 mode=${1:-}
 case "$mode" in
-  run|test|check) ;;
-  *) echo "usage: ./setup.sh run | test | check" >&2; exit 2 ;;
+  run|test|check|report) ;;
+  *) echo "usage: ./setup.sh run | test | check | report [EXPERIMENT...]" >&2; exit 2 ;;
 esac
 
 missing=()
@@ -36,7 +39,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-if [ "$mode" = run ]; then
+if [ "$mode" = report ]; then
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j "$jobs"
+  shift
+  exec tools/reproduce.sh "$@"
+elif [ "$mode" = run ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release -j "$jobs"
   if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then

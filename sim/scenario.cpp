@@ -145,9 +145,9 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              "energy minimiser: the supplement's damped dynamics, or FIRE 2.0 (ignores gamma)",
              &s.dynamics.integrator, {"damped", "fire"}),
       choice("dynamics.kernel",
-             "force pass of the steps: double-precision reference, or the single-precision cube kernel "
-             "(rect mesh, no viscosity; energies stay double)",
-             &s.dynamics.kernel, {"reference", "fast"}),
+             "force pass of the steps: double-precision reference, the single-precision cube kernel "
+             "(rect mesh, no viscosity; energies stay double), or auto (fast where it applies)",
+             &s.dynamics.kernel, {"reference", "fast", "auto"}),
       number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor, 0, 10, true),
       number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0, 1e6),
       number("perturbation.amplitude", "largest random vertical surface displacement, in units of a",

@@ -42,7 +42,8 @@ struct LoadSpec {
 struct DynamicsSpec {
   std::string integrator = "damped";  ///< "damped" (the supplement's) or "fire" (FIRE 2.0)
   /// "reference": the double-precision element loop; "fast": the
-  /// single-precision cube kernel for the steps (rect mesh, eta = 0).
+  /// single-precision cube kernel for the steps (rect mesh, eta = 0);
+  /// "auto": "fast" where it applies, else "reference" (the window's choice).
   std::string kernel = "reference";
   double dt_factor = 1.0;  ///< dt = dt_factor * 0.1 a / sqrt(K)
   double gamma = 1.0;      ///< damping gamma in units of the node mass m = a^3 (per unit time)

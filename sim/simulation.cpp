@@ -32,7 +32,8 @@ Simulation::~Simulation() = default;
 void Simulation::apply_parameters() {
   params_.material = {scenario_.material.mu, scenario_.material.K};
   params_.eta = scenario_.material.eta;
-  if (scenario_.dynamics.kernel == "fast") {
+  const bool fast_applies = scenario_.mesh.kind == "rect" && scenario_.material.eta == 0.0;
+  if (scenario_.dynamics.kernel == "fast" || (scenario_.dynamics.kernel == "auto" && fast_applies)) {
     if (!fast_) fast_ = std::make_unique<CubeKernel>(mesh_);
     if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material);
   } else {

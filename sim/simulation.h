@@ -161,6 +161,9 @@ class Simulation {
   const MoldStamp* mold() const { return mold_.get(); }
 
   /// The contact model, or null when contact is disabled.
+  /// Whether the steps use the fast cube kernel (dynamics.kernel "fast",
+  /// or "auto" on a rect mesh without viscosity).
+  bool uses_fast_kernel() const { return fast_ != nullptr; }
   const ContactModel* contact() const { return contact_.get(); }
 
  private:

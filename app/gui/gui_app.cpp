@@ -36,6 +36,7 @@ Scenario interactive_scenario() {
   s.mesh.nx = s.mesh.ny = 64;
   s.mesh.nz = 9;
   s.perturbation.amplitude = 1e-2;
+  s.dynamics.kernel = "auto";  // the fast force pass wherever it applies
   return s;
 }
 
@@ -149,6 +150,7 @@ int run_gui(const GuiOptions& o) {
     auto push_scenario = [&] { worker->commands().push(ApplyScenario{edit}); };
     auto load_preset = [&](const Preset& p) {
       edit = p.scenario;
+      if (edit.dynamics.kernel == "reference") edit.dynamics.kernel = "auto";
       worker->commands().push(ApplyScenario{edit});
       worker->commands().push(ResetSimulation{});
       isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;

@@ -119,5 +119,22 @@ TEST(CubeKernel, RefusedWhereItDoesNotApply) {
   EXPECT_THROW(CubeKernel(build_hex_prism_lattice(9, 6, 3, 1.0)), std::invalid_argument);
 }
 
+TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
+  Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.0);
+  s.dynamics.kernel = "auto";
+  Simulation rect(s);
+  EXPECT_TRUE(rect.uses_fast_kernel());
+  s.material.eta = 0.1;
+  rect.update_parameters(s);  // viscosity on: the reference pass
+  EXPECT_FALSE(rect.uses_fast_kernel());
+  Scenario h = testing::small_layer(9, 6, 4, 0.8, 0.0);
+  h.mesh.kind = "hex";
+  h.dynamics.kernel = "auto";
+  EXPECT_FALSE(Simulation(h).uses_fast_kernel());
+  s.dynamics.kernel = "reference";
+  s.material.eta = 0.0;
+  EXPECT_FALSE(Simulation(s).uses_fast_kernel());
+}
+
 }  // namespace
 }  // namespace sulci
