@@ -29,18 +29,20 @@ run() {
   local start
   start=$(date +%s)
   "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" --frames "${FRAMES:-500}" --width 960 --height 540
+  echo "${FRAMES:-500}" > "$dir/frame_every"
   echo $(($(date +%s) - start)) > "$dir/seconds"
 }
 
 # column FILE NAME: the index of a CSV column.
 column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
-# unfolding FILE [PHASE]: the first stage's lambda_x sqrt(lambda_y) at which,
-# after sulci were seen, no contact and no sulcus is left.
+# unfolding FILE [PHASE] [COLUMN]: the first stage's lambda (lambda_x, or
+# the column given) at which, after sulci were seen, no contact and no
+# sulcus is left.
 unfolding() {
-  local f=$1 phase=${2:-}
+  local f=$1 phase=${2:-} measure=${3:-lambda_x}
   awk -F, -v c="$(column "$f" contacts)" -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" \
-    -v n="$(column "$f" networks)" -v l="$(column "$f" lambda_x_sqrt_lambda_y)" -v p="$(column "$f" phase)" \
+    -v n="$(column "$f" networks)" -v l="$(column "$f" "$measure")" -v p="$(column "$f" phase)" \
     -v want="$phase" 'NR > 1 && (want == "" || $p == want) {
       folded = $c > 0 || $i + $y + $n > 0
       if (folded) seen = 1
@@ -60,16 +62,14 @@ stage_table() {
       printf "| %d | %s | %.3f | %.3f | %.5f | %d | %d | %d | %d | %d |\n", $s, $p, $lx, $ly, $u, $c, $i, $y, $n, $st }' "$f"
 }
 
-# frame_at DIR STEP: the frame written nearest before STEP.
+# frame_at DIR STEP: the last frame written by STEP (frames are
+# numbered in order, one every NAME/frame_every steps from step 0).
 frame_at() {
-  local best="" f
-  for f in "$1"/frames/frame_*.png; do
-    [ -e "$f" ] || continue
-    local s=${f##*frame_}
-    s=$((10#${s%.png}))
-    [ "$s" -le "$2" ] && best=$f
-  done
-  echo "$best"
+  local every f
+  every=$(cat "$1/frame_every" 2>/dev/null || echo 500)
+  f=$(printf "%s/frames/frame_%06d.png" "$1" $(($2 / every)))
+  [ -f "$f" ] && echo "$f"
+  return 0
 }
 
 # stage_step FILE LAMBDA: the step at which the stage at lambda_x ended.
@@ -82,7 +82,7 @@ stage_step() {
 plot_stages() {
   local f=$1 png=$2 title=$3 x=${4:-lambda_x}
   gnuplot <<GP
-set terminal pngcairo size 900,420 font "DejaVu Sans,11"
+set terminal pngcairo size 900,420 font "DejaVu Sans,11" noenhanced
 set output "$png"
 set datafile separator ","
 set key autotitle columnhead outside right

@@ -9,8 +9,15 @@ render() {  # render RUN PNG [VIEW]: the run's final state
 }
 analyse() { "$SULCI" analyse "$RUNS/$1/state.ckpt" --out "$RUNS/$1/analysis" --force >/dev/null 2>&1; }
 json() { grep "\"$2\"" "$RUNS/$1/analysis/analysis.json" | sed 's/.*: *//; s/,$//'; }
-size() { grep -o '"nx": [0-9]*, "ny": [0-9]*, "nz": [0-9]*' "$RUNS/$1/scenario.json" 2>/dev/null | head -1 |
-           sed 's/"nx": //; s/, "ny": / x /; s/, "nz": / x /' || true; }
+size() {  # the run's node counts, nx x ny x nz
+  local k v out=""
+  for k in nx ny nz; do
+    v=$(grep -o "\"$k\": *[0-9]*" "$RUNS/$1/scenario.json" 2>/dev/null | head -1 | grep -o '[0-9]*$')
+    out+="${out:+ x }$v"
+  done
+  echo "$out"
+}
+ratio() { printf "%.5f" "$1"; }
 
 {
 cat <<'MD'
@@ -48,7 +55,7 @@ for f in assets/scenarios/paper/resolution/unload_nz*.json; do
     ui=$(echo "$first" | cut -d, -f"$(column "$p" sulci_I)"); uy=$(echo "$first" | cut -d, -f"$(column "$p" sulci_Y)")
     ur=$(echo "$first" | cut -d, -f"$(column "$p" energy_ratio)")
     u=$(unfolding "$p")
-    printf "| %d | %s | %s, %s | %.4f | %s | %s |\n" $((nz - 1)) "$(size "$r")" "$ui" "$uy" "$ur" "$u" "$(seconds "$r")"
+    printf "| %d | %s | %s, %s | %.5f | %s | %s |\n" $((nz - 1)) "$(size "$r")" "$ui" "$uy" "$ur" "$u" "$(seconds "$r")"
     [ "$u" != none ] && res_rows+="$((nz - 1)) $u"$'\n'
   else
     printf "| %d | - | - | - | not run | - |\n" $((nz - 1))
@@ -58,7 +65,7 @@ echo
 if [ -n "$res_rows" ]; then
   printf "%s" "$res_rows" > "$RUNS/resolution.dat"
   gnuplot <<GP
-set terminal pngcairo size 640,400 font "DejaVu Sans,11"
+set terminal pngcairo size 640,400 font "DejaVu Sans,11" noenhanced
 set output "$IMG/resolution.png"
 set xlabel "h / a"; set ylabel "unfolding lambda"; set key bottom right
 set yrange [0.6:0.76]
@@ -104,14 +111,14 @@ if done_run fig3; then
   render fig3 fig3_state.png top
   cp "$RUNS/fig3/analysis/energy_map.png" "$IMG/fig3_energy_map.png"
   gnuplot <<GP
-set terminal pngcairo size 640,400 font "DejaVu Sans,11"
+set terminal pngcairo size 640,400 font "DejaVu Sans,11" noenhanced
 set output "$IMG/fig3_depth.png"
 set datafile separator ","
 set xlabel "depth / h"; set ylabel "energy density / homogeneous"
 plot "$RUNS/fig3/analysis/energy_depth.csv" using 2:4 every ::1 with linespoints pt 7 title "layer average"
 GP
   echo "The default scenario (96 x 96 x 13, lambda 0.54, 6000 damped steps, $(seconds fig3) s): U/U_ref"
-  echo "$(json fig3 energy_ratio), $(json fig3 sulci_I) I, $(json fig3 sulci_Y) Y, dominant spacing"
+  echo "$(ratio "$(json fig3 energy_ratio)"), $(json fig3 sulci_I) I, $(json fig3 sulci_Y) Y, dominant spacing"
   echo "$(json fig3 spacing_over_h) h. Paper (Fig. 3): the energy is relieved near the surface between"
   echo "sulci and concentrated at their tips; the depth profile returns to the homogeneous value a"
   echo "sulcus depth below the surface."
@@ -135,7 +142,7 @@ for ratio in 0 0.5 0.85; do
   r=fig4_$ratio
   if done_run "$r"; then
     p=$RUNS/$r/protocol.csv; first=$(sed -n 2p "$p")
-    echo "| $ratio | $(echo "$first" | cut -d, -f"$(column "$p" sulci_I)"), $(echo "$first" | cut -d, -f"$(column "$p" sulci_Y)") | $(unfolding "$p") | $(seconds "$r") |"
+    echo "| $ratio | $(echo "$first" | cut -d, -f"$(column "$p" sulci_I)"), $(echo "$first" | cut -d, -f"$(column "$p" sulci_Y)") | $(unfolding "$p" "" lambda_x_sqrt_lambda_y) | $(seconds "$r") |"
   else
     echo "| $ratio | not run | - | - |"
   fi
@@ -157,7 +164,7 @@ if done_run fig5; then
   analyse fig5
   render fig5 fig5_state.png top
   echo "K = 2 mu at lambda = 0.54 ($(seconds fig5) s): $(json fig5 networks) connected network(s),"
-  echo "$(json fig5 junctions) junctions, $(json fig5 sulci_I) I, $(json fig5 sulci_Y) Y, U/U_ref $(json fig5 energy_ratio)."
+  echo "$(json fig5 junctions) junctions, $(json fig5 sulci_I) I, $(json fig5 sulci_Y) Y, U/U_ref $(ratio "$(json fig5 energy_ratio)")."
   echo "Paper: a connected hexagonal network."
   echo
   echo "![K = 2](reproduction/fig5_state.png)"
@@ -172,7 +179,7 @@ for r in fig2_square fig2_hex; do
   if done_run "$r"; then
     render "$r" "$r.png" top
     p=$RUNS/$r/protocol.csv; last=$(tail -1 "$p")
-    echo "$r ($(size "$r") nodes, $(seconds "$r") s): after release U/U_ref $(echo "$last" | cut -d, -f"$(column "$p" energy_ratio)"),"
+    echo "$r ($(size "$r") nodes, $(seconds "$r") s): after release U/U_ref $(ratio "$(echo "$last" | cut -d, -f"$(column "$p" energy_ratio)")"),"
     echo "$(echo "$last" | cut -d, -f"$(column "$p" sulci_I)") I, $(echo "$last" | cut -d, -f"$(column "$p" sulci_Y)") Y."
     echo
     echo "![$r](reproduction/$r.png)"
@@ -202,7 +209,7 @@ for pair in "cycle_rect rectangular" "cycle_hex hexagonal"; do
   echo "unloading at $(unfolding "$p" unload)."
   echo
   gnuplot <<GP
-set terminal pngcairo size 640,400 font "DejaVu Sans,11"
+set terminal pngcairo size 640,400 font "DejaVu Sans,11" noenhanced
 set output "$IMG/${r}.png"
 set datafile separator ","
 set xlabel "lambda"; set ylabel "U / U_ref"
