@@ -44,7 +44,7 @@ echo "A 3 h x 3 h cell (\`assets/scenarios/paper/resolution/\`), sulcified at"
 echo "lambda = 0.54 from noise 0.1 a, unloaded in steps of 0.01 (each stage"
 echo "capped at 125 h/a steps). Paper: 0.729 at h = 40 a."
 echo
-echo "| h / a | nodes | sulci at 0.54 (I, Y) | U/U_ref at 0.54 | unfolds at lambda | run s |"
+echo "| h / a | nodes | sulci at 0.54 (I, Y, networks) | U/U_ref at 0.54 | unfolds at lambda | run s |"
 echo "| --- | --- | --- | --- | --- | --- |"
 res_rows=""
 for f in assets/scenarios/paper/resolution/unload_nz*.json; do
@@ -53,9 +53,10 @@ for f in assets/scenarios/paper/resolution/unload_nz*.json; do
     p=$RUNS/$r/protocol.csv
     first=$(sed -n 2p "$p")
     ui=$(echo "$first" | cut -d, -f"$(column "$p" sulci_I)"); uy=$(echo "$first" | cut -d, -f"$(column "$p" sulci_Y)")
-    ur=$(echo "$first" | cut -d, -f"$(column "$p" energy_ratio)")
+    ur=$(echo "$first" | cut -d, -f"$(column "$p" energy_ratio)"); un=$(echo "$first" | cut -d, -f"$(column "$p" networks)")
     u=$(unfolding "$p")
-    printf "| %d | %s | %s, %s | %.5f | %s | %s |\n" $((nz - 1)) "$(size "$r")" "$ui" "$uy" "$ur" "$u" "$(seconds "$r")"
+    printf "| %d | %s | %s, %s, %s | %.5f | %s | %s |\n" $((nz - 1)) "$(size "$r")" "$ui" "$uy" "$un" "$ur" "$u" \
+      "$(seconds "$r")"
     [ "$u" != none ] && res_rows+="$((nz - 1)) $u"$'\n'
   else
     printf "| %d | - | - | - | not run | - |\n" $((nz - 1))
@@ -74,8 +75,12 @@ GP
   echo "![unfolding against resolution](reproduction/resolution.png)"
   echo
 fi
-echo "The unfolding lambda rises with resolution towards the paper's value; at"
-echo "h = 4 a the layer stays flat (too few elements through the sulcus)."
+echo "The unfolding lambda rises with resolution and passes the paper's 0.729 near h = 12 a;"
+echo "at h = 4 a the layer stays flat (too few elements through the sulcus). It goes on rising"
+echo "past h = 12 a because the stages are capped, not relaxed: a thicker layer relaxes more"
+echo "slowly and keeps its metastable sulci further, so this measures the protocol's unloading"
+echo "rate as well as the mesh. A converged threshold needs relaxed stages (FIRE, or far more"
+echo "steps per stage); the paper's 0.729 comes from its own finite-rate protocol at h = 40 a."
 echo
 
 echo "## Fig. 1: unloading from lambda = 0.54"
