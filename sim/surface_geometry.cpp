@@ -25,8 +25,8 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
   const double d00 = ab.dot(ab), d01 = ab.dot(ac), d11 = ac.dot(ac);
   const double det = d00 * d11 - d01 * d01;
   if (det > 1e-14 * d00 * d11) {
-    const double r0 = ap.dot(ab), r1 = ap.dot(ac), idet = 1.0 / det;
-    const double v = (d11 * r0 - d01 * r1) * idet, w = (d00 * r1 - d01 * r0) * idet;
+    const double r0 = ap.dot(ab), r1 = ap.dot(ac);
+    const double v = (d11 * r0 - d01 * r1) / det, w = (d00 * r1 - d01 * r0) / det;
     if (v >= 0.0 && w >= 0.0 && v + w <= 1.0) return {1.0 - v - w, v, w};
   }
   const Eigen::Vector3d* corner[3] = {&a, &b, &c};
@@ -48,30 +48,28 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
 
 Eigen::Vector2d closest_points_of_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                            const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
-  // Minimise |r + s d1 - t d2|^2 over the unit square: the best of the free
-  // minimum (when it lies inside) and the exact minima along the square's
-  // four edges. Keeping all five makes the distance continuous even for
-  // nearly parallel segments, where the free minimum is ill-conditioned.
-  // Everything follows from five dot products (two divisions, one more for
-  // the free minimum); this runs for every near contact pair of every step.
+  // Minimise |p0 + s d1 - q0 - t d2|^2 over the unit square: the best of
+  // the free minimum (when it lies inside) and the exact minima along the
+  // square's four edges. Keeping all five makes the distance continuous even
+  // for nearly parallel segments, where the free minimum is ill-conditioned.
   const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.dot(d1), e = d2.dot(d2), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r), rr = r.dot(r);
-  const double ia = a > 0.0 ? 1.0 / a : 0.0, ie = e > 0.0 ? 1.0 / e : 0.0;
-  auto unit = [](double v) { return std::clamp(v, 0.0, 1.0); };
-  auto dist2 = [&](double s, double t) { return rr + s * s * a + t * t * e + 2.0 * (s * c - t * f - s * t * b); };
-  Eigen::Vector2d cand[5] = {
-      {0.0, unit(f * ie)}, {1.0, unit((f + b) * ie)}, {unit(-c * ia), 0.0}, {unit((b - c) * ia), 1.0}, {-1.0, -1.0}};
+  auto dist2 = [&](const Eigen::Vector2d& st) { return (r + st[0] * d1 - st[1] * d2).squaredNorm(); };
+  Eigen::Vector2d cand[5] = {{0.0, segment_parameter(p0, q0, q1)},
+                             {1.0, segment_parameter(p1, q0, q1)},
+                             {segment_parameter(q0, p0, p1), 0.0},
+                             {segment_parameter(q1, p0, p1), 1.0},
+                             {-1.0, -1.0}};
+  const double a = d1.dot(d1), e = d2.dot(d2), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
   const double det = a * e - b * b;
   if (det > 0.0) {
-    const double idet = 1.0 / det;
-    const double s = (b * f - c * e) * idet, t = (a * f - b * c) * idet;
+    const double s = (b * f - c * e) / det, t = (a * f - b * c) / det;
     if (s >= 0.0 && s <= 1.0 && t >= 0.0 && t <= 1.0) cand[4] = {s, t};
   }
   Eigen::Vector2d best = cand[0];
-  double best_d2 = dist2(best[0], best[1]);
+  double best_d2 = dist2(best);
   for (int k = 1; k < 5; ++k) {
     if (cand[k][0] < 0.0) continue;
-    const double d2v = dist2(cand[k][0], cand[k][1]);
+    const double d2v = dist2(cand[k]);
     if (d2v < best_d2) {
       best_d2 = d2v;
       best = cand[k];
