@@ -10,6 +10,7 @@
 #include "sim/random.h"
 #include "sim/simulation.h"
 #include "test_scenarios.h"
+#include "thread_runs.h"
 
 namespace sulci {
 namespace {
@@ -84,14 +85,8 @@ TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
 TEST(CubeKernel, OneAndTwoThreadsGiveBitIdenticalRuns) {
   Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
   s.dynamics.kernel = "fast";
-  auto run = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(s);
-    sim.advance(200);
-    omp_set_num_threads(2);
-    return sim.state().x;
-  };
-  const auto a = run(1), b = run(2);
+  const auto a = testing::run_with_threads(s, 1, 200).state.x,
+             b = testing::run_with_threads(s, 2, 200).state.x;
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
 }
 

@@ -10,12 +10,13 @@
 #include <map>
 #include <set>
 
+#include "mesh_checks.h"
 #include "sim/homogeneous_state.h"
 #include "sim/layer_mesh.h"
 #include "sim/simulation.h"
 #include "sim/tet_mesh.h"
-#include "mesh_checks.h"
 #include "test_scenarios.h"
+#include "thread_runs.h"
 
 namespace sulci {
 namespace {
@@ -52,9 +53,11 @@ TEST(HexPrismMesh, CountsVolumeAndShapesMatchTheTriangularLattice) {
     volume += v;
     // Every shape is what its unwrapped vertices span.
     Eigen::Matrix3d ds;
-    const Eigen::Vector3d p0 = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[0]]) + image_offset(m, t.image, 0);
+    const Eigen::Vector3d p0 =
+        Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[0]]) + image_offset(m, t.image, 0);
     for (int k = 1; k < 4; ++k)
-      ds.col(k - 1) = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[k]]) + image_offset(m, t.image, k) - p0;
+      ds.col(k - 1) = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[k]]) +
+                      image_offset(m, t.image, k) - p0;
     ASSERT_LT((ds - m.shapes[t.shape]).norm(), 1e-12);
     // Edges of the lattice: in-plane edges have length a, vertical ones a, diagonals sqrt(2) a.
     for (int k = 0; k < 3; ++k) EXPECT_LE(ds.col(k).norm(), std::sqrt(2.0) + 1e-9);
@@ -128,7 +131,8 @@ TEST(HexPrismMesh, HomogeneousStateIsInEquilibriumWithTheAnalyticEnergy) {
     Simulation sim(s);
     const Diagnostics d = sim.diagnostics();
     const double volume = sim.mesh().volume / (lx * ly);
-    EXPECT_NEAR(d.energy / (homogeneous_energy_density(NeoHookean{1.0, 30.0}, lx, ly) * volume), 1.0, 1e-9);
+    EXPECT_NEAR(d.energy / (homogeneous_energy_density(NeoHookean{1.0, 30.0}, lx, ly) * volume),
+                1.0, 1e-9);
     const auto& f = sim.evaluate_forces();
     double worst = 0.0;
     for (std::size_t i = 3 * std::size_t(sim.mesh().first_free_node()); i < f.size(); ++i)
@@ -141,7 +145,8 @@ TEST(HexPrismMesh, MeshForcesAreMinusGradientOfTotalEnergyAcrossTheSeam) {
   Simulation sim(hex_layer(6, 4, 4, 0.7, 0.3));
   const auto& m = sim.mesh();
   testing::expect_forces_are_minus_energy_gradient(
-      sim, {m.node_index(0, 1, 1), m.node_index(5, 0, 2), m.node_index(5, 3, 3), m.node_index(2, 2, 1)});
+      sim,
+      {m.node_index(0, 1, 1), m.node_index(5, 0, 2), m.node_index(5, 3, 3), m.node_index(2, 2, 1)});
 }
 
 TEST(HexPrismMesh, MirroredPerturbationAcrossARowGivesTheMirroredResult) {
@@ -167,7 +172,8 @@ TEST(HexPrismMesh, MirroredPerturbationAcrossARowGivesTheMirroredResult) {
   for (int n = 0; n < m.num_nodes(); ++n) {
     const int to = mirror(n), j = (n / m.nx) % m.ny;
     worst = std::max(worst, std::abs(b.state().x[3 * to + 2] - a.state().x[3 * n + 2]));
-    worst = std::max(worst, std::abs(b.state().x[3 * to + 1] - ((j == 0 ? 0.0 : m.box_y) - a.state().x[3 * n + 1])));
+    worst = std::max(worst, std::abs(b.state().x[3 * to + 1] -
+                                     ((j == 0 ? 0.0 : m.box_y) - a.state().x[3 * n + 1])));
     moved = std::max(moved, std::abs(a.state().x[3 * n + 2] - sa.x[3 * n + 2]));
   }
   EXPECT_GT(moved, 1e-4);
@@ -176,15 +182,10 @@ TEST(HexPrismMesh, MirroredPerturbationAcrossARowGivesTheMirroredResult) {
 
 TEST(HexPrismMesh, OneAndTwoThreadsGiveBitIdenticalResults) {
   const Scenario s = hex_layer(12, 10, 5, 0.54, 1e-2);
-  auto run = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(s);
-    sim.advance(200);
-    omp_set_num_threads(2);
-    return std::pair{sim.state().x, sim.diagnostics().energy};
-  };
-  const auto [x1, e1] = run(1);
-  const auto [x2, e2] = run(2);
+  const testing::ThreadRun one = testing::run_with_threads(s, 1, 200),
+                           two = testing::run_with_threads(s, 2, 200);
+  const std::vector<double>&x1 = one.state.x, &x2 = two.state.x;
+  const double e1 = one.diagnostics.energy, e2 = two.diagnostics.energy;
   EXPECT_EQ(std::memcmp(x1.data(), x2.data(), x1.size() * sizeof(double)), 0);
   EXPECT_EQ(e1, e2);
 }
@@ -204,7 +205,9 @@ TEST(UnitCell, BoxSidesInUnitsOfThicknessScaleTheLatticeAndKeepTheHomogeneousSta
     EXPECT_NEAR(m.dx, m.box_x / 12, 1e-12);
     const Diagnostics d = sim.diagnostics();
     EXPECT_NEAR(d.energy / d.energy_ref, 1.0, 1e-9) << kind;
-    EXPECT_NEAR(d.energy_ref, homogeneous_energy_density(NeoHookean{1.0, 30.0}, 0.6, 0.6) * m.volume / 0.36, 1e-9);
+    EXPECT_NEAR(d.energy_ref,
+                homogeneous_energy_density(NeoHookean{1.0, 30.0}, 0.6, 0.6) * m.volume / 0.36,
+                1e-9);
   }
 }
 

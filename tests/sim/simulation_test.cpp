@@ -6,9 +6,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "sim/homogeneous_state.h"
 #include "mesh_checks.h"
+#include "sim/homogeneous_state.h"
 #include "test_scenarios.h"
+#include "thread_runs.h"
 
 namespace sulci {
 namespace {
@@ -71,7 +72,8 @@ TEST(Simulation, MeshForcesAreMinusGradientOfTotalEnergyAcrossTheSeam) {
   const auto& m = sim.mesh();
   // Nodes on the x and y seams, an interior node and a surface corner.
   testing::expect_forces_are_minus_energy_gradient(
-      sim, {m.node_index(0, 2, 1), m.node_index(5, 0, 2), m.node_index(2, 3, 1), m.node_index(5, 5, 3)});
+      sim,
+      {m.node_index(0, 2, 1), m.node_index(5, 0, 2), m.node_index(2, 3, 1), m.node_index(5, 5, 3)});
 }
 
 // Runs `steps` and returns the positions.
@@ -106,7 +108,8 @@ TEST(Simulation, PerturbationShiftedByWholeCellsGivesTheShiftedResult) {
         const int from = m.node_index((i - si + nx) % nx, (j - sj + ny) % ny, k);
         const int to = m.node_index(i, j, k);
         worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
-        worst = std::max(worst, std::abs(xb[3 * to] - (xa[3 * from] + si - (i < si ? m.box_x : 0.0))));
+        worst =
+            std::max(worst, std::abs(xb[3 * to] - (xa[3 * from] + si - (i < si ? m.box_x : 0.0))));
         moved = std::max(moved, std::abs(xa[3 * from + 2] - sa.x[3 * from + 2]));
       }
   EXPECT_GT(moved, 1e-4) << "the layer must have moved for the test to mean anything";
@@ -142,7 +145,8 @@ TEST(Simulation, MirroredPerturbationGivesTheMirroredResult) {
           const int from = m.node_index(i, j, k), to = mirror(i, j, k);
           const int c = axis == 0 ? i : j;
           worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
-          worst = std::max(worst, std::abs(xb[3 * to + axis] - ((c == 0 ? 0.0 : box) - xa[3 * from + axis])));
+          worst = std::max(
+              worst, std::abs(xb[3 * to + axis] - ((c == 0 ? 0.0 : box) - xa[3 * from + axis])));
         }
     EXPECT_LT(worst, 1e-10) << "axis " << axis << " (n = " << n_axis << ")";
   }
@@ -151,16 +155,10 @@ TEST(Simulation, MirroredPerturbationGivesTheMirroredResult) {
 TEST(Simulation, OneAndTwoThreadsGiveBitIdenticalResults) {
   Scenario s = small_layer(16, 12, 5, 0.54, 1e-2);
   s.material.eta = 0.5;
-  auto run = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(s);
-    sim.advance(200);
-    const Diagnostics d = sim.diagnostics();
-    omp_set_num_threads(2);
-    return std::pair{sim.state().x, d};
-  };
-  const auto [x1, d1] = run(1);
-  const auto [x2, d2] = run(2);
+  const testing::ThreadRun one = testing::run_with_threads(s, 1, 200),
+                           two = testing::run_with_threads(s, 2, 200);
+  const std::vector<double>&x1 = one.state.x, &x2 = two.state.x;
+  const Diagnostics &d1 = one.diagnostics, &d2 = two.diagnostics;
   ASSERT_EQ(x1.size(), x2.size());
   EXPECT_EQ(std::memcmp(x1.data(), x2.data(), x1.size() * sizeof(double)), 0);
   EXPECT_EQ(d1.energy, d2.energy);
@@ -250,7 +248,8 @@ TEST(SimulationFaults, AbsurdTimeStepIsRolledBackAndHalvedUntilStable) {
   s.dynamics.dt_factor = 10.0;  // about 3x past the explicit scheme's stability limit
   Simulation sim(s);
   // Each rollback returns early; the caller goes on from the good state.
-  for (int calls = 0; sim.step_count() < 1500 && calls < 100; ++calls) sim.advance(1500 - sim.step_count());
+  for (int calls = 0; sim.step_count() < 1500 && calls < 100; ++calls)
+    sim.advance(1500 - sim.step_count());
   ASSERT_FALSE(sim.faults().empty());
   EXPECT_LE(sim.state().dt_scale, 0.5);
   EXPECT_GE(sim.state().dt_scale, Simulation::kSmallestDtScale);
@@ -271,8 +270,7 @@ TEST(SimulationFaults, PersistentInversionStopsWithTheLastGoodStateKept) {
   st.x[3 * n + 2] -= 3.0;  // push a surface node through the layer below it
   sim.restore(st);
   // Each call rolls back once and returns; the sixth halving is refused.
-  EXPECT_THROW(
-      for (int i = 0; i < 10; ++i) sim.advance(100), SimulationFault);
+  EXPECT_THROW(for (int i = 0; i < 10; ++i) sim.advance(100), SimulationFault);
   EXPECT_EQ(sim.faults().size(), 6u);  // 1/2 ... 1/64
   EXPECT_TRUE(all_finite(sim.state().x));
 }
@@ -310,14 +308,8 @@ TEST(Fire, RelaxesToTheSameEnergyInFarFewerSteps) {
 TEST(Fire, OneAndTwoThreadsGiveBitIdenticalResultsAndResumeExactly) {
   Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
   s.dynamics.integrator = "fire";
-  auto run = [&](int threads) {
-    omp_set_num_threads(threads);
-    Simulation sim(s);
-    sim.advance(300);
-    omp_set_num_threads(2);
-    return sim.state();
-  };
-  const DynamicState a = run(1), b = run(2);
+  const DynamicState a = testing::run_with_threads(s, 1, 300).state,
+                     b = testing::run_with_threads(s, 2, 300).state;
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.fire_dt_ratio, b.fire_dt_ratio);
   EXPECT_GT(a.fire_dt_ratio, 1.0) << "FIRE should have grown its step on this smooth start";
