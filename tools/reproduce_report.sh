@@ -141,13 +141,18 @@ echo
 echo "Paper: at lambda_x sqrt(lambda_y) = 0.4, eps_y/eps_x = 0 gives stripes perpendicular to x, 0.5"
 echo "stripes breaking up, 0.85 Y's; every ratio unfolds near lambda_x sqrt(lambda_y) = 0.62."
 echo
-echo "| eps_y / eps_x | sulci at the first stage (I, Y) | unfolds at lambda_x sqrt(lambda_y) | run s |"
+# The first stage that ended with contacts (sulci grow from the noise
+# during the first stage or two).
+first_folded() { awk -F, -v c="$(column "$1" contacts)" 'NR > 1 && $c > 0 { print; exit }' "$1"; }
+echo "| eps_y / eps_x | first folded stage: lambda_x sqrt(lambda_y), I, Y, networks | unfolds at lambda_x sqrt(lambda_y) | run s |"
 echo "| --- | --- | --- | --- |"
 for ratio in 0 0.5 0.85; do
   r=fig4_$ratio
   if done_run "$r"; then
-    p=$RUNS/$r/protocol.csv; first=$(sed -n 2p "$p")
-    echo "| $ratio | $(echo "$first" | cut -d, -f"$(column "$p" sulci_I)"), $(echo "$first" | cut -d, -f"$(column "$p" sulci_Y)") | $(unfolding "$p" "" lambda_x_sqrt_lambda_y) | $(seconds "$r") |"
+    p=$RUNS/$r/protocol.csv; first=$(first_folded "$p")
+    field() { echo "$first" | cut -d, -f"$(column "$p" "$1")"; }
+    printf "| %s | %.3f, %s, %s, %s | %s | %s |\n" "$ratio" "$(field lambda_x_sqrt_lambda_y)" "$(field sulci_I)" \
+      "$(field sulci_Y)" "$(field networks)" "$(unfolding "$p" "" lambda_x_sqrt_lambda_y)" "$(seconds "$r")"
   else
     echo "| $ratio | not run | - | - |"
   fi
@@ -157,7 +162,8 @@ for ratio in 0 0.5 0.85; do
   r=fig4_$ratio
   done_run "$r" || continue
   p=$RUNS/$r/protocol.csv
-  step=$(sed -n 2p "$p" | cut -d, -f1)
+  step=$(first_folded "$p" | cut -d, -f1)
+  [ -n "$step" ] || continue
   frame=$(frame_at "$RUNS/$r" "$step")
   [ -n "$frame" ] && cp "$frame" "$IMG/${r}_first.png" && echo "![ratio $ratio](reproduction/${r}_first.png)"
 done
@@ -185,7 +191,8 @@ for r in fig2_square fig2_hex; do
     render "$r" "$r.png" top
     p=$RUNS/$r/protocol.csv; last=$(tail -1 "$p")
     echo "$r ($(size "$r") nodes, $(seconds "$r") s): after release U/U_ref $(ratio "$(echo "$last" | cut -d, -f"$(column "$p" energy_ratio)")"),"
-    echo "$(echo "$last" | cut -d, -f"$(column "$p" sulci_I)") I, $(echo "$last" | cut -d, -f"$(column "$p" sulci_Y)") Y."
+    echo "$(echo "$last" | cut -d, -f"$(column "$p" sulci_I)") I, $(echo "$last" | cut -d, -f"$(column "$p" sulci_Y)") Y,"
+    echo "$(echo "$last" | cut -d, -f"$(column "$p" networks)") network(s) at lambda $(echo "$last" | cut -d, -f"$(column "$p" lambda_x)" | cut -c1-4)."
     echo
     echo "![$r](reproduction/$r.png)"
     echo
