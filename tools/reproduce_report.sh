@@ -234,6 +234,9 @@ done
 
 echo "## Run times (this machine, 2 threads)"
 echo
+echo "Wall-clock seconds of each run, frames included; a run that shared the machine with other"
+echo "work reads high (here the h = 12 to 20 a resolution runs, made beside builds and tests)."
+echo
 echo "| run | nodes | seconds |"
 echo "| --- | --- | --- |"
 for d in "$RUNS"/*/; do
