@@ -4,7 +4,8 @@
 # their states, plots their protocol tables (gnuplot) and writes the report
 # with the paper's numbers beside the measured ones.
 #   tools/reproduce.sh [EXPERIMENT...]   (default: all, quickest first)
-# Experiments: resolution fig3 fig1 fig5 fig2 fig4 cycle fig1hex.
+# Experiments: resolution fig3 fig1 fig5 fig2 fig4 cycle (cycle_rect,
+# cycle_hex) fig1hex.
 # Runs already complete in build/reproduction/ are reused (delete a run's
 # folder to redo it); the report always covers every experiment, marking
 # those not run yet.
@@ -130,9 +131,9 @@ for e in "${SELECTED[@]}"; do
       FRAMES=100000 run fig2_hex assets/scenarios/paper/fig2_hex_Y.json "${FAST[@]}" ;;
     fig4)
       for r in 0 0.5 0.85; do run "fig4_$r" "assets/scenarios/paper/fig4_ratio_$r.json" "${FAST[@]}"; done ;;
-    cycle)
-      run cycle_rect assets/scenarios/paper/supplement_cycle_rect.json "${FAST[@]}"
-      run cycle_hex assets/scenarios/paper/supplement_cycle_hex.json ;;
+    cycle | cycle_rect | cycle_hex)
+      [ "$e" = cycle_hex ] || run cycle_rect assets/scenarios/paper/supplement_cycle_rect.json "${FAST[@]}"
+      [ "$e" = cycle_rect ] || run cycle_hex assets/scenarios/paper/supplement_cycle_hex.json ;;
     fig1hex) run fig1hex assets/scenarios/paper/fig1_unloading_hex.json ;;
     *) echo "reproduce: unknown experiment $e" >&2; exit 2 ;;
   esac

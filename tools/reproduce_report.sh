@@ -218,7 +218,10 @@ for pair in "cycle_rect rectangular" "cycle_hex hexagonal"; do
   echo "### $mesh mesh"
   echo
   echo "$(size "$r") nodes, $(seconds "$r") s: first contact on loading at lambda = $onset; unfolds on"
-  echo "unloading at $(unfolding "$p" unload)."
+  echo "unloading at $(unfolding "$p" unload). Loading relaxes each stage (FIRE) from a smooth layer,"
+  echo "so the flat state, unstable past the Biot point but only weakly, survives well beyond it until"
+  echo "noise large enough to nucleate sulci builds up; unloading from the turn keeps the sulci, at"
+  echo "energies above U_ref just before they unfold (metastable): the hysteresis of the supplement."
   echo
   gnuplot <<GP
 set terminal pngcairo size 640,400 font "DejaVu Sans,11" noenhanced
