@@ -76,9 +76,12 @@ int bench_contact(const std::string& path, int repeats, int steps) {
       const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
       const std::string name = std::string("whole step (") + integrator + ")";
       row(name.c_str(), step);
-      std::printf("%-34s %8d %14lld   grid rebuilds, %lld near-list picks in %d steps\n", "",
-                  threads, static_cast<long long>(cm ? cm->rebuilds() : 0),
-                  static_cast<long long>(cm ? cm->near_refreshes() : 0), repeats * steps);
+      std::printf(
+          "%-34s %8d %14lld   grid rebuilds, %lld partial updates, %lld near-list updates in %d "
+          "steps\n",
+          "", threads, static_cast<long long>(cm ? cm->rebuilds() : 0),
+          static_cast<long long>(cm ? cm->partial_updates() : 0),
+          static_cast<long long>(cm ? cm->near_refreshes() : 0), repeats * steps);
     }
   }
   std::printf("candidate pairs: %zu, near pairs: %zu\n", model.candidate_pairs(),

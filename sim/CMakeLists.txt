@@ -3,6 +3,7 @@ add_library(sim STATIC
   atomic_file.cpp
   checkpoint.cpp
   contact_model.cpp
+  feature_grid.cpp
   elastic_forces.cpp
   energy_log.cpp
   homogeneous_state.cpp

@@ -15,14 +15,20 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-Vec3 node_position(const double* x, std::int32_t n) {
-  return Eigen::Map<const Vec3>(x + 3 * std::size_t(n));
-}
+// Surface node positions, node n at p[3 (n - first)]: the current state (the
+// surface part of x) or the positions a list was made against.
+struct Positions {
+  const double* p;
+  std::int32_t first;
+  Vec3 operator()(std::int32_t n) const {
+    return Eigen::Map<const Vec3>(p + 3 * std::size_t(n - first));
+  }
+};
 
 // Vertex v of a feature, unwrapped by its image bits.
-Vec3 feature_vertex(const TetMesh& m, const double* x, std::int32_t node, std::uint8_t image,
+Vec3 feature_vertex(const TetMesh& m, const Positions& x, std::int32_t node, std::uint8_t image,
                     int v) {
-  return node_position(x, node) + image_offset(m, image, v);
+  return x(node) + image_offset(m, image, v);
 }
 
 // Shift p by whole periods so that it lies nearest to `ref` laterally. Pairs
@@ -41,13 +47,13 @@ struct EdgeGeom {
   Vec3 v[2];
 };
 
-TriangleGeom triangle_geometry(const TetMesh& m, const double* x, const SurfaceTriangle& t) {
+TriangleGeom triangle_geometry(const TetMesh& m, const Positions& x, const SurfaceTriangle& t) {
   TriangleGeom g;
   for (int k = 0; k < 3; ++k) g.v[k] = feature_vertex(m, x, t.node[k], t.image, k);
   return g;
 }
 
-EdgeGeom edge_geometry(const TetMesh& m, const double* x, const SurfaceEdge& e) {
+EdgeGeom edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& e) {
   return {
       {feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
 }
@@ -62,18 +68,18 @@ struct PairGeom {
 
 // Vertex p and triangle (a, b, c): |p - centroid| less the centroid's
 // distance to its farthest corner.
-PairGeom vertex_triangle_geometry(const TetMesh& m, const double* x, std::int32_t vertex,
+PairGeom vertex_triangle_geometry(const TetMesh& m, const Positions& x, std::int32_t vertex,
                                   const SurfaceTriangle& t) {
   const TriangleGeom g = triangle_geometry(m, x, t);
   const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0;
-  const Vec3 p = nearest_image(m, node_position(x, vertex), c);
+  const Vec3 p = nearest_image(m, x(vertex), c);
   const double r2 = std::max(
       {(g.v[0] - c).squaredNorm(), (g.v[1] - c).squaredNorm(), (g.v[2] - c).squaredNorm()});
   return {{p, g.v[0], g.v[1], g.v[2]}, (p - c).norm() - std::sqrt(r2)};
 }
 
 // Edges p0-p1 and q0-q1: their midpoints' distance less both half-lengths.
-PairGeom edge_edge_geometry(const TetMesh& m, const double* x, const SurfaceEdge& e1,
+PairGeom edge_edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& e1,
                             const SurfaceEdge& e2) {
   const EdgeGeom a = edge_geometry(m, x, e1);
   const EdgeGeom b = edge_geometry(m, x, e2);
@@ -155,40 +161,62 @@ void ContactModel::set_params(const ContactParams& p) {
   built_ = false;
 }
 
-bool ContactModel::moved_past(const double* x, const std::vector<double>& at, double skin) const {
+std::size_t ContactModel::departed(const double* x, std::vector<double>& at, double skin) {
   // The two features of a pair share no node, and a motion common to all
   // nodes changes no distance: measured from the mean displacement u, a
   // pair's distance has shrunk by at most the sum of the two largest
-  // |u_i - u| since `at` was taken.
+  // |u_i - u| since the positions `at` (which may mix nodes reset at
+  // different times: the bound holds for any common u).
   const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
   const std::size_t n = at.size() / 3;
+  const double* xs = x + s0;
   double mean[3] = {0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < 3 * n; i += 3)
-    for (int d = 0; d < 3; ++d) mean[d] += x[s0 + i + d] - at[i + d];
+    for (int d = 0; d < 3; ++d) mean[d] += xs[i + d] - at[i + d];
   for (double& m : mean) m /= double(std::max<std::size_t>(n, 1));
-  double first = 0.0, second = 0.0;  // the two largest squared departures
-  for (std::size_t i = 0; i < 3 * n; i += 3) {
+  departure_.resize(n);
+  double first = 0.0;  // the largest squared departure
+  bool finite = true;
+  for (std::size_t i = 0; i < n; ++i) {
     double d2 = 0.0;
     for (int d = 0; d < 3; ++d) {
-      const double u = x[s0 + i + d] - at[i + d] - mean[d];
+      const double u = xs[3 * i + d] - at[3 * i + d] - mean[d];
       d2 += u * u;
     }
+    departure_[i] = d2;
     if (!(d2 <= first)) {
-      if (!std::isfinite(d2)) return true;
-      second = first;
+      finite = finite && std::isfinite(d2);
       first = d2;
-    } else if (d2 > second) {
-      second = d2;
     }
   }
-  return std::sqrt(first) + std::sqrt(second) > skin;
+  moved_.assign(n, 0);
+  // While every node stays within half the skin, any two sum to at most the
+  // skin. Once one has gone past, the nodes past a third of it are reset
+  // (so that resets come in batches), all of them once many have moved.
+  if (finite && !(first > 0.25 * skin * skin)) return 0;
+  const double reset2 = skin * skin / 9.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += !(departure_[i] <= reset2);
+  if (!finite || count > n / 4) {
+    at.assign(xs, xs + 3 * n);
+    moved_.assign(n, 1);
+    return n;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(departure_[i] <= reset2)) {
+      moved_[i] = 1;
+      for (int d = 0; d < 3; ++d) at[3 * i + d] = xs[3 * i + d] - mean[d];
+    }
+  return count;
 }
 
-PairContact ContactModel::evaluate(const double* x, std::int64_t i, double beyond) const {
+PairContact ContactModel::evaluate_pair(const double* surface, std::int64_t i,
+                                        double beyond) const {
+  const Positions x{surface, mesh_.first_surface_node()};
   const std::int64_t nvt = std::int64_t(vt_.size());
   if (i < nvt) {
-    const PairGeom g = vertex_triangle_geometry(mesh_, x, vt_[std::size_t(i)].a,
-                                                mesh_.surface[std::size_t(vt_[std::size_t(i)].b)]);
+    const Pair& q = vt_[std::size_t(i)];
+    const PairGeom g = vertex_triangle_geometry(mesh_, x, q.a, mesh_.surface[std::size_t(q.b)]);
     return g.lower < beyond ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
                             : far_apart();
   }
@@ -199,213 +227,318 @@ PairContact ContactModel::evaluate(const double* x, std::int64_t i, double beyon
                           : far_apart();
 }
 
-void ContactModel::refresh_near(const double* x) {
-  // The candidates within range + near skin now: until the nodes move past
-  // the near skin, no other candidate can come within range.
+bool ContactModel::touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const {
+  const std::int32_t s0 = mesh_.first_surface_node();
+  const std::int64_t nvt = std::int64_t(vt_.size());
+  if (i < nvt) {
+    const Pair& q = vt_[std::size_t(i)];
+    const SurfaceTriangle& t = mesh_.surface[std::size_t(q.b)];
+    return moved[q.a - s0] | moved[t.node[0] - s0] | moved[t.node[1] - s0] | moved[t.node[2] - s0];
+  }
+  const Pair& q = ee_[std::size_t(i - nvt)];
+  const SurfaceEdge &e1 = edges_[std::size_t(q.a)], &e2 = edges_[std::size_t(q.b)];
+  return moved[e1.node[0] - s0] | moved[e1.node[1] - s0] | moved[e2.node[0] - s0] |
+         moved[e2.node[1] - s0];
+}
+
+void ContactModel::update_near(bool all) {
+  // Candidates with a node that moved are picked again (within range + near
+  // skin at the near reference); until the nodes move past the near skin no
+  // other candidate can come within range.
   const double reach = params_.range + params_.near_skin;
   const std::int64_t total = std::int64_t(vt_.size() + ee_.size());
-  std::vector<std::uint8_t> keep(static_cast<std::size_t>(total));
+  std::vector<std::uint8_t>& flag = near_flag_;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < total; ++i)
-    keep[std::size_t(i)] = evaluate(x, i, reach).distance < reach;
-  near_.clear();
-  for (std::int64_t i = 0; i < total; ++i)
-    if (keep[std::size_t(i)]) near_.push_back(std::int32_t(i));
-  const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
-  near_at_.assign(x + s0, x + s0 + built_at_.size());
-  near_built_ = true;
+    if (all || touches(i, moved_))
+      flag[std::size_t(i)] = evaluate_pair(near_at_.data(), i, reach).distance < reach;
   ++near_refreshes_;
 }
 
-void ContactModel::rebuild(const double* x) {
+void ContactModel::place_features(bool all) {
+  const TetMesh& m = mesh_;
+  const Positions r{built_at_.data(), m.first_surface_node()};
+  auto triangle_box = [&](std::size_t t) {
+    const TriangleGeom g = triangle_geometry(m, r, m.surface[t]);
+    tri_lo_[t] = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
+    tri_hi_[t] = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+  };
+  auto edge_box = [&](std::size_t e) {
+    const EdgeGeom g = edge_geometry(m, r, edges_[e]);
+    edge_lo_[e] = g.v[0].cwiseMin(g.v[1]);
+    edge_hi_[e] = g.v[0].cwiseMax(g.v[1]);
+  };
+  const std::size_t ns = moved_.size();
+  if (all) {
+    // A grid over the surface's z range with room for it to move.
+    const double cutoff = params_.range + params_.skin;
+    double zmin = 1e300, zmax = -1e300;
+    for (std::size_t i = 0; i < ns; ++i) {
+      zmin = std::min(zmin, built_at_[3 * i + 2]);
+      zmax = std::max(zmax, built_at_[3 * i + 2]);
+    }
+    // Cells of 2.5 cutoffs: measured fastest here (fewer cells per feature
+    // and per query, against more features per cell).
+    for (FeatureGrid* g : {&tri_grid_, &edge_grid_, &vertex_grid_})
+      g->reset(m.box_x, m.box_y, zmin - 4 * cutoff, zmax + 4 * cutoff, 2.5 * cutoff);
+    tri_lo_.resize(m.surface.size());
+    tri_hi_.resize(m.surface.size());
+    edge_lo_.resize(edges_.size());
+    edge_hi_.resize(edges_.size());
+    vertex_box_.resize(ns);
+    for (std::size_t t = 0; t < m.surface.size(); ++t) {
+      triangle_box(t);
+      tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
+    }
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      edge_box(e);
+      edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
+    }
+    for (std::size_t s = 0; s < ns; ++s) {
+      vertex_box_[s] = r(m.first_surface_node() + std::int32_t(s));
+      vertex_grid_.insert(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
+    }
+    return;
+  }
+  // Moved features leave their old cells for their new ones.
+  for (std::size_t t = 0; t < m.surface.size(); ++t)
+    if (tri_hit_[t]) {
+      tri_grid_.remove(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
+      triangle_box(t);
+      tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
+    }
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+    if (edge_hit_[e]) {
+      edge_grid_.remove(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
+      edge_box(e);
+      edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
+    }
+  for (std::size_t s = 0; s < ns; ++s)
+    if (moved_[s]) {
+      vertex_grid_.remove(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
+      vertex_box_[s] = r(m.first_surface_node() + std::int32_t(s));
+      vertex_grid_.insert(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
+    }
+}
+
+void ContactModel::update_candidates(bool all) {
   const TetMesh& m = mesh_;
   const double cutoff = params_.range + params_.skin;
-  const std::size_t s0 = 3 * std::size_t(m.first_surface_node());
+  const std::int32_t first = m.first_surface_node();
   const std::size_t ns = std::size_t(m.nx) * m.ny;
-  built_at_.assign(x + s0, x + s0 + 3 * ns);
-  vt_.clear();
-  ee_.clear();
-  built_ = true;
-  ++rebuilds_;
-  // Non-finite positions get no candidates; the simulation's fault check
-  // rolls such a state back.
-  for (double c : built_at_)
-    if (!std::isfinite(c)) return;
-
-  // A uniform grid over the periodic box (x, y) and the surface's z range.
-  double zmin = 1e300, zmax = -1e300;
-  for (std::size_t i = 0; i < ns; ++i) {
-    zmin = std::min(zmin, built_at_[3 * i + 2]);
-    zmax = std::max(zmax, built_at_[3 * i + 2]);
-  }
-  zmin -= 2 * cutoff;
-  zmax += 2 * cutoff;
-  // Cells of 2.5 cutoffs: measured fastest here (fewer cells per feature
-  // and per query, against more features per cell).
-  const double cell = 2.5 * cutoff;
-  const int gx = std::max(1, int(m.box_x / cell)), gy = std::max(1, int(m.box_y / cell));
-  const double cx = m.box_x / gx, cy = m.box_y / gy;
-  // A runaway node (caught by the simulation's fault check) must not make the
-  // grid explode: past a few million cells they grow taller instead.
-  const double max_layers = std::max(16.0, 4.0e6 / (double(gx) * gy));
-  const double cz = std::max(cell, (zmax - zmin) / max_layers);
-  const int gz = std::max(1, int((zmax - zmin) / cz) + 1);
-  auto wrap = [](long i, int n) { return int(((i % n) + n) % n); };
-  auto cell_range = [&](Vec3 lo, Vec3 hi, auto&& visit) {
-    const long x0 = long(std::floor(lo.x() / cx)),
-               x1 = std::min(long(std::floor(hi.x() / cx)), x0 + gx - 1);
-    const long y0 = long(std::floor(lo.y() / cy)),
-               y1 = std::min(long(std::floor(hi.y() / cy)), y0 + gy - 1);
-    const long z0 = std::max(0L, long(std::floor((lo.z() - zmin) / cz)));
-    const long z1 = std::min(long(gz - 1), long(std::floor((hi.z() - zmin) / cz)));
-    // Wrapped once per axis: a modulo per visited cell would dominate.
-    const int wx0 = wrap(x0, gx), wy0 = wrap(y0, gy);
-    for (long k = z0; k <= z1; ++k)
-      for (int j = wy0, nj = 0; nj <= y1 - y0; ++nj, j = (j + 1 == gy ? 0 : j + 1)) {
-        const std::int64_t row = (std::int64_t(k) * gy + j) * gx;
-        for (int i = wx0, ni = 0; ni <= x1 - x0; ++ni, i = (i + 1 == gx ? 0 : i + 1))
-          visit(row + i);
-      }
-  };
-
-  // Cells -> triangles and cells -> edges (by their own boxes), as compressed
-  // rows filled by a counting sort: deterministic and linear in size.
-  const std::int64_t ncells = std::int64_t(gx) * gy * gz;
-  struct CellIndex {
-    std::vector<std::int32_t> start, items;
-  };
-  auto index_boxes = [&](std::size_t count, auto&& box_of) {
-    CellIndex idx;
-    idx.start.assign(ncells + 1, 0);
-    for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) {
-        for (std::int64_t c = 0; c < ncells; ++c) idx.start[c + 1] += idx.start[c];
-        idx.items.resize(idx.start[ncells]);
-      }
-      std::vector<std::int32_t> fill(pass == 1 ? idx.start.begin() : idx.start.end(),
-                                     idx.start.end());
-      for (std::size_t k = 0; k < count; ++k) {
-        Vec3 lo, hi;
-        box_of(k, lo, hi);
-        cell_range(lo, hi, [&](std::int64_t c) {
-          if (pass == 0)
-            ++idx.start[c + 1];
-          else
-            idx.items[fill[c]++] = std::int32_t(k);
-        });
-      }
+  const Positions r{built_at_.data(), first};
+  // The features with a moved node lose their pairs and look for new ones;
+  // one that would leave the grid's z range makes the grid again.
+  tri_hit_.assign(m.surface.size(), 1);
+  edge_hit_.assign(edges_.size(), 1);
+  if (!all) {
+    for (std::size_t t = 0; t < m.surface.size(); ++t) {
+      const auto& n = m.surface[t].node;
+      tri_hit_[t] = moved_[n[0] - first] | moved_[n[1] - first] | moved_[n[2] - first];
     }
-    return idx;
-  };
-  // Feature boxes, unwrapped by their image bits; exact distances are only
-  // computed for pairs whose boxes come within the cutoff.
-  std::vector<Vec3> tri_lo(m.surface.size()), tri_hi(m.surface.size()), edge_lo(edges_.size()),
-      edge_hi(edges_.size());
-  for (std::size_t t = 0; t < m.surface.size(); ++t) {
-    const TriangleGeom g = triangle_geometry(m, x, m.surface[t]);
-    tri_lo[t] = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
-    tri_hi[t] = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+    for (std::size_t e = 0; e < edges_.size(); ++e)
+      edge_hit_[e] = moved_[edges_[e].node[0] - first] | moved_[edges_[e].node[1] - first];
+    for (std::size_t s = 0; s < ns && !all; ++s)
+      if (moved_[s]) {
+        const double z = built_at_[3 * s + 2];
+        all = !std::isfinite(z) || !tri_grid_.covers_z(z - cutoff, z + cutoff);
+      }
+    if (all) {
+      std::fill(tri_hit_.begin(), tri_hit_.end(), 1);
+      std::fill(edge_hit_.begin(), edge_hit_.end(), 1);
+      std::fill(moved_.begin(), moved_.end(), 1);
+    }
   }
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    const EdgeGeom g = edge_geometry(m, x, edges_[e]);
-    edge_lo[e] = g.v[0].cwiseMin(g.v[1]);
-    edge_hi[e] = g.v[0].cwiseMax(g.v[1]);
+  if (all) {
+    vt_.clear();
+    ee_.clear();
+    near_flag_.clear();
+    ++rebuilds_;
+    // Non-finite positions get no candidates; the simulation's fault check
+    // rolls such a state back.
+    for (double c : built_at_)
+      if (!std::isfinite(c)) {
+        built_ = false;
+        return;
+      }
+  } else {
+    ++partial_updates_;
+    // Kept pairs move down in place with their flags (vertex-triangle flags
+    // first, then edge-edge).
+    const std::size_t nvt = vt_.size();
+    std::size_t kv = 0, ke = 0;
+    for (std::size_t i = 0; i < nvt; ++i)
+      if (!moved_[vt_[i].a - first] && !tri_hit_[vt_[i].b]) {
+        near_flag_[kv] = near_flag_[i];
+        vt_[kv++] = vt_[i];
+      }
+    for (std::size_t i = 0; i < ee_.size(); ++i)
+      if (!edge_hit_[ee_[i].a] && !edge_hit_[ee_[i].b]) {
+        near_flag_[kv + ke] = near_flag_[nvt + i];
+        ee_[ke++] = ee_[i];
+      }
+    vt_.resize(kv);
+    ee_.resize(ke);
+    near_flag_.resize(kv + ke);
   }
+  place_features(all);
+
   // Whether box b (moved to its image nearest box a) comes within the cutoff of box a.
   auto boxes_near = [&](const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
     const Vec3 shift = nearest_image(m, 0.5 * (blo + bhi), 0.5 * (alo + ahi)) - 0.5 * (blo + bhi);
     return ((blo + shift).array() <= ahi.array() + cutoff).all() &&
            ((bhi + shift).array() >= alo.array() - cutoff).all();
   };
-  const CellIndex tri_cells = index_boxes(m.surface.size(), [&](std::size_t t, Vec3& lo, Vec3& hi) {
-    lo = tri_lo[t];
-    hi = tri_hi[t];
-  });
-  const CellIndex edge_cells = index_boxes(edges_.size(), [&](std::size_t e, Vec3& lo, Vec3& hi) {
-    lo = edge_lo[e];
-    hi = edge_hi[e];
-  });
-  auto items_in = [](const CellIndex& idx, std::int64_t c) {
-    return std::pair{idx.items.begin() + idx.start[c], idx.items.begin() + idx.start[c + 1]};
-  };
 
-  // Candidates within the cutoff that share no node. Threads gather into
+  // New candidates within the cutoff that share no node. Threads gather into
   // their own lists; sorting afterwards makes the result independent of them.
+  std::vector<Pair> new_vt, new_ee;
 #pragma omp parallel
   {
     std::vector<Pair> vt, ee;
     // Features met in the query cells, once each: a stamp per feature
     // remembers the last query that took it.
     std::vector<std::int32_t> near;
-    std::vector<std::int64_t> stamp(std::max(m.surface.size(), edges_.size()), -1);
+    std::vector<std::int64_t> stamp(std::max({m.surface.size(), edges_.size(), ns}), -1);
     std::int64_t query = 0;
-    auto gather = [&](const CellIndex& idx, const Vec3& lo, const Vec3& hi) {
+    auto gather = [&](const FeatureGrid& grid, const Vec3& lo, const Vec3& hi) {
       near.clear();
       ++query;
-      cell_range(lo, hi, [&](std::int64_t c) {
-        auto [first, last] = items_in(idx, c);
-        for (auto it = first; it != last; ++it)
-          if (stamp[*it] != query) {
-            stamp[*it] = query;
-            near.push_back(*it);
-          }
+      grid.visit(lo, hi, [&](std::int32_t id) {
+        if (stamp[id] != query) {
+          stamp[id] = query;
+          near.push_back(id);
+        }
       });
+    };
+    auto try_vertex_triangle = [&](std::int32_t vertex, std::int32_t t_index) {
+      const SurfaceTriangle& t = m.surface[t_index];
+      if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) return;
+      const Vec3& p = vertex_box_[vertex - first];
+      if (!boxes_near(tri_lo_[t_index], tri_hi_[t_index], p, p)) return;
+      const PairGeom g = vertex_triangle_geometry(m, r, vertex, t);
+      if (g.lower < cutoff &&
+          vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
+        vt.push_back({vertex, t_index});
     };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
-      const std::int32_t vertex = std::int32_t(m.first_surface_node() + s);
-      const Vec3 p = node_position(x, vertex);
-      gather(tri_cells, p.array() - cutoff, p.array() + cutoff);
-      for (const std::int32_t t_index : near) {
-        const SurfaceTriangle& t = m.surface[t_index];
-        if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) continue;
-        if (!boxes_near(tri_lo[t_index], tri_hi[t_index], p, p)) continue;
-        const PairGeom g = vertex_triangle_geometry(m, x, vertex, t);
-        if (g.lower < cutoff &&
-            vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
-          vt.push_back({vertex, t_index});
+      if (!moved_[std::size_t(s)]) continue;
+      const Vec3& p = vertex_box_[std::size_t(s)];
+      gather(tri_grid_, p.array() - cutoff, p.array() + cutoff);
+      for (const std::int32_t t_index : near) try_vertex_triangle(first + std::int32_t(s), t_index);
+    }
+    // Unmoved vertices near moved triangles (none when all moved).
+    if (!all) {
+#pragma omp for schedule(dynamic, 16) nowait
+      for (std::int64_t t = 0; t < std::int64_t(m.surface.size()); ++t) {
+        if (!tri_hit_[std::size_t(t)]) continue;
+        gather(vertex_grid_, tri_lo_[t].array() - cutoff, tri_hi_[t].array() + cutoff);
+        for (const std::int32_t s : near)
+          if (!moved_[std::size_t(s)]) try_vertex_triangle(first + s, std::int32_t(t));
       }
     }
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t e = 0; e < std::int64_t(edges_.size()); ++e) {
+      if (!edge_hit_[std::size_t(e)]) continue;
       const SurfaceEdge& e1 = edges_[e];
-      gather(edge_cells, edge_lo[e].array() - cutoff, edge_hi[e].array() + cutoff);
+      gather(edge_grid_, edge_lo_[e].array() - cutoff, edge_hi_[e].array() + cutoff);
       for (const std::int32_t other : near) {
-        if (other <= std::int32_t(e)) continue;
+        // A pair of two moved edges is taken from the first of them.
+        if (edge_hit_[std::size_t(other)] && other <= std::int32_t(e)) continue;
         const SurfaceEdge& e2 = edges_[other];
         if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
             e1.node[1] == e2.node[1])
           continue;
-        if (!boxes_near(edge_lo[e], edge_hi[e], edge_lo[other], edge_hi[other])) continue;
-        const PairGeom g = edge_edge_geometry(m, x, e1, e2);
+        if (!boxes_near(edge_lo_[e], edge_hi_[e], edge_lo_[other], edge_hi_[other])) continue;
+        const PairGeom g = edge_edge_geometry(m, r, e1, e2);
         if (g.lower < cutoff &&
             edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
-          ee.push_back({std::int32_t(e), other});
+          ee.push_back(std::int32_t(e) < other ? Pair{std::int32_t(e), other}
+                                               : Pair{other, std::int32_t(e)});
       }
     }
 #pragma omp critical
     {
-      vt_.insert(vt_.end(), vt.begin(), vt.end());
-      ee_.insert(ee_.end(), ee.begin(), ee.end());
+      new_vt.insert(new_vt.end(), vt.begin(), vt.end());
+      new_ee.insert(new_ee.end(), ee.begin(), ee.end());
     }
   }
-  auto tidy = [](std::vector<Pair>& v) {
-    std::sort(v.begin(), v.end(),
-              [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; });
-    v.erase(
-        std::unique(v.begin(), v.end(), [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; }),
-        v.end());
+  // Sorted, without repeats, and merged with the kept pairs (none of which
+  // has a moved feature, so the two lists are disjoint).
+  auto before = [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
+  auto same = [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; };
+  for (std::vector<Pair>* v : {&new_vt, &new_ee}) {
+    std::sort(v->begin(), v->end(), before);
+    v->erase(std::unique(v->begin(), v->end(), same), v->end());
+  }
+  // New pairs' near flags at the near reference, then all lists in order.
+  const Positions at_near{near_at_.data(), first};
+  std::vector<std::uint8_t> new_flag(new_vt.size() + new_ee.size());
+  const double reach = params_.range + params_.near_skin;
+  const std::int64_t nnew = std::int64_t(new_flag.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < nnew; ++i) {
+    const bool is_vt = i < std::int64_t(new_vt.size());
+    const Pair& q = is_vt ? new_vt[std::size_t(i)] : new_ee[std::size_t(i) - new_vt.size()];
+    const PairGeom g = is_vt ? vertex_triangle_geometry(m, at_near, q.a, m.surface[q.b])
+                             : edge_edge_geometry(m, at_near, edges_[q.a], edges_[q.b]);
+    if (g.lower < reach)
+      new_flag[std::size_t(i)] =
+          (is_vt ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
+                 : edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_))
+              .distance < reach;
+  }
+  std::vector<Pair> vt, ee;
+  std::vector<std::uint8_t> flag;
+  auto merge_into = [&](const std::vector<Pair>& a, const std::uint8_t* fa,
+                        const std::vector<Pair>& b, const std::uint8_t* fb,
+                        std::vector<Pair>& out) {
+    for (std::size_t i = 0, j = 0; i < a.size() || j < b.size();)
+      if (j == b.size() || (i < a.size() && before(a[i], b[j]))) {
+        out.push_back(a[i]);
+        flag.push_back(fa[i++]);
+      } else {
+        out.push_back(b[j]);
+        flag.push_back(fb[j++]);
+      }
   };
-  tidy(vt_);
-  tidy(ee_);
+  merge_into(vt_, near_flag_.data(), new_vt, new_flag.data(), vt);
+  merge_into(ee_, near_flag_.data() + vt_.size(), new_ee, new_flag.data() + new_vt.size(), ee);
+  vt_.swap(vt);
+  ee_.swap(ee);
+  near_flag_.swap(flag);
 }
 
 void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
-  if (!built_ || moved_past(x, built_at_, params_.skin)) {
-    rebuild(x);
-    near_built_ = false;
+  // Bring the candidate list and then the near list up to date with the
+  // nodes that moved since their references were taken.
+  const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
+  const std::size_t ns = std::size_t(mesh_.nx) * mesh_.ny;
+  bool changed = false;
+  if (!built_) {
+    built_ = true;
+    built_at_.assign(x + s0, x + s0 + 3 * ns);
+    near_at_ = built_at_;
+    moved_.assign(ns, 1);
+    update_candidates(true);
+    update_near(true);
+    changed = true;
+  } else {
+    if (const std::size_t n = departed(x, built_at_, params_.skin)) {
+      update_candidates(n == ns);
+      changed = true;
+    }
+    if (const std::size_t n = departed(x, near_at_, params_.near_skin)) {
+      update_near(n == ns);
+      changed = true;
+    }
   }
-  if (!near_built_ || moved_past(x, near_at_, params_.near_skin)) refresh_near(x);
+  if (changed) {
+    near_.clear();
+    for (std::size_t i = 0; i < near_flag_.size(); ++i)
+      if (near_flag_[i]) near_.push_back(std::int32_t(i));
+  }
   const std::int64_t nvt = std::int64_t(vt_.size()), total = std::int64_t(near_.size());
   pair_.resize(std::size_t(total));
   std::fill(in_contact_.begin(), in_contact_.end(), 0);
@@ -413,11 +546,11 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
   // Each near pair's forces into its own slot, in parallel...
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < total; ++i)
-    pair_[std::size_t(i)] = evaluate(x, near_[std::size_t(i)], params_.range);
+    pair_[std::size_t(i)] = evaluate_pair(x + s0, near_[std::size_t(i)], params_.range);
   // ...then added to the nodes in pair order, the same whatever the thread count.
   double energy = 0.0;
   std::int64_t contacts = 0;
-  const std::int32_t s0 = mesh_.first_surface_node();
+  const std::int32_t first = mesh_.first_surface_node();
   for (std::int64_t i = 0; i < total; ++i) {
     if (!(pair_[i].distance < params_.range)) continue;
     std::int32_t nodes[4];
@@ -437,7 +570,7 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
     }
     for (int k = 0; k < 4; ++k) {
       Eigen::Map<Vec3>(f + 3 * std::size_t(nodes[k])) += pair_[i].force.col(k);
-      in_contact_[nodes[k] - s0] = 1;
+      in_contact_[nodes[k] - first] = 1;
     }
     energy += pair_[i].energy;
     ++contacts;

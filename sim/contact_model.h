@@ -3,19 +3,21 @@
 /// Self-avoidance of the free surface (supplement, "Self-avoidance of the
 /// surface"): vertex-triangle and edge-edge pairs closer than the contact
 /// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2. Candidate pairs (closer
-/// than d_c + skin) come from a uniform grid of the features' boxes; they
-/// are rebuilt only when the two largest node
-/// displacements since the build (less the mean) sum past the skin. Each
-/// step evaluates only the candidates that were within range + near skin
-/// when that short list was last picked, by the same test. Pairs
-/// are evaluated in a fixed order, so forces are the same bits with any
-/// thread count.
+/// than d_c + skin) come from a uniform grid of the features' boxes, made
+/// against reference positions of the surface nodes. Nodes that depart
+/// from their reference (less the mean displacement) by more than half the
+/// skin are reset, and only their features move in the grid and look for
+/// pairs again (all of them once a quarter of the nodes have moved). Each step evaluates only the
+/// candidates within range + near skin of a second reference, kept up to date in the same way.
+/// Pairs are evaluated in a fixed order, so forces are the same bits with
+/// any thread count.
 
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "sim/feature_grid.h"
 #include "sim/tet_mesh.h"
 
 namespace sulci {
@@ -76,45 +78,62 @@ class ContactModel {
   /// contact in the last evaluation.
   const std::vector<std::uint8_t>& in_contact() const { return in_contact_; }
 
-  /// Number of candidate pairs, of near pairs (evaluated each step) and of
-  /// grid rebuilds and near-list refreshes so far (for benchmarks).
+  /// Number of candidate pairs, of near pairs (evaluated each step), of
+  /// whole grid rebuilds, of partial candidate updates and of near-list
+  /// updates so far (for benchmarks and tests).
   std::size_t candidate_pairs() const { return vt_.size() + ee_.size(); }
   std::size_t near_pairs() const { return near_.size(); }
   std::int64_t rebuilds() const { return rebuilds_; }
+  std::int64_t partial_updates() const { return partial_updates_; }
   std::int64_t near_refreshes() const { return near_refreshes_; }
 
   /// Force the next evaluation to rebuild its candidate lists.
-  void invalidate() {
-    built_ = false;
-    near_built_ = false;
-  }
+  void invalidate() { built_ = false; }
 
  private:
   struct Pair {
     std::int32_t a, b;  ///< vertex/triangle or edge/edge indices
   };
-  void rebuild(const double* x);
-  void refresh_near(const double* x);
-  /// Whether the surface has moved far enough from positions `at` that a
-  /// pair's distance may have shrunk by more than `skin`.
-  bool moved_past(const double* x, const std::vector<double>& at, double skin) const;
-  /// Candidate i (vertex-triangle first, then edge-edge), skipping the
-  /// closest points when its distance surely reaches `beyond`.
-  PairContact evaluate(const double* x, std::int64_t i, double beyond) const;
+  /// Surface nodes that departed from the reference `at` so far that a pair
+  /// may have come closer by more than `skin`: marks them in moved_, resets
+  /// their references and returns their number (0: the lists stay valid;
+  /// all nodes when many or non-finite ones moved).
+  std::size_t departed(const double* x, std::vector<double>& at, double skin);
+  /// Drop the pairs of features with a moved node and find theirs anew at
+  /// the grid reference (all pairs if `all`).
+  void update_candidates(bool all);
+  /// Put the features with a moved node (all if `all`, on a new grid) into
+  /// the cells of their boxes at the grid reference.
+  void place_features(bool all);
+  /// Re-pick the near flags of candidates with a moved node (all if `all`).
+  void update_near(bool all);
+  /// Whether candidate i (vertex-triangle first, then edge-edge) has a node
+  /// marked in `moved`.
+  bool touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const;
+  /// Candidate i at surface positions `surface` (node first_surface_node()
+  /// first), skipping the closest points when its distance surely reaches
+  /// `beyond`.
+  PairContact evaluate_pair(const double* surface, std::int64_t i, double beyond) const;
 
   const TetMesh& mesh_;
   ContactParams params_;
   std::vector<SurfaceEdge> edges_;
   std::vector<Pair> vt_, ee_;
-  std::vector<double> built_at_;  ///< surface positions at the last build
-  // Candidates within range + near skin (indices into vt_ then ee_), in
-  // candidate order, and the surface positions when they were picked.
+  std::vector<double> built_at_;  ///< the candidates' reference surface positions
+  std::vector<double> near_at_;   ///< the near flags' reference surface positions
+  /// Per candidate (vertex-triangle then edge-edge): within range + near
+  /// skin at near_at_. near_ lists the flagged ones in candidate order.
+  std::vector<std::uint8_t> near_flag_;
   std::vector<std::int32_t> near_;
-  std::vector<double> near_at_;
-  bool near_built_ = false;
-  std::int64_t near_refreshes_ = 0;
+  std::vector<std::uint8_t> moved_;  ///< per surface node, from departed()
+  std::vector<double> departure_;    ///< scratch of departed()
+  // Triangles, edges and surface vertices in cells of their boxes at
+  // built_at_; which features have a moved node.
+  FeatureGrid tri_grid_, edge_grid_, vertex_grid_;
+  std::vector<Eigen::Vector3d> tri_lo_, tri_hi_, edge_lo_, edge_hi_, vertex_box_;
+  std::vector<std::uint8_t> tri_hit_, edge_hit_;
   bool built_ = false;
-  std::int64_t rebuilds_ = 0;
+  std::int64_t rebuilds_ = 0, partial_updates_ = 0, near_refreshes_ = 0;
   std::vector<std::uint8_t> in_contact_;
   // Per-pair results of the last evaluation, scattered in pair order.
   std::vector<PairContact> pair_;

@@ -286,6 +286,46 @@ TEST(ContactModel, KeptListsMissNoPairInRangeAsTheSurfaceMoves) {
   EXPECT_LT(c.rebuilds(), c.near_refreshes());
 }
 
+// Local motion takes the partial path: a few nodes of the groove's walls
+// jump each step (as sulcus walls close) while the rest drift together; the
+// kept lists, updated only around the moved nodes, must still miss no pair.
+TEST(ContactModel, PartialUpdatesMissNoPairInRangeAsAFewNodesMove) {
+  Simulation sim(testing::small_layer(12, 10, 4, 0.7, 0.0));
+  std::vector<double> x = folded_state(sim).x;
+  const TetMesh& m = sim.mesh();
+  ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
+  SplitMix64 rng(5);
+  std::vector<double> f(x.size());
+  std::int64_t first_contacts = -1, most_contacts = 0;
+  for (int step = 0; step < 80; ++step) {
+    ContactTally tally;
+    c.add_forces(x.data(), f.data(), &tally);
+    const ContactTally truth = brute_force_contacts(m, c, x);
+    ASSERT_EQ(tally.contacts, truth.contacts) << "step " << step;
+    ASSERT_NEAR(tally.energy, truth.energy, 1e-9 * (1.0 + truth.energy)) << "step " << step;
+    if (first_contacts < 0) first_contacts = truth.contacts;
+    most_contacts = std::max(most_contacts, truth.contacts);
+    for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
+      x[3 * std::size_t(n)] += 0.02;
+      x[3 * std::size_t(n) + 1] -= 0.01;
+    }
+    for (int k = 0; k < 2; ++k) {
+      const int columns[4] = {m.nx - 2, m.nx - 1, 0, 1};
+      const int i = columns[int(rng.uniform() * 4) % 4];
+      const int j = int(rng.uniform() * m.ny) % m.ny;
+      const std::size_t n = 3 * std::size_t(m.node_index(i, j, m.nz - 1));
+      // Walls lean into the groove: i = nx-2 moves to +x, i = 0 and 1 to -x.
+      const double towards = (i == m.nx - 2) ? 1.0 : (i == m.nx - 1 ? 0.0 : -1.0);
+      x[n] += 0.08 * towards + 0.04 * rng.symmetric();
+      x[n + 1] += 0.06 * rng.symmetric();
+      x[n + 2] += 0.06 * rng.symmetric();
+    }
+  }
+  EXPECT_EQ(c.rebuilds(), 1);
+  EXPECT_GE(c.partial_updates(), 10);
+  EXPECT_GT(most_contacts, first_contacts);
+}
+
 TEST(ContactModel, ForcesAreBitIdenticalWithOneAndTwoThreads) {
   Simulation sim(testing::small_layer(8, 6, 4, 0.7, 0.0));
   const DynamicState st = folded_state(sim);
