@@ -105,20 +105,26 @@ TEST(MoldStamp, PatternsThatCannotFitAreRefused) {
 }
 
 // The paper's Fig. 2: patterns imprinted on a layer at lambda = 0.54 persist
-// once the mold is released. One unit cell each, 8 element layers.
+// once the mold is released. One unit cell each, 8 element layers, relaxed
+// with FIRE: under the damped dynamics 1500 steps after release leave the
+// hexagonal cell still in flux (2 Y, 2 I or 1 + 1 for a 0.1 % change of
+// the time step), while FIRE settles every such variant on the two Y's.
+// a_h = 2.5 h is near this cell's optimum (docs/reproduction.md, Fig. 2c).
 Scenario molded(const char* pattern) {
   Scenario s;
   const bool hex = std::string(pattern) == "hex";
   s.mesh.nx = hex ? 16 : 24;
   s.mesh.ny = hex ? 28 : 24;
   s.mesh.nz = 9;
-  s.mesh.side_x = hex ? 2.0 : 3.0;  // a_h = 2 h, a_s = 3 h
-  s.mesh.side_y = hex ? 2.0 * std::sqrt(3.0) : 3.0;
+  s.mesh.side_x = hex ? 2.5 : 3.0;  // a_h = 2.5 h, a_s = 3 h
+  s.mesh.side_y = hex ? 2.5 * std::sqrt(3.0) : 3.0;
   s.load.lambda_x = s.load.lambda_y = 0.54;
   s.perturbation.amplitude = 0.0;
+  s.dynamics.integrator = "fire";
+  s.dynamics.kernel = "auto";
   s.protocol.kind = "mold";
   s.protocol.mold_steps = 1200;
-  s.protocol.max_steps = 1500;
+  s.protocol.max_steps = 4000;
   s.mold.pattern = pattern;
   s.run.steps = 100000;
   return s;
