@@ -1,5 +1,7 @@
 #include "sim/contact_model.h"
 
+#include <omp.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -540,41 +542,50 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
       if (near_flag_[i]) near_.push_back(std::int32_t(i));
   }
   const std::int64_t nvt = std::int64_t(vt_.size()), total = std::int64_t(near_.size());
-  pair_.resize(std::size_t(total));
   std::fill(in_contact_.begin(), in_contact_.end(), 0);
 
-  // Each near pair's forces into its own slot, in parallel...
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < total; ++i)
-    pair_[std::size_t(i)] = evaluate_pair(x + s0, near_[std::size_t(i)], params_.range);
-  // ...then added to the nodes in pair order, the same whatever the thread count.
+  // Each thread evaluates one contiguous run of the near pairs and keeps
+  // those in range, so the runs taken in thread order are in pair order...
+  hits_.resize(std::size_t(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    std::vector<Hit>& mine = hits_[std::size_t(t)];
+    mine.clear();
+    for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i) {
+      const PairContact r = evaluate_pair(x + s0, near_[std::size_t(i)], params_.range);
+      if (r.distance < params_.range) mine.push_back({std::int32_t(i), r});
+    }
+  }
+  // ...and are added to the nodes in that order, the same whatever the
+  // thread count.
   double energy = 0.0;
   std::int64_t contacts = 0;
   const std::int32_t first = mesh_.first_surface_node();
-  for (std::int64_t i = 0; i < total; ++i) {
-    if (!(pair_[i].distance < params_.range)) continue;
-    std::int32_t nodes[4];
-    const std::int64_t c = near_[std::size_t(i)];  // the candidate's index
-    if (c < nvt) {
-      const SurfaceTriangle& t = mesh_.surface[vt_[c].b];
-      nodes[0] = vt_[c].a;
-      nodes[1] = t.node[0];
-      nodes[2] = t.node[1];
-      nodes[3] = t.node[2];
-    } else {
-      const SurfaceEdge &e1 = edges_[ee_[c - nvt].a], &e2 = edges_[ee_[c - nvt].b];
-      nodes[0] = e1.node[0];
-      nodes[1] = e1.node[1];
-      nodes[2] = e2.node[0];
-      nodes[3] = e2.node[1];
+  for (const std::vector<Hit>& run : hits_)
+    for (const Hit& h : run) {
+      std::int32_t nodes[4];
+      const std::int64_t c = near_[std::size_t(h.near)];  // the candidate's index
+      if (c < nvt) {
+        const SurfaceTriangle& t = mesh_.surface[vt_[c].b];
+        nodes[0] = vt_[c].a;
+        nodes[1] = t.node[0];
+        nodes[2] = t.node[1];
+        nodes[3] = t.node[2];
+      } else {
+        const SurfaceEdge &e1 = edges_[ee_[c - nvt].a], &e2 = edges_[ee_[c - nvt].b];
+        nodes[0] = e1.node[0];
+        nodes[1] = e1.node[1];
+        nodes[2] = e2.node[0];
+        nodes[3] = e2.node[1];
+      }
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Map<Vec3>(f + 3 * std::size_t(nodes[k])) += h.result.force.col(k);
+        in_contact_[nodes[k] - first] = 1;
+      }
+      energy += h.result.energy;
+      ++contacts;
     }
-    for (int k = 0; k < 4; ++k) {
-      Eigen::Map<Vec3>(f + 3 * std::size_t(nodes[k])) += pair_[i].force.col(k);
-      in_contact_[nodes[k] - first] = 1;
-    }
-    energy += pair_[i].energy;
-    ++contacts;
-  }
   if (tally) {
     tally->energy = energy;
     tally->contacts = contacts;

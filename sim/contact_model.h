@@ -135,8 +135,12 @@ class ContactModel {
   bool built_ = false;
   std::int64_t rebuilds_ = 0, partial_updates_ = 0, near_refreshes_ = 0;
   std::vector<std::uint8_t> in_contact_;
-  // Per-pair results of the last evaluation, scattered in pair order.
-  std::vector<PairContact> pair_;
+  // Per thread, the near pairs found in range in the last evaluation.
+  struct Hit {
+    std::int32_t near;  ///< index into near_
+    PairContact result;
+  };
+  std::vector<std::vector<Hit>> hits_;
 };
 
 }  // namespace sulci
