@@ -37,6 +37,9 @@ int bench_contact(const std::string& path, int repeats, int steps) {
     std::fprintf(stderr, "sulci_bench: %s\n", e.what());
     return 2;
   }
+  // The fast force pass wherever it applies, whatever the run that saved
+  // the state used.
+  c.scenario.dynamics.kernel = "auto";
   sulci::Simulation sim(c.scenario);
   sim.restore(c.state);
   const sulci::Diagnostics d = sim.diagnostics();
