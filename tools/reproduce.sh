@@ -4,8 +4,8 @@
 # their states, plots their protocol tables (gnuplot) and writes the report
 # with the paper's numbers beside the measured ones.
 #   tools/reproduce.sh [EXPERIMENT...]   (default: all, quickest first)
-# Experiments: resolution fig3 fig1 fig5 fig2 fig4 cycle (cycle_rect,
-# cycle_hex) fig1hex.
+# Experiments: resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b cycle
+# (cycle_rect, cycle_hex) fig1hex.
 # Runs already complete in build/reproduction/ are reused (delete a run's
 # folder to redo it); the report always covers every experiment, marking
 # those not run yet.
@@ -33,6 +33,44 @@ run() {
   echo "${FRAMES:-500}" > "$dir/frame_every"
   echo $(($(date +%s) - start)) > "$dir/seconds"
 }
+
+# scan NAME SCENARIO SIDES [--set KEY=VALUE ...]: a unit-cell scan
+# (sulci scan) into $RUNS/NAME, its summary line in NAME/scan.log.
+scan() {
+  local name=$1 scenario=$2 sides=$3
+  shift 3
+  local dir=$RUNS/$name
+  if [ -f "$dir/seconds" ]; then return 0; fi
+  echo "reproduce: scanning $name ($scenario, sides $sides h, $*)"
+  mkdir -p "$dir"
+  local start
+  start=$(date +%s)
+  "$SULCI" scan "$scenario" --sides "$sides" --out "$dir" --force "$@" 2> "$dir/scan.log"
+  echo $(($(date +%s) - start)) > "$dir/seconds"
+}
+
+# sweep NAME SPEC: a parameter sweep (sulci sweep) into $RUNS/NAME, its jobs
+# run two at a time with GNU parallel, merged into NAME/results.csv.
+sweep() {
+  local name=$1 spec=$2
+  local dir=$RUNS/$name
+  if [ -f "$dir/seconds" ]; then return 0; fi
+  command -v parallel >/dev/null || { echo "reproduce: GNU parallel is missing (apt-get install parallel)" >&2; exit 1; }
+  echo "reproduce: sweeping $name ($spec)"
+  local start
+  start=$(date +%s)
+  "$SULCI" sweep "$spec" --out "$dir" --force 2> /dev/null
+  SULCI=$SULCI parallel -j 2 < "$dir/jobs.txt"
+  "$SULCI" collect "$dir" --out "$dir/results.csv" 2> /dev/null
+  echo $(($(date +%s) - start)) > "$dir/seconds"
+}
+
+# Stretches of the Fig. 2c unit-cell scans, and their relaxation: FIRE
+# needs far more than the molds' default 4000 steps after release (the
+# cusps sharpen slowly: at 0.54 the hexagonal cell's U/U_ref still falls
+# from 0.968 at 4000 to 0.949 at 16000 steps), so each gets 12000.
+FIG2C_LAMBDAS=(0.54 0.58 0.62 0.66)
+FIG2C_RELAX=(--set protocol.max_steps=12000)
 
 # column FILE NAME: the index of a CSV column.
 column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
@@ -110,7 +148,7 @@ copy_frame() {  # copy_frame DIR FILE LAMBDA NAME: the frame at the end of a sta
 
 want() { [ $# -eq 0 ] && return 0; local e; for e in "${SELECTED[@]}"; do [ "$e" = "$1" ] && return 0; done; return 1; }
 SELECTED=("$@")
-if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig4 cycle fig1hex); fi
+if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b cycle fig1hex); fi
 
 # Rectangular-lattice runs use the fast force pass (matches the reference
 # pass to 5e-6 of the largest force; README); the hexagonal mesh has only
@@ -129,6 +167,15 @@ for e in "${SELECTED[@]}"; do
     fig2)
       FRAMES=100000 run fig2_square assets/scenarios/paper/fig2_square_I.json "${FAST[@]}"
       FRAMES=100000 run fig2_hex assets/scenarios/paper/fig2_hex_Y.json "${FAST[@]}" ;;
+    fig2c)
+      for l in "${FIG2C_LAMBDAS[@]}"; do
+        stretch=(--set "load.lambda_x=$l" --set "load.lambda_y=$l")
+        scan "fig2c_square_$l" assets/scenarios/paper/fig2_square_I.json 3:4:0.5 "${stretch[@]}" \
+          "${FIG2C_RELAX[@]}" "${FAST[@]}"
+        scan "fig2c_hex_$l" assets/scenarios/paper/fig2_hex_Y.json 2:3:0.5 "${stretch[@]}" \
+          "${FIG2C_RELAX[@]}" "${FAST[@]}"
+      done ;;
+    fig5b) sweep fig5b assets/scenarios/paper/fig5_morphology_sweep.json ;;
     fig4)
       for r in 0 0.5 0.85; do run "fig4_$r" "assets/scenarios/paper/fig4_ratio_$r.json" "${FAST[@]}"; done ;;
     cycle | cycle_rect | cycle_hex)

@@ -140,33 +140,56 @@ echo "## Fig. 4: strain ratio"
 echo
 echo "Paper: at lambda_x sqrt(lambda_y) = 0.4, eps_y/eps_x = 0 gives stripes perpendicular to x, 0.5"
 echo "stripes breaking up, 0.85 Y's; every ratio unfolds near lambda_x sqrt(lambda_y) = 0.62."
+echo "Runs start at lambda_x sqrt(lambda_y) = 0.40 and unload along their ratio; ratio 1 is the"
+echo "Fig. 1 run (isotropic lambda = 0.54 is lambda_x sqrt(lambda_y) = 0.397)."
 echo
 # The first stage that ended with contacts (sulci grow from the noise
-# during the first stage or two).
+# during the first stage or two), and the stage nearest a lambda_x sqrt(lambda_y).
 first_folded() { awk -F, -v c="$(column "$1" contacts)" 'NR > 1 && $c > 0 { print; exit }' "$1"; }
-echo "| eps_y / eps_x | first folded stage: lambda_x sqrt(lambda_y), I, Y, networks | unfolds at lambda_x sqrt(lambda_y) | run s |"
-echo "| --- | --- | --- | --- |"
-for ratio in 0 0.5 0.85; do
-  r=fig4_$ratio
+stage_near() {
+  awk -F, -v m="$(column "$1" lambda_x_sqrt_lambda_y)" -v want="$2" \
+    'NR > 1 { d = $m - want; if (d < 0) d = -d; if (best == "" || d < best) { best = d; row = $0 } } END { print row }' "$1"
+}
+echo "| eps_y / eps_x | first folded stage: lambda_x sqrt(lambda_y), I, Y, networks | stage nearest 0.54: lambda_x sqrt(lambda_y), I, Y, networks | unfolds at lambda_x sqrt(lambda_y) | run s |"
+echo "| --- | --- | --- | --- | --- |"
+for pair in "0 fig4_0" "0.5 fig4_0.5" "0.85 fig4_0.85" "1 fig1"; do
+  ratio=${pair% *}; r=${pair#* }
   if done_run "$r"; then
-    p=$RUNS/$r/protocol.csv; first=$(first_folded "$p")
-    field() { echo "$first" | cut -d, -f"$(column "$p" "$1")"; }
-    printf "| %s | %.3f, %s, %s, %s | %s | %s |\n" "$ratio" "$(field lambda_x_sqrt_lambda_y)" "$(field sulci_I)" \
-      "$(field sulci_Y)" "$(field networks)" "$(unfolding "$p" "" lambda_x_sqrt_lambda_y)" "$(seconds "$r")"
+    p=$RUNS/$r/protocol.csv
+    describe() {
+      local row=$1
+      field() { echo "$row" | cut -d, -f"$(column "$p" "$1")"; }
+      printf "%.3f, %s, %s, %s" "$(field lambda_x_sqrt_lambda_y)" "$(field sulci_I)" "$(field sulci_Y)" "$(field networks)"
+    }
+    printf "| %s | %s | %s | %s | %s |\n" "$ratio" "$(describe "$(first_folded "$p")")" \
+      "$(describe "$(stage_near "$p" 0.54)")" "$(unfolding "$p" "" lambda_x_sqrt_lambda_y)" "$(seconds "$r")"
   else
-    echo "| $ratio | not run | - | - |"
+    echo "| $ratio | not run | - | - | - |"
   fi
 done
 echo
-for ratio in 0 0.5 0.85; do
-  r=fig4_$ratio
-  done_run "$r" || continue
-  p=$RUNS/$r/protocol.csv
-  step=$(first_folded "$p" | cut -d, -f1)
-  [ -n "$step" ] || continue
-  frame=$(frame_at "$RUNS/$r" "$step")
-  [ -n "$frame" ] && cp "$frame" "$IMG/${r}_first.png" && echo "![ratio $ratio](reproduction/${r}_first.png)"
+for when in first 0.54; do
+  shots=""
+  for pair in "0 fig4_0" "0.5 fig4_0.5" "0.85 fig4_0.85" "1 fig1"; do
+    ratio=${pair% *}; r=${pair#* }
+    done_run "$r" || continue
+    p=$RUNS/$r/protocol.csv
+    if [ "$when" = first ]; then row=$(first_folded "$p"); else row=$(stage_near "$p" 0.54); fi
+    step=$(echo "$row" | cut -d, -f1)
+    [ -n "$step" ] || continue
+    frame=$(frame_at "$RUNS/$r" "$step")
+    [ -n "$frame" ] && cp "$frame" "$IMG/fig4_${ratio}_$when.png" && shots+="![ratio $ratio](reproduction/fig4_${ratio}_$when.png) "
+  done
+  [ -n "$shots" ] || continue
+  if [ "$when" = first ]; then echo "At lambda_x sqrt(lambda_y) = 0.40, ratios 0, 0.5, 0.85, 1:"; else
+    echo "Near lambda_x sqrt(lambda_y) = 0.54, ratios 0, 0.5, 0.85, 1:"; fi
+  echo
+  echo "$shots"
+  echo
 done
+echo "At ratio 0.85 this lattice shows no Y where the paper sees them: the rectangular mesh favours"
+echo "sulci along x and y, and a slight anisotropy is enough to line them all up (compare ratio 1,"
+echo "the isotropic run on the same lattice); the paper's 320 x 320 x 41 lattice is far less biased."
 echo
 
 echo "## Fig. 5: a compressible layer"
@@ -182,6 +205,45 @@ if done_run fig5; then
   echo
 else
   missing fig5
+fi
+
+echo "### Fig. 5b: morphology over K and lambda"
+echo
+echo "Paper: a sketched phase diagram; incompressible layers give I's near the threshold and Y's at"
+echo "strong compression, compressible ones (K <~ 2 mu) a hexagonal network, with the sulcification"
+echo "threshold moving to stronger compression as K falls."
+echo
+if done_run fig5b; then
+  f=$RUNS/fig5b/results.csv
+  echo "\`sulci sweep assets/scenarios/paper/fig5_morphology_sweep.json\`: 48 x 48 x 9 layers (h = 8 a),"
+  echo "6000 damped steps from noise 0.01 a at fixed isotropic stretch, $(seconds fig5b) s for all 16 jobs"
+  echo "(two at a time, one thread each). Each cell: the pattern with the most members (flat: no sulcus),"
+  echo "then I / Y / networks and U/U_ref, and the top view."
+  echo
+  lams=$(awk -F, -v l="$(column "$f" "load.lambda_x;load.lambda_y")" 'NR > 1 { print $l }' "$f" | sort -u | tr '\n' ' ')
+  header="| K / mu |"; rule="| --- |"
+  for l in $lams; do header+=" lambda $l |"; rule+=" --- |"; done
+  echo "$header"; echo "$rule"
+  for k in $(awk -F, -v k="$(column "$f" material.K)" 'NR > 1 { print $k }' "$f" | sort -gu); do
+    line="| $k |"
+    for l in $lams; do
+      row=$(awk -F, -v k="$(column "$f" material.K)" -v l="$(column "$f" "load.lambda_x;load.lambda_y")" \
+        -v kw="$k" -v lw="$l" 'NR > 1 && $k == kw && $l == lw { print; exit }' "$f")
+      job=$(echo "$row" | cut -d, -f1)
+      get() { echo "$row" | cut -d, -f"$(column "$f" "$1")"; }
+      i=$(get sulci_I); y=$(get sulci_Y); n=$(get networks); u=$(get energy_ratio)
+      kind=$(awk -v i="$i" -v y="$y" -v n="$n" 'BEGIN { if (i + y + n == 0) print "flat";
+        else if (n >= i && n >= y) print "network"; else if (y > i) print "Y"; else print "I" }')
+      thumb=fig5b_$job.png
+      "$SULCI" render "$RUNS/fig5b/jobs/$job/out/state.ckpt" --out "$IMG/$thumb" --view top --width 200 \
+        --height 200 >/dev/null 2>&1 || thumb=""
+      line+=" **$kind** $i/$y/$n, $(printf "%.4f" "$u")${thumb:+ ![K $k lambda $l](reproduction/$thumb)} |"
+    done
+    echo "$line"
+  done
+  echo
+else
+  missing fig5b
 fi
 
 echo "## Fig. 2: molded lattices"
@@ -200,9 +262,70 @@ for r in fig2_square fig2_hex; do
     missing fig2
   fi
 done
-echo "Paper: I's stable for lambda >~ 0.61, Y's for lambda <~ 0.63; optimal spacings a_s ~ 3 h and"
-echo "a_h ~ 2 h. Measured by \`sulci scan\` on an 8-layer hexagonal cell (README): minimum at a_h = 2.28 h."
+echo "### Fig. 2c: energy against lambda, at the best cell side"
 echo
+echo "Paper: the ordered patterns lie below the freely relaxed layer; I's are the lower (stable) for"
+echo "lambda >~ 0.61, Y's for lambda <~ 0.63, nearly equal between; optimal spacings a_s ~ 3 h and"
+echo "a_h ~ 2 h, growing weakly with compression."
+echo
+echo "Each point: \`sulci scan\` of the molded cell (12 layers, FIRE, 12000 steps after release) over"
+echo "a_s = 3 to 4 h (square I's) and a_h = 2 to 3 h (hexagonal Y's) at fixed stretch; the lowest"
+echo "U/U_ref (parabola through the lowest three sides) and its side. The node counts stay fixed, so"
+echo "the in-plane lattice spacing grows with the side. Free layer: the Fig. 1 unloading run's stage"
+echo "at the same lambda (damped dynamics, capped stages, so less relaxed than the molds)."
+echo
+# best NAME: "U side" from a scan's summary line; counts NAME: I/Y/networks at its lowest row.
+best() { sed -n 's/.*lowest energy U\/U_ref \([0-9.]*\) at side \([0-9.]*\) h.*/\1 \2/p' "$RUNS/$1/scan.log" | tail -1; }
+counts() {
+  local f=$RUNS/$1/scan.csv
+  awk -F, -v u="$(column "$f" energy_ratio)" -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" \
+    -v n="$(column "$f" networks)" 'NR > 1 && (b == "" || $u < b) { b = $u; c = $i "/" $y "/" $n } END { print c }' "$f"
+}
+free_at() {  # the Fig. 1 run's U/U_ref at lambda $1
+  local f=$RUNS/fig1/protocol.csv
+  [ -f "$f" ] || { echo "-"; return; }
+  awk -F, -v l="$(column "$f" lambda_x)" -v u="$(column "$f" energy_ratio)" -v want="$1" \
+    'NR > 1 && ($l - want < 1e-6 && want - $l < 1e-6) { printf "%.5f", $u; f = 1; exit } END { if (!f) printf "-" }' "$f"
+}
+echo "| lambda | square I: U/U_ref | a_s / h | I/Y/networks | hexagonal Y: U/U_ref | a_h / h | I/Y/networks | free layer U/U_ref | run s |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+: > "$RUNS/fig2c.dat"
+for l in "${FIG2C_LAMBDAS[@]}"; do
+  sq=fig2c_square_$l; hx=fig2c_hex_$l
+  if done_run "$sq" && done_run "$hx"; then
+    read -r us as < <(best "$sq"); read -r uh ah < <(best "$hx")
+    fr=$(free_at "$l")
+    echo "| $l | $us | $as | $(counts "$sq") | $uh | $ah | $(counts "$hx") | $fr | $(($(seconds "$sq") + $(seconds "$hx"))) |"
+    echo "$l $us $as $uh $ah ${fr/-/NaN}" >> "$RUNS/fig2c.dat"
+  else
+    echo "| $l | not run | - | - | - | - | - | - | - |"
+  fi
+done
+echo
+if [ -s "$RUNS/fig2c.dat" ]; then
+  gnuplot <<GP
+set terminal pngcairo size 900,400 font "DejaVu Sans,11" noenhanced
+set output "$IMG/fig2c.png"
+set multiplot layout 1,2 title "Fig. 2c: molded cells at their best side, and the free layer"
+set xlabel "lambda"; set ylabel "U / U_ref"; set key bottom right
+plot "$RUNS/fig2c.dat" using 1:2 with linespoints pt 5 title "square I", \
+     "" using 1:4 with linespoints pt 7 title "hexagonal Y", \
+     "" using 1:6 with linespoints pt 9 title "free layer (Fig. 1)"
+set ylabel "best side / h"; set key top right
+plot "$RUNS/fig2c.dat" using 1:3 with linespoints pt 5 title "a_s (square)", \
+     "" using 1:5 with linespoints pt 7 title "a_h (hexagonal)"
+unset multiplot
+GP
+  echo "![Fig. 2c](reproduction/fig2c.png)"
+  echo
+  # Where the hexagonal Y's stop being the lower pattern.
+  cross=$(awk '$4 < $2 { y = $1 } $4 >= $2 && y != "" && c == "" { c = $1 } END { print (c == "" ? "none" : y " to " c) }' "$RUNS/fig2c.dat")
+  echo "The hexagonal Y's are the lower pattern up to the stretch where the square I's take over: $cross"
+  echo "(paper: they cross between 0.61 and 0.63)."
+  echo
+else
+  missing fig2c
+fi
 
 echo "## Supplement: the loading and unloading cycle"
 echo
@@ -247,9 +370,7 @@ for d in "$RUNS"/*/; do
   done_run "$r" && echo "| $r | $(size "$r") | $(seconds "$r") |"
 done
 echo
-echo "Not reproduced yet: Y's outnumbering I's at lambda = 0.54 on these layers (the counter sees"
-echo "short I's and T's; see the tables), the morphology diagram over K and lambda"
-echo "(\`assets/scenarios/paper/fig5_morphology_sweep.json\`, \`sulci sweep\`), and the mold energy"
-echo "curves of Fig. 2c."
+echo "Not reproduced yet: Y's outnumbering I's at lambda = 0.54 on the rectangular layer (the"
+echo "counter sees short I's and T's there; see the tables)."
 } > "$DOC"
 echo "reproduce: wrote $DOC"
