@@ -262,6 +262,29 @@ for r in fig2_square fig2_hex; do
     missing fig2
   fi
 done
+# Surface profiles (Fig. 2a, b): across a vertical I of the square cell
+# (y = 0.4 of the cell) and through the centre of a Y of the hexagonal one
+# (y = 0.25 of the cell), the mold's own feature positions.
+if done_run fig2_square && done_run fig2_hex; then
+  "$SULCI" analyse "$RUNS/fig2_square/state.ckpt" --out "$RUNS/fig2_square/analysis" --force --profile-y 1.2 >/dev/null 2>&1
+  "$SULCI" analyse "$RUNS/fig2_hex/state.ckpt" --out "$RUNS/fig2_hex/analysis" --force --profile-y 0.866 >/dev/null 2>&1
+  gnuplot <<GP
+set terminal pngcairo size 900,360 font "DejaVu Sans,11" noenhanced
+set output "$IMG/fig2_profiles.png"
+set datafile separator ","
+set multiplot layout 1,2 title "Fig. 2a, b: surface profiles after release"
+set xlabel "x / h"; set ylabel "z / h"
+plot "$RUNS/fig2_square/analysis/profile.csv" using 1:2 every ::1 with linespoints pt 7 ps 0.5 title "square I (across an I)"
+plot "$RUNS/fig2_hex/analysis/profile.csv" using 1:2 every ::1 with linespoints pt 7 ps 0.5 title "hexagonal Y (through a centre)"
+unset multiplot
+GP
+  echo "Surface profiles along x (paper: the I's cusp is symmetric, the Y's centre sharp and"
+  echo "asymmetric):"
+  echo
+  echo "![profiles](reproduction/fig2_profiles.png)"
+  echo
+fi
+
 echo "### Fig. 2c: energy against lambda, at the best cell side"
 echo
 echo "Paper: the ordered patterns lie below the freely relaxed layer; I's are the lower (stable) for"
