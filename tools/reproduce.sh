@@ -4,7 +4,7 @@
 # their states, plots their protocol tables (gnuplot) and writes the report
 # with the paper's numbers beside the measured ones.
 #   tools/reproduce.sh [EXPERIMENT...]   (default: all, quickest first)
-# Experiments: resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b cycle
+# Experiments: resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle
 # (cycle_rect, cycle_hex) fig1hex.
 # Runs already complete in build/reproduction/ are reused (delete a run's
 # folder to redo it); the report always covers every experiment, marking
@@ -71,6 +71,9 @@ sweep() {
 # from 0.968 at 4000 to 0.949 at 16000 steps), so each gets 12000.
 FIG2C_LAMBDAS=(0.54 0.58 0.62 0.66)
 FIG2C_RELAX=(--set protocol.max_steps=12000)
+
+# Stretches of the linear-threshold runs (biot).
+BIOT_LAMBDAS=(0.66 0.64 0.62 0.60 0.58)
 
 # column FILE NAME: the index of a CSV column.
 column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
@@ -148,7 +151,7 @@ copy_frame() {  # copy_frame DIR FILE LAMBDA NAME: the frame at the end of a sta
 
 want() { [ $# -eq 0 ] && return 0; local e; for e in "${SELECTED[@]}"; do [ "$e" = "$1" ] && return 0; done; return 1; }
 SELECTED=("$@")
-if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b cycle fig1hex); fi
+if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle fig1hex); fi
 
 # Rectangular-lattice runs use the fast force pass (matches the reference
 # pass to 5e-6 of the largest force; README); the hexagonal mesh has only
@@ -176,6 +179,14 @@ for e in "${SELECTED[@]}"; do
           "${FIG2C_RELAX[@]}" "${FAST[@]}"
       done ;;
     fig5b) sweep fig5b assets/scenarios/paper/fig5_morphology_sweep.json ;;
+    biot)
+      # Where the flat layer stops being stable on this lattice: damped
+      # steps from small noise at fixed isotropic stretch.
+      for l in "${BIOT_LAMBDAS[@]}"; do
+        run "biot_$l" assets/scenarios/default.json --set mesh.nx=36 --set mesh.ny=36 --set mesh.nz=13 \
+          --set "load.lambda_x=$l" --set "load.lambda_y=$l" --set perturbation.amplitude=0.01 \
+          --set run.steps=8000 "${FAST[@]}"
+      done ;;
     fig4)
       for r in 0 0.5 0.85; do run "fig4_$r" "assets/scenarios/paper/fig4_ratio_$r.json" "${FAST[@]}"; done ;;
     cycle | cycle_rect | cycle_hex)

@@ -355,6 +355,37 @@ echo
 echo "Paper: flat until the Biot point (lambda ~ 0.666 isotropic), sulci at the turn persist on"
 echo "unloading (hysteresis)."
 echo
+echo "### Where the flat layer gives way on this lattice"
+echo
+echo "36 x 36 x 13 (h = 12 a), noise 0.01 a, 8000 damped steps at fixed isotropic stretch: the first"
+echo "step at which U/U_ref falls below 1 - 1e-6 (the perturbation growing instead of decaying)."
+echo
+echo "| lambda | U/U_ref at step 8000 | contacts | first step below 1 - 1e-6 | run s |"
+echo "| --- | --- | --- | --- | --- |"
+stable="" unstable=""
+for l in "${BIOT_LAMBDAS[@]}"; do
+  r=biot_$l
+  if done_run "$r"; then
+    e=$RUNS/$r/energy.csv
+    read -r u c drop < <(awk -F, -v s="$(column "$e" step)" -v en="$(column "$e" energy)" \
+      -v rf="$(column "$e" energy_ref)" -v co="$(column "$e" contacts)" \
+      'NR > 1 { u = $en / $rf; c = $co; if (d == "" && u < 1 - 1e-6) d = $s } END { printf "%.7f %d %s\n", u, c, (d == "" ? "none" : d) }' "$e")
+    echo "| $l | $u | $c | $drop | $(seconds "$r") |"
+    if [ -z "$unstable" ]; then if [ "$drop" = none ]; then stable=$l; else unstable=$l; fi; fi
+  else
+    echo "| $l | not run | - | - | - |"
+  fi
+done
+echo
+if [ -n "$stable" ] && [ -n "$unstable" ]; then
+  echo "The flat layer holds at lambda = $stable and gives way at $unstable: on this lattice the linear"
+  echo "threshold lies below the continuum Biot point (0.666), for the same reason coarse layers unfold"
+  echo "early: a half-space goes unstable at every wavelength at once, but the mesh stiffens the short"
+  echo "wavelengths and the clamped base holds back the long ones. Growth just past the threshold takes"
+  echo "thousands of steps; stages relaxed to a force tolerance stop long before it shows, which is why"
+  echo "the cycles below stay flat well past it."
+  echo
+fi
 for pair in "cycle_rect rectangular" "cycle_hex hexagonal"; do
   r=${pair%% *}; mesh=${pair#* }
   if ! done_run "$r"; then echo "### $mesh mesh"; echo; missing cycle; continue; fi
