@@ -192,7 +192,11 @@ for e in "${SELECTED[@]}"; do
     cycle | cycle_rect | cycle_hex)
       [ "$e" = cycle_hex ] || run cycle_rect assets/scenarios/paper/supplement_cycle_rect.json "${FAST[@]}"
       [ "$e" = cycle_rect ] || run cycle_hex assets/scenarios/paper/supplement_cycle_hex.json ;;
-    fig1hex) run fig1hex assets/scenarios/paper/fig1_unloading_hex.json ;;
+    # The hexagonal mesh has only the reference pass: the unloading runs on
+    # 63 x 72 x 13 nodes (h = 12 a as the rectangular run, a 5.2 h box)
+    # with stages of at most 1000 steps, about half an hour here.
+    fig1hex) run fig1hex assets/scenarios/paper/fig1_unloading_hex.json --set mesh.nx=63 --set mesh.ny=72 \
+      --set protocol.max_steps=1000 ;;
     *) echo "reproduce: unknown experiment $e" >&2; exit 2 ;;
   esac
 done

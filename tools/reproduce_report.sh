@@ -94,7 +94,8 @@ for pair in "fig1 rectangular" "fig1hex hexagonal"; do
   echo
   if ! done_run "$r"; then missing "$r"; continue; fi
   p=$RUNS/$r/protocol.csv
-  echo "$(size "$r") nodes, $(seconds "$r") s. Unfolds at lambda = **$(unfolding "$p")** (paper $([ "$r" = fig1 ] && echo 0.729 || echo 0.722))."
+  cap=$(grep -o '"max_steps": *[0-9]*' "$RUNS/$r/scenario.json" | head -1 | grep -o '[0-9]*$')
+  echo "$(size "$r") nodes, stages of at most $cap steps, $(seconds "$r") s. Unfolds at lambda = **$(unfolding "$p")** (paper $([ "$r" = fig1 ] && echo 0.729 || echo 0.722))."
   echo
   shots=""
   for l in 0.54 0.61 0.67; do
