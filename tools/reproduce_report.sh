@@ -217,7 +217,7 @@ echo
 if done_run fig5b; then
   f=$RUNS/fig5b/results.csv
   echo "\`sulci sweep assets/scenarios/paper/fig5_morphology_sweep.json\`: 48 x 48 x 9 layers (h = 8 a),"
-  echo "6000 damped steps from noise 0.01 a at fixed isotropic stretch, $(seconds fig5b) s for all 16 jobs"
+  echo "12000 damped steps from noise 0.05 a at fixed isotropic stretch, $(seconds fig5b) s for all 16 jobs"
   echo "(two at a time, one thread each). Each cell: the pattern with the most members (flat: no sulcus),"
   echo "then I / Y / networks and U/U_ref, and the top view."
   echo
