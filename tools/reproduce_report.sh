@@ -299,7 +299,11 @@ echo "the in-plane lattice spacing grows with the side. Free layer: the Fig. 1 u
 echo "at the same lambda (damped dynamics, capped stages, so less relaxed than the molds)."
 echo
 # best NAME: "U side" from a scan's summary line; counts NAME: I/Y/networks at its lowest row.
-best() { sed -n 's/.*lowest energy U\/U_ref \([0-9.]*\) at side \([0-9.]*\) h.*/\1 \2/p' "$RUNS/$1/scan.log" | tail -1; }
+best() {  # "U side" of a scan's summary line, "end" added when the lowest side is an end of the scan
+  sed -n 's/.*lowest energy U\/U_ref \([0-9.]*\) at side \([0-9.]*\) h.*/\1 \2/p' "$RUNS/$1/scan.log" | tail -1 |
+    tr '\n' ' '
+  grep -q "an end of the scan" "$RUNS/$1/scan.log" && echo end || echo inside
+}
 counts() {
   local f=$RUNS/$1/scan.csv
   awk -F, -v u="$(column "$f" energy_ratio)" -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" \
@@ -317,9 +321,10 @@ echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for l in "${FIG2C_LAMBDAS[@]}"; do
   sq=fig2c_square_$l; hx=fig2c_hex_$l
   if done_run "$sq" && done_run "$hx"; then
-    read -r us as < <(best "$sq"); read -r uh ah < <(best "$hx")
+    read -r us as es < <(best "$sq"); read -r uh ah eh < <(best "$hx")
     fr=$(free_at "$l")
-    echo "| $l | $us | $as | $(counts "$sq") | $uh | $ah | $(counts "$hx") | $fr | $(($(seconds "$sq") + $(seconds "$hx"))) |"
+    mark() { [ "$1" = end ] && echo " (scan end)"; true; }
+    echo "| $l | $us | $as$(mark "$es") | $(counts "$sq") | $uh | $ah$(mark "$eh") | $(counts "$hx") | $fr | $(($(seconds "$sq") + $(seconds "$hx"))) |"
     echo "$l $us $as $uh $ah ${fr/-/NaN}" >> "$RUNS/fig2c.dat"
   else
     echo "| $l | not run | - | - | - | - | - | - | - |"
@@ -347,6 +352,15 @@ GP
   echo "The hexagonal Y's are the lower pattern up to the stretch where the square I's take over: $cross"
   echo "(paper: they cross between 0.61 and 0.63)."
   echo
+  below=$(awk '$6 != "NaN" && $6 < $2 && $6 < $4 { printf "%s%s", (n++ ? ", " : ""), $1 }' "$RUNS/fig2c.dat")
+  if [ -n "$below" ]; then
+    echo "Not as in the paper: the free layer lies below both molded cells at lambda = $below. It is a"
+    echo "different system (an 8 h box with a dozen or more sulci, at 1 a in-plane spacing, grown at 0.54"
+    echo "and unloaded in capped stages) while each cell holds one motif at the coarser in-plane spacing"
+    echo "of its best side; a like-for-like comparison needs the cells at the free layer's spacing and"
+    echo "the free layer relaxed as long as the cells."
+    echo
+  fi
 else
   missing fig2c
 fi
