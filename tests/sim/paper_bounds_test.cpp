@@ -11,10 +11,11 @@
 namespace sulci {
 namespace {
 
-// A layer sulcified at lambda = 0.54 from noise 0.1 a (seed 1), then
+// A layer sulcified at lambda = 0.54 from noise `amplitude` (seed 1), then
 // unloaded in steps of 0.02 up to `target`, each stage capped at 1000 steps.
-std::vector<ProtocolPoint> unload_from_054(int nx, int ny, int nz, int hold_steps, double target) {
-  Scenario s = testing::small_layer(nx, ny, nz, 0.54, 0.1);
+std::vector<ProtocolPoint> unload_from_054(int nx, int ny, int nz, double amplitude, int hold_steps,
+                                           double target) {
+  Scenario s = testing::small_layer(nx, ny, nz, 0.54, amplitude);
   s.perturbation.seed = 1;
   s.dynamics.kernel = "fast";
   s.protocol.kind = "ramp";
@@ -34,7 +35,7 @@ std::vector<ProtocolPoint> unload_from_054(int nx, int ny, int nz, int hold_step
 // h = 40 a; this layer has h = 8 a), and is back on the homogeneous state
 // once unfolded.
 TEST(PaperBounds, SmallLayerUnloadedFrom054UnfoldsBetween068And078) {
-  const std::vector<ProtocolPoint> points = unload_from_054(24, 24, 9, 4000, 0.80);
+  const std::vector<ProtocolPoint> points = unload_from_054(24, 24, 9, 0.1, 4000, 0.80);
   ASSERT_EQ(points.size(), 14u);
   const ProtocolPoint& first = points.front();
   EXPECT_GT(first.contacts, 0);
@@ -55,22 +56,20 @@ TEST(PaperBounds, SmallLayerUnloadedFrom054UnfoldsBetween068And078) {
 }
 
 // Fig. 1: Y junctions at strong compression turn into I's on unloading.
-// On a 48 x 48 x 9 layer (h = 8 a) triple junctions are there at 0.54
-// (seeds 1, 2, 3: 4, 1 and 2 Y's beside 5, 9 and 2 I's) and none is left
-// at 0.64 and 0.66, where only I's (3 to 7 of them) remain. Fewer Y's than
-// I's at 0.54 is this lattice's bias towards sulci along x and y (the
-// full-size run has Y's outnumbering I's at 0.56 to 0.60; see
-// docs/reproduction.md).
+// A 48 x 48 x 9 layer (h = 8 a) relaxed for 12000 steps at 0.54 from noise
+// 0.05 a has at least as many Y's as I's (seed 1: 6 Y, 1 I; seed 2: 3 and
+// 3), and none is left at 0.64 and 0.66, where only I's (6 to 8) remain.
 TEST(PaperBounds, YJunctionsAtStrongCompressionBecomeIsOnUnloading) {
-  const std::vector<ProtocolPoint> points = unload_from_054(48, 48, 9, 4000, 0.66);
+  const std::vector<ProtocolPoint> points = unload_from_054(48, 48, 9, 0.05, 12000, 0.66);
   ASSERT_EQ(points.size(), 7u);
   const ProtocolPoint& first = points.front();
-  EXPECT_GE(first.sulci.Y, 1) << "I " << first.sulci.I << " networks " << first.sulci.networks;
+  EXPECT_GE(first.sulci.Y, 3) << "I " << first.sulci.I << " networks " << first.sulci.networks;
+  EXPECT_GE(first.sulci.Y, first.sulci.I);
   for (const ProtocolPoint& p : points)
     if (p.lambda_x > 0.63) {
       EXPECT_EQ(p.sulci.Y, 0) << p.lambda_x;
       EXPECT_EQ(p.sulci.networks, 0) << p.lambda_x;
-      EXPECT_GE(p.sulci.I, 3) << p.lambda_x;
+      EXPECT_GT(p.sulci.I, 3) << p.lambda_x;
     }
 }
 
