@@ -237,6 +237,7 @@ if done_run fig5b; then
         else if (n >= i && n >= y) print "network"; else if (y > i) print "Y"; else print "I" }')
       thumb=fig5b_$job.png
       "$SULCI" render "$RUNS/fig5b/jobs/$job/out/state.ckpt" --out "$IMG/$thumb" --view top --width 200 \
+        --no-colorbar --no-caption --field height \
         --height 200 >/dev/null 2>&1 || thumb=""
       line+=" **$kind** $i/$y/$n, $(printf "%.4f" "$u")${thumb:+ ![K $k lambda $l](reproduction/$thumb)} |"
     done
