@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "sim/random.h"
 #include "sim/simulation.h"
@@ -254,6 +255,23 @@ ContactTally brute_force_contacts(const TetMesh& m, const ContactModel& c,
   return t;
 }
 
+// Evaluates the model on `steps` states, x moved by move(x) between them,
+// each checked against brute force; appends each state's contact count.
+template <class Move>
+void check_against_brute_force(ContactModel& c, const TetMesh& m, std::vector<double>& x, int steps,
+                               Move&& move, std::vector<std::int64_t>* contacts) {
+  std::vector<double> f(x.size());
+  for (int step = 0; step < steps; ++step) {
+    ContactTally tally;
+    c.add_forces(x.data(), f.data(), &tally);
+    const ContactTally truth = brute_force_contacts(m, c, x);
+    ASSERT_EQ(tally.contacts, truth.contacts) << "step " << step;
+    ASSERT_NEAR(tally.energy, truth.energy, 1e-9 * (1.0 + truth.energy)) << "step " << step;
+    contacts->push_back(truth.contacts);
+    move(x);
+  }
+}
+
 // The kept lists (candidates, and the near pairs evaluated each step) must
 // miss no pair in range while the surface drifts as a whole and its nodes
 // wander: each step against brute force, with the lists reused on some
@@ -264,22 +282,20 @@ TEST(ContactModel, KeptListsMissNoPairInRangeAsTheSurfaceMoves) {
   const TetMesh& m = sim.mesh();
   ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
   SplitMix64 rng(11);
-  std::vector<double> f(x.size());
-  int in_range_steps = 0;
-  for (int step = 0; step < 60; ++step) {
-    ContactTally tally;
-    c.add_forces(x.data(), f.data(), &tally);
-    const ContactTally truth = brute_force_contacts(m, c, x);
-    ASSERT_EQ(tally.contacts, truth.contacts) << "step " << step;
-    ASSERT_NEAR(tally.energy, truth.energy, 1e-9 * (1.0 + truth.energy)) << "step " << step;
-    in_range_steps += truth.contacts > 0;
-    for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
-      x[3 * std::size_t(n)] += 0.31 + 0.012 * rng.symmetric();
-      x[3 * std::size_t(n) + 1] -= 0.17 + 0.012 * rng.symmetric();
-      x[3 * std::size_t(n) + 2] += 0.05 + 0.012 * rng.symmetric();
-    }
-  }
-  EXPECT_EQ(in_range_steps, 60);
+  std::vector<std::int64_t> contacts;
+  check_against_brute_force(
+      c, m, x, 60,
+      [&](std::vector<double>& y) {
+        for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
+          y[3 * std::size_t(n)] += 0.31 + 0.012 * rng.symmetric();
+          y[3 * std::size_t(n) + 1] -= 0.17 + 0.012 * rng.symmetric();
+          y[3 * std::size_t(n) + 2] += 0.05 + 0.012 * rng.symmetric();
+        }
+      },
+      &contacts);
+  if (HasFatalFailure()) return;
+  EXPECT_EQ(std::count_if(contacts.begin(), contacts.end(), [](std::int64_t k) { return k > 0; }),
+            60);
   EXPECT_GT(c.near_refreshes(), 2);
   EXPECT_LT(c.near_refreshes(), 40);
   EXPECT_GE(c.rebuilds(), 1);
@@ -295,35 +311,31 @@ TEST(ContactModel, PartialUpdatesMissNoPairInRangeAsAFewNodesMove) {
   const TetMesh& m = sim.mesh();
   ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
   SplitMix64 rng(5);
-  std::vector<double> f(x.size());
-  std::int64_t first_contacts = -1, most_contacts = 0;
-  for (int step = 0; step < 80; ++step) {
-    ContactTally tally;
-    c.add_forces(x.data(), f.data(), &tally);
-    const ContactTally truth = brute_force_contacts(m, c, x);
-    ASSERT_EQ(tally.contacts, truth.contacts) << "step " << step;
-    ASSERT_NEAR(tally.energy, truth.energy, 1e-9 * (1.0 + truth.energy)) << "step " << step;
-    if (first_contacts < 0) first_contacts = truth.contacts;
-    most_contacts = std::max(most_contacts, truth.contacts);
-    for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
-      x[3 * std::size_t(n)] += 0.02;
-      x[3 * std::size_t(n) + 1] -= 0.01;
-    }
-    for (int k = 0; k < 2; ++k) {
-      const int columns[4] = {m.nx - 2, m.nx - 1, 0, 1};
-      const int i = columns[int(rng.uniform() * 4) % 4];
-      const int j = int(rng.uniform() * m.ny) % m.ny;
-      const std::size_t n = 3 * std::size_t(m.node_index(i, j, m.nz - 1));
-      // Walls lean into the groove: i = nx-2 moves to +x, i = 0 and 1 to -x.
-      const double towards = (i == m.nx - 2) ? 1.0 : (i == m.nx - 1 ? 0.0 : -1.0);
-      x[n] += 0.08 * towards + 0.04 * rng.symmetric();
-      x[n + 1] += 0.06 * rng.symmetric();
-      x[n + 2] += 0.06 * rng.symmetric();
-    }
-  }
+  std::vector<std::int64_t> contacts;
+  check_against_brute_force(
+      c, m, x, 80,
+      [&](std::vector<double>& y) {
+        for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
+          y[3 * std::size_t(n)] += 0.02;
+          y[3 * std::size_t(n) + 1] -= 0.01;
+        }
+        for (int k = 0; k < 2; ++k) {
+          const int columns[4] = {m.nx - 2, m.nx - 1, 0, 1};
+          const int i = columns[int(rng.uniform() * 4) % 4];
+          const int j = int(rng.uniform() * m.ny) % m.ny;
+          const std::size_t n = 3 * std::size_t(m.node_index(i, j, m.nz - 1));
+          // Walls lean into the groove: i = nx-2 moves to +x, i = 0 and 1 to -x.
+          const double towards = (i == m.nx - 2) ? 1.0 : (i == m.nx - 1 ? 0.0 : -1.0);
+          y[n] += 0.08 * towards + 0.04 * rng.symmetric();
+          y[n + 1] += 0.06 * rng.symmetric();
+          y[n + 2] += 0.06 * rng.symmetric();
+        }
+      },
+      &contacts);
+  if (HasFatalFailure()) return;
   EXPECT_EQ(c.rebuilds(), 1);
   EXPECT_GE(c.partial_updates(), 10);
-  EXPECT_GT(most_contacts, first_contacts);
+  EXPECT_GT(*std::max_element(contacts.begin(), contacts.end()), contacts.front());
 }
 
 TEST(ContactModel, ForcesAreBitIdenticalWithOneAndTwoThreads) {
