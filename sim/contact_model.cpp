@@ -546,12 +546,13 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
 
   // Each thread evaluates one contiguous run of the near pairs and keeps
   // those in range, so the runs taken in thread order are in pair order...
+  // (Every list is cleared first: the team may be smaller than the maximum.)
   hits_.resize(std::size_t(omp_get_max_threads()));
+  for (std::vector<Hit>& run : hits_) run.clear();
 #pragma omp parallel
   {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
     std::vector<Hit>& mine = hits_[std::size_t(t)];
-    mine.clear();
     for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i) {
       const PairContact r = evaluate_pair(x + s0, near_[std::size_t(i)], params_.range);
       if (r.distance < params_.range) mine.push_back({std::int32_t(i), r});
