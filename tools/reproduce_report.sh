@@ -232,7 +232,7 @@ if done_run fig5b; then
         -v kw="$k" -v lw="$l" 'NR > 1 && $k == kw && $l == lw { print; exit }' "$f")
       job=$(echo "$row" | cut -d, -f1)
       get() { echo "$row" | cut -d, -f"$(column "$f" "$1")"; }
-      i=$(get sulci_I); y=$(get sulci_Y); n=$(get networks); u=$(get energy_ratio)
+      i=$(get sulci_I); y=$(get sulci_Y); n=$(get networks); u=$(awk -v e="$(get energy)" -v r="$(get energy_ref)" 'BEGIN { print e / r }')
       kind=$(awk -v i="$i" -v y="$y" -v n="$n" 'BEGIN { if (i + y + n == 0) print "flat";
         else if (n >= i && n >= y) print "network"; else if (y > i) print "Y"; else print "I" }')
       thumb=fig5b_$job.png
@@ -243,6 +243,13 @@ if done_run fig5b; then
     done
     echo "$line"
   done
+  echo
+  echo "In the runs made for this page the sketch's trends show: at K = 30 and 5, Y's (or a network)"
+  echo "at strong compression, I's at 0.58, flat at 0.62; K = 2 forms a hexagonal network at 0.5; and"
+  echo "the threshold moves to stronger compression as K falls (K = 1.5 stays flat down to 0.5). On"
+  echo "these 8-layer layers K = 2 stays flat at 0.54, where the 12-layer Fig. 5a run above forms its"
+  echo "network: near the threshold the coarser lattice holds the flat state longer (see the biot"
+  echo "runs below)."
   echo
 else
   missing fig5b
