@@ -438,7 +438,8 @@ done
 echo "## Run times (this machine, 2 threads)"
 echo
 echo "Wall-clock seconds of each run, frames included; a run that shared the machine with other"
-echo "work reads high (here the h = 12 to 20 a resolution runs, made beside builds and tests)."
+echo "work reads high (here the h = 12 to 20 a resolution runs, made beside builds and tests, and"
+echo "cycle_hex, which ran beside the Fig. 2c scans, benchmarks and tests for most of its 43 minutes)."
 echo
 echo "| run | nodes | seconds |"
 echo "| --- | --- | --- |"
@@ -447,7 +448,9 @@ for d in "$RUNS"/*/; do
   done_run "$r" && echo "| $r | $(size "$r") | $(seconds "$r") |"
 done
 echo
-echo "Not reproduced yet: Y's outnumbering I's at lambda = 0.54 on the rectangular layer (the"
-echo "counter sees short I's and T's there; see the tables)."
+echo "Not reproduced on the 96 x 96 x 13 rectangular layer: Y's outnumbering I's at lambda = 0.54"
+echo "itself (16 I's and 10 Y's there; Y's equal or outnumber I's from 0.56 to 0.60). The 48 x 48 x 9"
+echo "layers of Fig. 5b and of the CI test (tests/sim/paper_bounds_test.cpp), relaxed 12000 steps"
+echo "from noise 0.05 a, do have more Y's than I's at 0.54 (6 to 1 for K = 30)."
 } > "$DOC"
 echo "reproduce: wrote $DOC"
