@@ -272,19 +272,26 @@ void check_against_brute_force(ContactModel& c, const TetMesh& m, std::vector<do
   }
 }
 
+// A 12 x 10 x 4 layer folded across its seam and a contact model with a
+// wide range, for the kept-list tests.
+struct FoldedContact {
+  Simulation sim{testing::small_layer(12, 10, 4, 0.7, 0.0)};
+  std::vector<double> x = folded_state(sim).x;
+  ContactModel model{sim.mesh(), ContactParams{30.0, 0.6, 0.3, 0.08}};
+};
+
 // The kept lists (candidates, and the near pairs evaluated each step) must
 // miss no pair in range while the surface drifts as a whole and its nodes
 // wander: each step against brute force, with the lists reused on some
 // steps and refreshed on others.
 TEST(ContactModel, KeptListsMissNoPairInRangeAsTheSurfaceMoves) {
-  Simulation sim(testing::small_layer(12, 10, 4, 0.7, 0.0));
-  std::vector<double> x = folded_state(sim).x;
-  const TetMesh& m = sim.mesh();
-  ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
+  FoldedContact f;
+  const TetMesh& m = f.sim.mesh();
+  ContactModel& c = f.model;
   SplitMix64 rng(11);
   std::vector<std::int64_t> contacts;
   check_against_brute_force(
-      c, m, x, 60,
+      c, m, f.x, 60,
       [&](std::vector<double>& y) {
         for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
           y[3 * std::size_t(n)] += 0.31 + 0.012 * rng.symmetric();
@@ -306,14 +313,13 @@ TEST(ContactModel, KeptListsMissNoPairInRangeAsTheSurfaceMoves) {
 // jump each step (as sulcus walls close) while the rest drift together; the
 // kept lists, updated only around the moved nodes, must still miss no pair.
 TEST(ContactModel, PartialUpdatesMissNoPairInRangeAsAFewNodesMove) {
-  Simulation sim(testing::small_layer(12, 10, 4, 0.7, 0.0));
-  std::vector<double> x = folded_state(sim).x;
-  const TetMesh& m = sim.mesh();
-  ContactModel c(m, ContactParams{30.0, 0.6, 0.3, 0.08});
+  FoldedContact f;
+  const TetMesh& m = f.sim.mesh();
+  ContactModel& c = f.model;
   SplitMix64 rng(5);
   std::vector<std::int64_t> contacts;
   check_against_brute_force(
-      c, m, x, 80,
+      c, m, f.x, 80,
       [&](std::vector<double>& y) {
         for (int n = m.first_surface_node(); n < m.num_nodes(); ++n) {
           y[3 * std::size_t(n)] += 0.02;
