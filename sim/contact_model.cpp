@@ -212,21 +212,25 @@ std::size_t ContactModel::departed(const double* x, std::vector<double>& at, dou
   return count;
 }
 
-PairContact ContactModel::evaluate_pair(const double* surface, std::int64_t i,
-                                        double beyond) const {
+PairContact ContactModel::pair_at(const double* surface, bool vertex_triangle, Pair q,
+                                  double beyond) const {
   const Positions x{surface, mesh_.first_surface_node()};
-  const std::int64_t nvt = std::int64_t(vt_.size());
-  if (i < nvt) {
-    const Pair& q = vt_[std::size_t(i)];
+  if (vertex_triangle) {
     const PairGeom g = vertex_triangle_geometry(mesh_, x, q.a, mesh_.surface[std::size_t(q.b)]);
     return g.lower < beyond ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
                             : far_apart();
   }
-  const Pair& q = ee_[std::size_t(i - nvt)];
   const PairGeom g =
       edge_edge_geometry(mesh_, x, edges_[std::size_t(q.a)], edges_[std::size_t(q.b)]);
   return g.lower < beyond ? edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
                           : far_apart();
+}
+
+PairContact ContactModel::evaluate_pair(const double* surface, std::int64_t i,
+                                        double beyond) const {
+  const std::int64_t nvt = std::int64_t(vt_.size());
+  return i < nvt ? pair_at(surface, true, vt_[std::size_t(i)], beyond)
+                 : pair_at(surface, false, ee_[std::size_t(i - nvt)], beyond);
 }
 
 bool ContactModel::touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const {
@@ -328,7 +332,6 @@ void ContactModel::update_candidates(bool all) {
   const double cutoff = params_.range + params_.skin;
   const std::int32_t first = m.first_surface_node();
   const std::size_t ns = std::size_t(m.nx) * m.ny;
-  const Positions r{built_at_.data(), first};
   // The features with a moved node lose their pairs and look for new ones;
   // one that would leave the grid's z range makes the grid again.
   tri_hit_.assign(m.surface.size(), 1);
@@ -418,9 +421,7 @@ void ContactModel::update_candidates(bool all) {
       if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) return;
       const Vec3& p = vertex_box_[vertex - first];
       if (!boxes_near(tri_lo_[t_index], tri_hi_[t_index], p, p)) return;
-      const PairGeom g = vertex_triangle_geometry(m, r, vertex, t);
-      if (g.lower < cutoff &&
-          vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
+      if (pair_at(built_at_.data(), true, {vertex, t_index}, cutoff).distance < cutoff)
         vt.push_back({vertex, t_index});
     };
 #pragma omp for schedule(dynamic, 64) nowait
@@ -453,9 +454,7 @@ void ContactModel::update_candidates(bool all) {
             e1.node[1] == e2.node[1])
           continue;
         if (!boxes_near(edge_lo_[e], edge_hi_[e], edge_lo_[other], edge_hi_[other])) continue;
-        const PairGeom g = edge_edge_geometry(m, r, e1, e2);
-        if (g.lower < cutoff &&
-            edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_).distance < cutoff)
+        if (pair_at(built_at_.data(), false, {std::int32_t(e), other}, cutoff).distance < cutoff)
           ee.push_back(std::int32_t(e) < other ? Pair{std::int32_t(e), other}
                                                : Pair{other, std::int32_t(e)});
       }
@@ -475,7 +474,6 @@ void ContactModel::update_candidates(bool all) {
     v->erase(std::unique(v->begin(), v->end(), same), v->end());
   }
   // New pairs' near flags at the near reference, then all lists in order.
-  const Positions at_near{near_at_.data(), first};
   std::vector<std::uint8_t> new_flag(new_vt.size() + new_ee.size());
   const double reach = params_.range + params_.near_skin;
   const std::int64_t nnew = std::int64_t(new_flag.size());
@@ -483,13 +481,7 @@ void ContactModel::update_candidates(bool all) {
   for (std::int64_t i = 0; i < nnew; ++i) {
     const bool is_vt = i < std::int64_t(new_vt.size());
     const Pair& q = is_vt ? new_vt[std::size_t(i)] : new_ee[std::size_t(i) - new_vt.size()];
-    const PairGeom g = is_vt ? vertex_triangle_geometry(m, at_near, q.a, m.surface[q.b])
-                             : edge_edge_geometry(m, at_near, edges_[q.a], edges_[q.b]);
-    if (g.lower < reach)
-      new_flag[std::size_t(i)] =
-          (is_vt ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
-                 : edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_))
-              .distance < reach;
+    new_flag[std::size_t(i)] = pair_at(near_at_.data(), is_vt, q, reach).distance < reach;
   }
   std::vector<Pair> vt, ee;
   std::vector<std::uint8_t> flag;

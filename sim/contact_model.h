@@ -110,9 +110,11 @@ class ContactModel {
   /// Whether candidate i (vertex-triangle first, then edge-edge) has a node
   /// marked in `moved`.
   bool touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const;
-  /// Candidate i at surface positions `surface` (node first_surface_node()
-  /// first), skipping the closest points when its distance surely reaches
-  /// `beyond`.
+  /// Pair q (vertex-triangle or edge-edge) at surface positions `surface`
+  /// (node first_surface_node() first), skipping the closest points when its
+  /// distance surely reaches `beyond`.
+  PairContact pair_at(const double* surface, bool vertex_triangle, Pair q, double beyond) const;
+  /// Candidate i (vertex-triangle first, then edge-edge), as pair_at().
   PairContact evaluate_pair(const double* surface, std::int64_t i, double beyond) const;
 
   const TetMesh& mesh_;
