@@ -25,12 +25,18 @@ add_library(sim STATIC
   surface_analysis.cpp
   cube_kernel.cpp
   cube_lanes.cpp
+  pair_lanes.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
-# The fast pass's lanes (Eigen-free) use AVX-512 where the building machine
-# has it, though the rest of the program stays without (see ../CMakeLists.txt).
+# The contact pairs' lanes take square roots that never see a negative
+# number: without errno to set, the compiler keeps them in vector lanes.
+set_property(SOURCE pair_lanes.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-math-errno")
+# The fast pass's and the contact pairs' lanes (Eigen-free) use AVX-512 where
+# the building machine has it, though the rest of the program stays without
+# (see ../CMakeLists.txt).
 if(SULCI_NATIVE_AVX512)
-  set_source_files_properties(cube_lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
+  set_property(SOURCE cube_lanes.cpp pair_lanes.cpp APPEND PROPERTY COMPILE_OPTIONS
+               "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
 endif()
 target_link_libraries(sim
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

@@ -5,11 +5,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 
+#include "sim/pair_lanes.h"
 #include "sim/periodic.h"
-#include "sim/surface_geometry.h"
 
 namespace sulci {
 
@@ -60,55 +59,32 @@ EdgeGeom edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& 
       {feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
 }
 
-// A pair's unwrapped corners (the second feature moved to its image nearest
-// the first) and a lower bound on their distance that needs no closest
-// point: the rebuild keeps pairs by it, each step skips pairs by it.
-struct PairGeom {
-  Vec3 v[4];
-  double lower;
-};
-
-// Vertex p and triangle (a, b, c): |p - centroid| less the centroid's
-// distance to its farthest corner.
-PairGeom vertex_triangle_geometry(const TetMesh& m, const Positions& x, std::int32_t vertex,
-                                  const SurfaceTriangle& t) {
-  const TriangleGeom g = triangle_geometry(m, x, t);
-  const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0;
-  const Vec3 p = nearest_image(m, x(vertex), c);
-  const double r2 = std::max(
-      {(g.v[0] - c).squaredNorm(), (g.v[1] - c).squaredNorm(), (g.v[2] - c).squaredNorm()});
-  return {{p, g.v[0], g.v[1], g.v[2]}, (p - c).norm() - std::sqrt(r2)};
+// Whole periods as a candidate stores them (a runaway node, caught later by
+// the simulation's fault check, must not overflow them).
+std::int8_t periods_i8(double k) {
+  return std::int8_t(k > -100.0 ? std::min(k, 100.0) : -100.0);
 }
 
-// Edges p0-p1 and q0-q1: their midpoints' distance less both half-lengths.
-PairGeom edge_edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& e1,
-                            const SurfaceEdge& e2) {
-  const EdgeGeom a = edge_geometry(m, x, e1);
-  const EdgeGeom b = edge_geometry(m, x, e2);
-  const Vec3 ca = 0.5 * (a.v[0] + a.v[1]), cb = 0.5 * (b.v[0] + b.v[1]);
-  const Vec3 shift = nearest_image(m, cb, ca) - cb;
-  const double half = 0.5 * ((a.v[1] - a.v[0]).norm() + (b.v[1] - b.v[0]).norm());
-  return {{a.v[0], a.v[1], b.v[0] + shift, b.v[1] + shift}, (cb + shift - ca).norm() - half};
+// A pair result of lane `l` of a batch as a PairContact.
+PairContact pair_contact(const PairBatchResult& r, int l) {
+  PairContact c;
+  c.distance = r.distance[l];
+  c.energy = r.energy[l];
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) c.force(d, k) = r.force[k][d][l];
+  return c;
 }
 
-PairContact far_apart() {
-  PairContact r;
-  r.distance = std::numeric_limits<double>::infinity();
-  return r;
-}
-
-// Forces from separation vector diff (first feature minus second) with the
-// weights that spread it over the four nodes (+ for the first feature).
-PairContact pair_result(const Vec3& diff, const double w[4], const ContactParams& params) {
-  PairContact r;
-  r.distance = diff.norm();
-  double magnitude;
-  r.energy = contact_penalty(r.distance, params, &magnitude);
-  if (magnitude > 0.0 && r.distance > 0.0) {
-    const Vec3 n = diff / r.distance;
-    for (int k = 0; k < 4; ++k) r.force.col(k) = magnitude * w[k] * n;
-  }
-  return r;
+// One pair in lane 0 of a batch.
+template <class Kernel>
+PairContact one_pair(const Vec3 (&v)[4], const ContactParams& params, Kernel&& kernel) {
+  PairBatch in;
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) in.corner[k][d][0] = v[k][d];
+  PairBatchResult r;
+  const PenaltyParams penalty{params.stiffness, params.range};
+  kernel(in, 1, &penalty, r);
+  return pair_contact(r, 0);
 }
 
 }  // namespace
@@ -125,18 +101,12 @@ double contact_penalty(double d, const ContactParams& p, double* magnitude) {
 
 PairContact vertex_triangle_contact(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
                                     const ContactParams& params) {
-  // By the envelope theorem the closest point's weights carry the gradient.
-  const Vec3 w = closest_point_on_triangle(p, a, b, c);
-  const double weights[4] = {1.0, -w[0], -w[1], -w[2]};
-  return pair_result(p - (w[0] * a + w[1] * b + w[2] * c), weights, params);
+  return one_pair({p, a, b, c}, params, vertex_triangle_batch);
 }
 
 PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
                               const ContactParams& params) {
-  const Eigen::Vector2d st = closest_points_of_segments(p0, p1, q0, q1);
-  const double s = st[0], t = st[1];
-  const double weights[4] = {1.0 - s, s, -(1.0 - t), -t};
-  return pair_result((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0)), weights, params);
+  return one_pair({p0, p1, q0, q1}, params, edge_edge_batch);
 }
 
 ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params)
@@ -212,52 +182,107 @@ std::size_t ContactModel::departed(const double* x, std::vector<double>& at, dou
   return count;
 }
 
-PairContact ContactModel::pair_at(const double* surface, bool vertex_triangle, Pair q,
-                                  double beyond) const {
-  const Positions x{surface, mesh_.first_surface_node()};
-  if (vertex_triangle) {
-    const PairGeom g = vertex_triangle_geometry(mesh_, x, q.a, mesh_.surface[std::size_t(q.b)]);
-    return g.lower < beyond ? vertex_triangle_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
-                            : far_apart();
+ContactModel::Candidate ContactModel::vertex_triangle_candidate(const double* surface,
+                                                                std::int32_t vertex,
+                                                                std::int32_t t) const {
+  const TetMesh& m = mesh_;
+  const std::int32_t first = m.first_surface_node();
+  const Positions x{surface, first};
+  const SurfaceTriangle& tri = m.surface[std::size_t(t)];
+  const TriangleGeom g = triangle_geometry(m, x, tri);
+  const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0, p = x(vertex);
+  Candidate q{vertex, t, {vertex - first}, {}, 0};
+  // The vertex's image nearest the triangle's centroid.
+  q.period[0][0] = periods_i8(-nearest_periods(p.x() - c.x(), m.box_x));
+  q.period[0][1] = periods_i8(-nearest_periods(p.y() - c.y(), m.box_y));
+  for (int k = 0; k < 3; ++k) {
+    q.node[k + 1] = tri.node[k] - first;
+    q.period[k + 1][0] = std::int8_t((tri.image >> (2 * k)) & 1);
+    q.period[k + 1][1] = std::int8_t((tri.image >> (2 * k + 1)) & 1);
   }
-  const PairGeom g =
-      edge_edge_geometry(mesh_, x, edges_[std::size_t(q.a)], edges_[std::size_t(q.b)]);
-  return g.lower < beyond ? edge_edge_contact(g.v[0], g.v[1], g.v[2], g.v[3], params_)
-                          : far_apart();
+  return q;
 }
 
-PairContact ContactModel::evaluate_pair(const double* surface, std::int64_t i,
-                                        double beyond) const {
-  const std::int64_t nvt = std::int64_t(vt_.size());
-  return i < nvt ? pair_at(surface, true, vt_[std::size_t(i)], beyond)
-                 : pair_at(surface, false, ee_[std::size_t(i - nvt)], beyond);
+ContactModel::Candidate ContactModel::edge_edge_candidate(const double* surface, std::int32_t e1,
+                                                          std::int32_t e2) const {
+  const TetMesh& m = mesh_;
+  const std::int32_t first = m.first_surface_node();
+  const Positions x{surface, first};
+  const SurfaceEdge &a = edges_[std::size_t(e1)], &b = edges_[std::size_t(e2)];
+  const EdgeGeom ga = edge_geometry(m, x, a), gb = edge_geometry(m, x, b);
+  const Vec3 ca = 0.5 * (ga.v[0] + ga.v[1]), cb = 0.5 * (gb.v[0] + gb.v[1]);
+  // The second edge's image nearest the first one's midpoint.
+  const int kx = periods_i8(-nearest_periods(cb.x() - ca.x(), m.box_x));
+  const int ky = periods_i8(-nearest_periods(cb.y() - ca.y(), m.box_y));
+  Candidate q{e1, e2, {}, {}, 0};
+  for (int k = 0; k < 2; ++k) {
+    q.node[k] = a.node[k] - first;
+    q.period[k][0] = std::int8_t((a.image >> (2 * k)) & 1);
+    q.period[k][1] = std::int8_t((a.image >> (2 * k + 1)) & 1);
+    q.node[k + 2] = b.node[k] - first;
+    q.period[k + 2][0] = std::int8_t(((b.image >> (2 * k)) & 1) + kx);
+    q.period[k + 2][1] = std::int8_t(((b.image >> (2 * k + 1)) & 1) + ky);
+  }
+  return q;
 }
 
-bool ContactModel::touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const {
-  const std::int32_t s0 = mesh_.first_surface_node();
-  const std::int64_t nvt = std::int64_t(vt_.size());
-  if (i < nvt) {
-    const Pair& q = vt_[std::size_t(i)];
-    const SurfaceTriangle& t = mesh_.surface[std::size_t(q.b)];
-    return moved[q.a - s0] | moved[t.node[0] - s0] | moved[t.node[1] - s0] | moved[t.node[2] - s0];
+template <class Get, class IsVt, class Sink>
+void ContactModel::evaluate(const double* surface, std::int64_t n, Get&& get, IsVt&& is_vt,
+                            bool penalty, Sink&& sink) const {
+  const double box[2] = {mesh_.box_x, mesh_.box_y};
+  const PenaltyParams params{params_.stiffness, params_.range};
+  PairBatch in;
+  PairBatchResult out;
+  for (std::int64_t j = 0; j < n;) {
+    // Corners of up to kPairBatch pairs of one kind, unwrapped by their periods.
+    const bool vt = is_vt(j);
+    const std::int64_t start = j;
+    int lanes = 0;
+    for (; j < n && lanes < kPairBatch && is_vt(j) == vt; ++j, ++lanes) {
+      const Candidate& q = get(j);
+      for (int k = 0; k < 4; ++k) {
+        const double* p = surface + 3 * std::size_t(q.node[k]);
+        in.corner[k][0][lanes] = p[0] + q.period[k][0] * box[0];
+        in.corner[k][1][lanes] = p[1] + q.period[k][1] * box[1];
+        in.corner[k][2][lanes] = p[2];
+      }
+    }
+    (vt ? vertex_triangle_batch : edge_edge_batch)(in, lanes, penalty ? &params : nullptr, out);
+    for (int l = 0; l < lanes; ++l) sink(start + l, out, l);
   }
-  const Pair& q = ee_[std::size_t(i - nvt)];
-  const SurfaceEdge &e1 = edges_[std::size_t(q.a)], &e2 = edges_[std::size_t(q.b)];
-  return moved[e1.node[0] - s0] | moved[e1.node[1] - s0] | moved[e2.node[0] - s0] |
-         moved[e2.node[1] - s0];
+}
+
+bool ContactModel::touches(const Candidate& c) const {
+  return moved_[std::size_t(c.node[0])] | moved_[std::size_t(c.node[1])] |
+         moved_[std::size_t(c.node[2])] | moved_[std::size_t(c.node[3])];
 }
 
 void ContactModel::update_near(bool all) {
   // Candidates with a node that moved are picked again (within range + near
   // skin at the near reference); until the nodes move past the near skin no
-  // other candidate can come within range.
+  // other candidate can come within range. Each thread takes one run of the
+  // candidates and evaluates its touched ones in batches.
   const double reach = params_.range + params_.near_skin;
-  const std::int64_t total = std::int64_t(vt_.size() + ee_.size());
-  std::vector<std::uint8_t>& flag = near_flag_;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < total; ++i)
-    if (all || touches(i, moved_))
-      flag[std::size_t(i)] = evaluate_pair(near_at_.data(), i, reach).distance < reach;
+  const std::int64_t nvt = std::int64_t(vt_.size()), total = nvt + std::int64_t(ee_.size());
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    std::vector<std::int32_t> touched;
+    for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i)
+      if (all || touches(i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)]))
+        touched.push_back(std::int32_t(i));
+    evaluate(
+        near_at_.data(), std::int64_t(touched.size()),
+        [&](std::int64_t j) -> const Candidate& {
+          const std::int64_t i = touched[std::size_t(j)];
+          return i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)];
+        },
+        [&](std::int64_t j) { return touched[std::size_t(j)] < nvt; }, false,
+        [&](std::int64_t j, const PairBatchResult& r, int l) {
+          const std::int64_t i = touched[std::size_t(j)];
+          (i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)]).near = r.distance[l] < reach;
+        });
+  }
   ++near_refreshes_;
 }
 
@@ -292,39 +317,34 @@ void ContactModel::place_features(bool all) {
     edge_lo_.resize(edges_.size());
     edge_hi_.resize(edges_.size());
     vertex_box_.resize(ns);
-    for (std::size_t t = 0; t < m.surface.size(); ++t) {
-      triangle_box(t);
-      tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
-    }
-    for (std::size_t e = 0; e < edges_.size(); ++e) {
-      edge_box(e);
-      edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
-    }
-    for (std::size_t s = 0; s < ns; ++s) {
-      vertex_box_[s] = r(m.first_surface_node() + std::int32_t(s));
-      vertex_grid_.insert(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
-    }
-    return;
   }
-  // Moved features leave their old cells for their new ones.
-  for (std::size_t t = 0; t < m.surface.size(); ++t)
-    if (tri_hit_[t]) {
-      tri_grid_.remove(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
-      triangle_box(t);
-      tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
-    }
-  for (std::size_t e = 0; e < edges_.size(); ++e)
-    if (edge_hit_[e]) {
-      edge_grid_.remove(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
-      edge_box(e);
-      edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
-    }
-  for (std::size_t s = 0; s < ns; ++s)
-    if (moved_[s]) {
-      vertex_grid_.remove(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
-      vertex_box_[s] = r(m.first_surface_node() + std::int32_t(s));
-      vertex_grid_.insert(std::int32_t(s), vertex_box_[s], vertex_box_[s]);
-    }
+  // Moved features leave their old cells for their new ones (all enter
+  // the new grids); the three grids side by side.
+  const std::size_t nt = m.surface.size(), ne = edges_.size();
+#pragma omp parallel sections
+  {
+#pragma omp section
+    for (std::size_t t = 0; t < nt; ++t)
+      if (all || tri_hit_[t]) {
+        if (!all) tri_grid_.remove(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
+        triangle_box(t);
+        tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
+      }
+#pragma omp section
+    for (std::size_t e = 0; e < ne; ++e)
+      if (all || edge_hit_[e]) {
+        if (!all) edge_grid_.remove(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
+        edge_box(e);
+        edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
+      }
+#pragma omp section
+    for (std::size_t v = 0; v < ns; ++v)
+      if (moved_[v]) {
+        if (!all) vertex_grid_.remove(std::int32_t(v), vertex_box_[v], vertex_box_[v]);
+        vertex_box_[v] = r(m.first_surface_node() + std::int32_t(v));
+        vertex_grid_.insert(std::int32_t(v), vertex_box_[v], vertex_box_[v]);
+      }
+  }
 }
 
 void ContactModel::update_candidates(bool all) {
@@ -357,7 +377,6 @@ void ContactModel::update_candidates(bool all) {
   if (all) {
     vt_.clear();
     ee_.clear();
-    near_flag_.clear();
     ++rebuilds_;
     // Non-finite positions get no candidates; the simulation's fault check
     // rolls such a state back.
@@ -368,23 +387,20 @@ void ContactModel::update_candidates(bool all) {
       }
   } else {
     ++partial_updates_;
-    // Kept pairs move down in place with their flags (vertex-triangle flags
-    // first, then edge-edge).
-    const std::size_t nvt = vt_.size();
-    std::size_t kv = 0, ke = 0;
-    for (std::size_t i = 0; i < nvt; ++i)
-      if (!moved_[vt_[i].a - first] && !tri_hit_[vt_[i].b]) {
-        near_flag_[kv] = near_flag_[i];
-        vt_[kv++] = vt_[i];
-      }
-    for (std::size_t i = 0; i < ee_.size(); ++i)
-      if (!edge_hit_[ee_[i].a] && !edge_hit_[ee_[i].b]) {
-        near_flag_[kv + ke] = near_flag_[nvt + i];
-        ee_[ke++] = ee_[i];
-      }
-    vt_.resize(kv);
-    ee_.resize(ke);
-    near_flag_.resize(kv + ke);
+    // Kept pairs (no node moved) move down in place.
+    auto keep = [&](std::vector<Candidate>& list) {
+      std::size_t k = 0;
+      for (const Candidate& q : list)
+        if (!touches(q)) list[k++] = q;
+      list.resize(k);
+    };
+#pragma omp parallel sections
+    {
+#pragma omp section
+      keep(vt_);
+#pragma omp section
+      keep(ee_);
+    }
   }
   place_features(all);
 
@@ -395,12 +411,14 @@ void ContactModel::update_candidates(bool all) {
            ((bhi + shift).array() >= alo.array() - cutoff).all();
   };
 
-  // New candidates within the cutoff that share no node. Threads gather into
-  // their own lists; sorting afterwards makes the result independent of them.
-  std::vector<Pair> new_vt, new_ee;
+  // New candidates within the cutoff that share no node. Threads gather
+  // the pairs whose boxes come near into their own lists and keep those
+  // within the cutoff; sorting afterwards makes the result independent of
+  // the threads.
+  std::vector<Candidate> new_vt, new_ee;
 #pragma omp parallel
   {
-    std::vector<Pair> vt, ee;
+    std::vector<Candidate> vt, ee;
     // Features met in the query cells, once each: a stamp per feature
     // remembers the last query that took it.
     std::vector<std::int32_t> near;
@@ -420,9 +438,8 @@ void ContactModel::update_candidates(bool all) {
       const SurfaceTriangle& t = m.surface[t_index];
       if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) return;
       const Vec3& p = vertex_box_[vertex - first];
-      if (!boxes_near(tri_lo_[t_index], tri_hi_[t_index], p, p)) return;
-      if (pair_at(built_at_.data(), true, {vertex, t_index}, cutoff).distance < cutoff)
-        vt.push_back({vertex, t_index});
+      if (boxes_near(tri_lo_[t_index], tri_hi_[t_index], p, p))
+        vt.push_back(vertex_triangle_candidate(built_at_.data(), vertex, t_index));
     };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
@@ -454,10 +471,27 @@ void ContactModel::update_candidates(bool all) {
             e1.node[1] == e2.node[1])
           continue;
         if (!boxes_near(edge_lo_[e], edge_hi_[e], edge_lo_[other], edge_hi_[other])) continue;
-        if (pair_at(built_at_.data(), false, {std::int32_t(e), other}, cutoff).distance < cutoff)
-          ee.push_back(std::int32_t(e) < other ? Pair{std::int32_t(e), other}
-                                               : Pair{other, std::int32_t(e)});
+        const std::int32_t lo = std::min(std::int32_t(e), other),
+                           hi = std::max(std::int32_t(e), other);
+        ee.push_back(edge_edge_candidate(built_at_.data(), lo, hi));
       }
+    }
+    // Only the pairs within the cutoff at the grid reference stay.
+    for (std::vector<Candidate>* list : {&vt, &ee}) {
+      const bool is_vt = list == &vt;
+      std::vector<Candidate>& l = *list;
+      std::vector<std::uint8_t> keep(l.size());
+      evaluate(
+          built_at_.data(), std::int64_t(l.size()),
+          [&](std::int64_t j) -> const Candidate& { return l[std::size_t(j)]; },
+          [&](std::int64_t) { return is_vt; }, false,
+          [&](std::int64_t j, const PairBatchResult& r, int lane) {
+            keep[std::size_t(j)] = r.distance[lane] < cutoff;
+          });
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < l.size(); ++j)
+        if (keep[j]) l[k++] = l[j];
+      l.resize(k);
     }
 #pragma omp critical
     {
@@ -465,43 +499,41 @@ void ContactModel::update_candidates(bool all) {
       new_ee.insert(new_ee.end(), ee.begin(), ee.end());
     }
   }
-  // Sorted, without repeats, and merged with the kept pairs (none of which
-  // has a moved feature, so the two lists are disjoint).
-  auto before = [](Pair p, Pair q) { return p.a != q.a ? p.a < q.a : p.b < q.b; };
-  auto same = [](Pair p, Pair q) { return p.a == q.a && p.b == q.b; };
-  for (std::vector<Pair>* v : {&new_vt, &new_ee}) {
-    std::sort(v->begin(), v->end(), before);
-    v->erase(std::unique(v->begin(), v->end(), same), v->end());
-  }
-  // New pairs' near flags at the near reference, then all lists in order.
-  std::vector<std::uint8_t> new_flag(new_vt.size() + new_ee.size());
-  const double reach = params_.range + params_.near_skin;
-  const std::int64_t nnew = std::int64_t(new_flag.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < nnew; ++i) {
-    const bool is_vt = i < std::int64_t(new_vt.size());
-    const Pair& q = is_vt ? new_vt[std::size_t(i)] : new_ee[std::size_t(i) - new_vt.size()];
-    new_flag[std::size_t(i)] = pair_at(near_at_.data(), is_vt, q, reach).distance < reach;
-  }
-  std::vector<Pair> vt, ee;
-  std::vector<std::uint8_t> flag;
-  auto merge_into = [&](const std::vector<Pair>& a, const std::uint8_t* fa,
-                        const std::vector<Pair>& b, const std::uint8_t* fb,
-                        std::vector<Pair>& out) {
-    for (std::size_t i = 0, j = 0; i < a.size() || j < b.size();)
-      if (j == b.size() || (i < a.size() && before(a[i], b[j]))) {
-        out.push_back(a[i]);
-        flag.push_back(fa[i++]);
-      } else {
-        out.push_back(b[j]);
-        flag.push_back(fb[j++]);
-      }
+  // Sorted, without repeats, with their near flags at the near reference,
+  // and merged with the kept pairs (none of which has a moved feature, so
+  // the two lists are disjoint); the two kinds side by side.
+  auto before = [](const Candidate& p, const Candidate& q) {
+    return p.a != q.a ? p.a < q.a : p.b < q.b;
   };
-  merge_into(vt_, near_flag_.data(), new_vt, new_flag.data(), vt);
-  merge_into(ee_, near_flag_.data() + vt_.size(), new_ee, new_flag.data() + new_vt.size(), ee);
-  vt_.swap(vt);
-  ee_.swap(ee);
-  near_flag_.swap(flag);
+  auto same = [](const Candidate& p, const Candidate& q) { return p.a == q.a && p.b == q.b; };
+  const double reach = params_.range + params_.near_skin;
+  auto add_new = [&](std::vector<Candidate>& kept, std::vector<Candidate>& found, bool is_vt) {
+    std::sort(found.begin(), found.end(), before);
+    found.erase(std::unique(found.begin(), found.end(), same), found.end());
+    evaluate(
+        near_at_.data(), std::int64_t(found.size()),
+        [&](std::int64_t j) -> const Candidate& { return found[std::size_t(j)]; },
+        [&](std::int64_t) { return is_vt; }, false,
+        [&](std::int64_t j, const PairBatchResult& r, int lane) {
+          found[std::size_t(j)].near = r.distance[lane] < reach;
+        });
+    // Merged from the back, in place.
+    std::size_t i = kept.size(), j = found.size();
+    kept.resize(i + j);
+    for (std::size_t out = kept.size(); j > 0;) {
+      if (i > 0 && before(found[j - 1], kept[i - 1]))
+        kept[--out] = kept[--i];
+      else
+        kept[--out] = found[--j];
+    }
+  };
+#pragma omp parallel sections
+  {
+#pragma omp section
+    add_new(vt_, new_vt, true);
+#pragma omp section
+    add_new(ee_, new_ee, false);
+  }
 }
 
 void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
@@ -530,58 +562,71 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
   }
   if (changed) {
     near_.clear();
-    for (std::size_t i = 0; i < near_flag_.size(); ++i)
-      if (near_flag_[i]) near_.push_back(std::int32_t(i));
+    for (std::size_t i = 0; i < vt_.size(); ++i)
+      if (vt_[i].near) near_.push_back(std::int32_t(i));
+    for (std::size_t i = 0; i < ee_.size(); ++i)
+      if (ee_[i].near) near_.push_back(std::int32_t(vt_.size() + i));
   }
   const std::int64_t nvt = std::int64_t(vt_.size()), total = std::int64_t(near_.size());
-  std::fill(in_contact_.begin(), in_contact_.end(), 0);
 
-  // Each thread evaluates one contiguous run of the near pairs and keeps
-  // those in range, so the runs taken in thread order are in pair order...
-  // (Every list is cleared first: the team may be smaller than the maximum.)
+  // Each thread evaluates one contiguous run of the near pairs in batches
+  // and keeps those in range, so the runs taken in thread order are in pair
+  // order... (Every list is cleared first: the team may be smaller than the
+  // maximum.)
   hits_.resize(std::size_t(omp_get_max_threads()));
   for (std::vector<Hit>& run : hits_) run.clear();
+  const double* surface = x + s0;
 #pragma omp parallel
   {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int64_t from = total * t / nt, to = total * (t + 1) / nt;
     std::vector<Hit>& mine = hits_[std::size_t(t)];
-    for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i) {
-      const PairContact r = evaluate_pair(x + s0, near_[std::size_t(i)], params_.range);
-      if (r.distance < params_.range) mine.push_back({std::int32_t(i), r});
-    }
+    auto candidate = [&](std::int64_t j) { return std::int64_t(near_[std::size_t(from + j)]); };
+    evaluate(
+        surface, to - from,
+        [&](std::int64_t j) -> const Candidate& {
+          const std::int64_t i = candidate(j);
+          return i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)];
+        },
+        [&](std::int64_t j) { return candidate(j) < nvt; }, true,
+        [&](std::int64_t j, const PairBatchResult& r, int l) {
+          if (!(r.distance[l] < params_.range)) return;
+          Hit h{std::int32_t(candidate(j)), r.energy[l], {}};
+          for (int k = 0; k < 4; ++k)
+            for (int d = 0; d < 3; ++d) h.force[k][d] = r.force[k][d][l];
+          mine.push_back(h);
+        });
   }
   // ...and are added to the nodes in that order, the same whatever the
-  // thread count.
-  double energy = 0.0;
-  std::int64_t contacts = 0;
-  const std::int32_t first = mesh_.first_surface_node();
-  for (const std::vector<Hit>& run : hits_)
-    for (const Hit& h : run) {
-      std::int32_t nodes[4];
-      const std::int64_t c = near_[std::size_t(h.near)];  // the candidate's index
-      if (c < nvt) {
-        const SurfaceTriangle& t = mesh_.surface[vt_[c].b];
-        nodes[0] = vt_[c].a;
-        nodes[1] = t.node[0];
-        nodes[2] = t.node[1];
-        nodes[3] = t.node[2];
-      } else {
-        const SurfaceEdge &e1 = edges_[ee_[c - nvt].a], &e2 = edges_[ee_[c - nvt].b];
-        nodes[0] = e1.node[0];
-        nodes[1] = e1.node[1];
-        nodes[2] = e2.node[0];
-        nodes[3] = e2.node[1];
+  // thread count: each thread walks all hits and adds to its own range of
+  // surface nodes.
+  const std::int64_t ns64 = std::int64_t(ns);
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::int32_t lo = std::int32_t(ns64 * t / nt), hi = std::int32_t(ns64 * (t + 1) / nt);
+    std::fill(in_contact_.begin() + lo, in_contact_.begin() + hi, 0);
+    for (const std::vector<Hit>& run : hits_)
+      for (const Hit& h : run) {
+        const Candidate& q =
+            h.candidate < nvt ? vt_[std::size_t(h.candidate)] : ee_[std::size_t(h.candidate - nvt)];
+        for (int k = 0; k < 4; ++k) {
+          const std::int32_t n = q.node[k];
+          if (n < lo || n >= hi) continue;
+          double* fn = f + s0 + 3 * std::size_t(n);
+          for (int d = 0; d < 3; ++d) fn[d] += h.force[k][d];
+          in_contact_[std::size_t(n)] = 1;
+        }
       }
-      for (int k = 0; k < 4; ++k) {
-        Eigen::Map<Vec3>(f + 3 * std::size_t(nodes[k])) += h.result.force.col(k);
-        in_contact_[nodes[k] - first] = 1;
-      }
-      energy += h.result.energy;
-      ++contacts;
-    }
+  }
   if (tally) {
-    tally->energy = energy;
-    tally->contacts = contacts;
+    tally->energy = 0.0;
+    tally->contacts = 0;
+    for (const std::vector<Hit>& run : hits_)
+      for (const Hit& h : run) {
+        tally->energy += h.energy;
+        ++tally->contacts;
+      }
   }
 }
 

@@ -91,8 +91,18 @@ class ContactModel {
   void invalidate() { built_ = false; }
 
  private:
-  struct Pair {
-    std::int32_t a, b;  ///< vertex/triangle or edge/edge indices
+  /// A candidate pair with what its evaluation needs: the surface-local
+  /// nodes of its four corners (vertex p then triangle a, b, c; or edge p0,
+  /// p1 then edge q0, q1) and the whole periods added to each corner's x
+  /// and y (the features' image bits and the second feature's nearest
+  /// image, fixed when the pair is found: features in range are far closer
+  /// than half a box, so the image never changes while the pair is kept).
+  struct Candidate {
+    std::int32_t a, b;  ///< vertex/triangle or edge/edge ids: the lists' order
+    std::int32_t node[4];
+    std::int8_t period[4][2];
+    /// Within range + near skin at near_at_ (evaluated each step).
+    std::uint8_t near;
   };
   /// Surface nodes that departed from the reference `at` so far that a pair
   /// may have come closer by more than `skin`: marks them in moved_, resets
@@ -107,25 +117,28 @@ class ContactModel {
   void place_features(bool all);
   /// Re-pick the near flags of candidates with a moved node (all if `all`).
   void update_near(bool all);
-  /// Whether candidate i (vertex-triangle first, then edge-edge) has a node
-  /// marked in `moved`.
-  bool touches(std::int64_t i, const std::vector<std::uint8_t>& moved) const;
-  /// Pair q (vertex-triangle or edge-edge) at surface positions `surface`
-  /// (node first_surface_node() first), skipping the closest points when its
-  /// distance surely reaches `beyond`.
-  PairContact pair_at(const double* surface, bool vertex_triangle, Pair q, double beyond) const;
-  /// Candidate i (vertex-triangle first, then edge-edge), as pair_at().
-  PairContact evaluate_pair(const double* surface, std::int64_t i, double beyond) const;
+  /// Whether candidate c has a node marked in moved_.
+  bool touches(const Candidate& c) const;
+  /// The candidate for vertex (mesh node) and triangle t, or edges e1 and
+  /// e2, with its periods taken at surface positions `surface`.
+  Candidate vertex_triangle_candidate(const double* surface, std::int32_t vertex,
+                                      std::int32_t t) const;
+  Candidate edge_edge_candidate(const double* surface, std::int32_t e1, std::int32_t e2) const;
+  /// Evaluate pairs j = 0 .. n-1 at surface positions `surface` in batches
+  /// of one kind: get(j) gives the candidate, is_vt(j) its kind; with
+  /// `penalty` also energies and forces. sink(j, result, lane) takes each.
+  template <class Get, class IsVt, class Sink>
+  void evaluate(const double* surface, std::int64_t n, Get&& get, IsVt&& is_vt, bool penalty,
+                Sink&& sink) const;
 
   const TetMesh& mesh_;
   ContactParams params_;
   std::vector<SurfaceEdge> edges_;
-  std::vector<Pair> vt_, ee_;
+  std::vector<Candidate> vt_, ee_;
   std::vector<double> built_at_;  ///< the candidates' reference surface positions
   std::vector<double> near_at_;   ///< the near flags' reference surface positions
-  /// Per candidate (vertex-triangle then edge-edge): within range + near
-  /// skin at near_at_. near_ lists the flagged ones in candidate order.
-  std::vector<std::uint8_t> near_flag_;
+  /// The candidates with their near flag set, in candidate order
+  /// (vertex-triangle first, then edge-edge).
   std::vector<std::int32_t> near_;
   std::vector<std::uint8_t> moved_;  ///< per surface node, from departed()
   std::vector<double> departure_;    ///< scratch of departed()
@@ -139,8 +152,9 @@ class ContactModel {
   std::vector<std::uint8_t> in_contact_;
   // Per thread, the near pairs found in range in the last evaluation.
   struct Hit {
-    std::int32_t near;  ///< index into near_
-    PairContact result;
+    std::int32_t candidate;  ///< vertex-triangle first, then edge-edge
+    double energy;
+    double force[4][3];
   };
   std::vector<std::vector<Hit>> hits_;
 };

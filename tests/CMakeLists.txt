@@ -1,6 +1,7 @@
 add_executable(sim_tests
   sim/checkpoint_test.cpp
   sim/contact_model_test.cpp
+  sim/pair_lanes_test.cpp
   sim/cube_kernel_test.cpp
   sim/elastic_forces_test.cpp
   sim/hex_prism_mesh_test.cpp
