@@ -32,15 +32,6 @@ Vec3 feature_vertex(const TetMesh& m, const Positions& x, std::int32_t node, std
   return x(node) + image_offset(m, image, v);
 }
 
-// Shift p by whole periods so that it lies nearest to `ref` laterally. Pairs
-// are matched by feature centroids: features in range are far closer than
-// half a box, so the choice of image never flips between neighbouring states.
-Vec3 nearest_image(const TetMesh& m, Vec3 p, const Vec3& ref) {
-  p.x() -= m.box_x * nearest_periods(p.x() - ref.x(), m.box_x);
-  p.y() -= m.box_y * nearest_periods(p.y() - ref.y(), m.box_y);
-  return p;
-}
-
 struct TriangleGeom {
   Vec3 v[3];
 };
@@ -63,6 +54,15 @@ EdgeGeom edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& 
 // the simulation's fault check, must not overflow them).
 std::int8_t periods_i8(double k) {
   return std::int8_t(k > -100.0 ? std::min(k, 100.0) : -100.0);
+}
+
+// Whole periods that bring offset (a - b, lateral) nearest to zero.
+struct Periods {
+  int x, y;
+};
+Periods nearest_offset(const TetMesh& m, const Vec3& a, const Vec3& b) {
+  return {int(std::clamp(nearest_periods(a.x() - b.x(), m.box_x), -100.0, 100.0)),
+          int(std::clamp(nearest_periods(a.y() - b.y(), m.box_y), -100.0, 100.0))};
 }
 
 // A pair result of lane `l` of a batch as a PairContact.
@@ -182,19 +182,11 @@ std::size_t ContactModel::departed(const double* x, std::vector<double>& at, dou
   return count;
 }
 
-ContactModel::Candidate ContactModel::vertex_triangle_candidate(const double* surface,
-                                                                std::int32_t vertex,
-                                                                std::int32_t t) const {
-  const TetMesh& m = mesh_;
-  const std::int32_t first = m.first_surface_node();
-  const Positions x{surface, first};
-  const SurfaceTriangle& tri = m.surface[std::size_t(t)];
-  const TriangleGeom g = triangle_geometry(m, x, tri);
-  const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0, p = x(vertex);
-  Candidate q{vertex, t, {vertex - first}, {}, 0};
-  // The vertex's image nearest the triangle's centroid.
-  q.period[0][0] = periods_i8(-nearest_periods(p.x() - c.x(), m.box_x));
-  q.period[0][1] = periods_i8(-nearest_periods(p.y() - c.y(), m.box_y));
+ContactModel::Candidate ContactModel::vertex_triangle_candidate(std::int32_t vertex, std::int32_t t,
+                                                                int kx, int ky) const {
+  const std::int32_t first = mesh_.first_surface_node();
+  const SurfaceTriangle& tri = mesh_.surface[std::size_t(t)];
+  Candidate q{vertex, t, {vertex - first}, {{periods_i8(kx), periods_i8(ky)}}, 0};
   for (int k = 0; k < 3; ++k) {
     q.node[k + 1] = tri.node[k] - first;
     q.period[k + 1][0] = std::int8_t((tri.image >> (2 * k)) & 1);
@@ -203,25 +195,18 @@ ContactModel::Candidate ContactModel::vertex_triangle_candidate(const double* su
   return q;
 }
 
-ContactModel::Candidate ContactModel::edge_edge_candidate(const double* surface, std::int32_t e1,
-                                                          std::int32_t e2) const {
-  const TetMesh& m = mesh_;
-  const std::int32_t first = m.first_surface_node();
-  const Positions x{surface, first};
+ContactModel::Candidate ContactModel::edge_edge_candidate(std::int32_t e1, std::int32_t e2, int kx,
+                                                          int ky) const {
+  const std::int32_t first = mesh_.first_surface_node();
   const SurfaceEdge &a = edges_[std::size_t(e1)], &b = edges_[std::size_t(e2)];
-  const EdgeGeom ga = edge_geometry(m, x, a), gb = edge_geometry(m, x, b);
-  const Vec3 ca = 0.5 * (ga.v[0] + ga.v[1]), cb = 0.5 * (gb.v[0] + gb.v[1]);
-  // The second edge's image nearest the first one's midpoint.
-  const int kx = periods_i8(-nearest_periods(cb.x() - ca.x(), m.box_x));
-  const int ky = periods_i8(-nearest_periods(cb.y() - ca.y(), m.box_y));
   Candidate q{e1, e2, {}, {}, 0};
   for (int k = 0; k < 2; ++k) {
     q.node[k] = a.node[k] - first;
     q.period[k][0] = std::int8_t((a.image >> (2 * k)) & 1);
     q.period[k][1] = std::int8_t((a.image >> (2 * k + 1)) & 1);
     q.node[k + 2] = b.node[k] - first;
-    q.period[k + 2][0] = std::int8_t(((b.image >> (2 * k)) & 1) + kx);
-    q.period[k + 2][1] = std::int8_t(((b.image >> (2 * k + 1)) & 1) + ky);
+    q.period[k + 2][0] = periods_i8(((b.image >> (2 * k)) & 1) + kx);
+    q.period[k + 2][1] = periods_i8(((b.image >> (2 * k + 1)) & 1) + ky);
   }
   return q;
 }
@@ -289,15 +274,20 @@ void ContactModel::update_near(bool all) {
 void ContactModel::place_features(bool all) {
   const TetMesh& m = mesh_;
   const Positions r{built_at_.data(), m.first_surface_node()};
+  // Boxes for the grids, balls for the pair tests.
   auto triangle_box = [&](std::size_t t) {
     const TriangleGeom g = triangle_geometry(m, r, m.surface[t]);
     tri_lo_[t] = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
     tri_hi_[t] = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
+    const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0;
+    tri_ball_[t] = {c, std::sqrt(std::max({(g.v[0] - c).squaredNorm(), (g.v[1] - c).squaredNorm(),
+                                           (g.v[2] - c).squaredNorm()}))};
   };
   auto edge_box = [&](std::size_t e) {
     const EdgeGeom g = edge_geometry(m, r, edges_[e]);
     edge_lo_[e] = g.v[0].cwiseMin(g.v[1]);
     edge_hi_[e] = g.v[0].cwiseMax(g.v[1]);
+    edge_ball_[e] = {0.5 * (g.v[0] + g.v[1]), 0.5 * (g.v[1] - g.v[0]).norm()};
   };
   const std::size_t ns = moved_.size();
   if (all) {
@@ -314,8 +304,10 @@ void ContactModel::place_features(bool all) {
       g->reset(m.box_x, m.box_y, zmin - 4 * cutoff, zmax + 4 * cutoff, 2.5 * cutoff);
     tri_lo_.resize(m.surface.size());
     tri_hi_.resize(m.surface.size());
+    tri_ball_.resize(m.surface.size());
     edge_lo_.resize(edges_.size());
     edge_hi_.resize(edges_.size());
+    edge_ball_.resize(edges_.size());
     vertex_box_.resize(ns);
   }
   // Moved features leave their old cells for their new ones (all enter
@@ -404,13 +396,6 @@ void ContactModel::update_candidates(bool all) {
   }
   place_features(all);
 
-  // Whether box b (moved to its image nearest box a) comes within the cutoff of box a.
-  auto boxes_near = [&](const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
-    const Vec3 shift = nearest_image(m, 0.5 * (blo + bhi), 0.5 * (alo + ahi)) - 0.5 * (blo + bhi);
-    return ((blo + shift).array() <= ahi.array() + cutoff).all() &&
-           ((bhi + shift).array() >= alo.array() - cutoff).all();
-  };
-
   // New candidates within the cutoff that share no node. Threads gather
   // the pairs whose boxes come near into their own lists and keep those
   // within the cutoff; sorting afterwards makes the result independent of
@@ -434,12 +419,31 @@ void ContactModel::update_candidates(bool all) {
         }
       });
     };
+    // Pairs pass when the vertex's (or second edge's) nearest image comes
+    // within the cutoff of the triangle's (first edge's) box and ball: lower
+    // bounds on their distance that need no closest point.
     auto try_vertex_triangle = [&](std::int32_t vertex, std::int32_t t_index) {
       const SurfaceTriangle& t = m.surface[t_index];
       if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) return;
       const Vec3& p = vertex_box_[vertex - first];
-      if (boxes_near(tri_lo_[t_index], tri_hi_[t_index], p, p))
-        vt.push_back(vertex_triangle_candidate(built_at_.data(), vertex, t_index));
+      const Vec3& c = tri_ball_[t_index].center;
+      const Periods k = nearest_offset(m, p, c);
+      const Vec3 image(p.x() - k.x * m.box_x, p.y() - k.y * m.box_y, p.z());
+      if (((image.array() >= tri_lo_[t_index].array() - cutoff) &&
+           (image.array() <= tri_hi_[t_index].array() + cutoff))
+              .all() &&
+          (image - c).norm() - tri_ball_[t_index].radius < cutoff)
+        vt.push_back(vertex_triangle_candidate(vertex, t_index, -k.x, -k.y));
+    };
+    auto try_edge_edge = [&](std::int32_t e1, std::int32_t e2) {
+      const Vec3 &c1 = edge_ball_[e1].center, &c2 = edge_ball_[e2].center;
+      const Periods k = nearest_offset(m, c2, c1);
+      const Vec3 image(c2.x() - k.x * m.box_x, c2.y() - k.y * m.box_y, c2.z());
+      const Vec3 shift = image - c2;
+      if (((edge_lo_[e2] + shift).array() <= edge_hi_[e1].array() + cutoff).all() &&
+          ((edge_hi_[e2] + shift).array() >= edge_lo_[e1].array() - cutoff).all() &&
+          (image - c1).norm() - edge_ball_[e1].radius - edge_ball_[e2].radius < cutoff)
+        ee.push_back(edge_edge_candidate(e1, e2, -k.x, -k.y));
     };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
@@ -470,10 +474,7 @@ void ContactModel::update_candidates(bool all) {
         if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
             e1.node[1] == e2.node[1])
           continue;
-        if (!boxes_near(edge_lo_[e], edge_hi_[e], edge_lo_[other], edge_hi_[other])) continue;
-        const std::int32_t lo = std::min(std::int32_t(e), other),
-                           hi = std::max(std::int32_t(e), other);
-        ee.push_back(edge_edge_candidate(built_at_.data(), lo, hi));
+        try_edge_edge(std::min(std::int32_t(e), other), std::max(std::int32_t(e), other));
       }
     }
     // Only the pairs within the cutoff at the grid reference stay.

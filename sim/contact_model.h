@@ -119,11 +119,10 @@ class ContactModel {
   void update_near(bool all);
   /// Whether candidate c has a node marked in moved_.
   bool touches(const Candidate& c) const;
-  /// The candidate for vertex (mesh node) and triangle t, or edges e1 and
-  /// e2, with its periods taken at surface positions `surface`.
-  Candidate vertex_triangle_candidate(const double* surface, std::int32_t vertex,
-                                      std::int32_t t) const;
-  Candidate edge_edge_candidate(const double* surface, std::int32_t e1, std::int32_t e2) const;
+  /// The candidate for vertex (mesh node) and triangle t, the vertex moved
+  /// by (kx, ky) periods; or for edges e1 and e2, the second one moved so.
+  Candidate vertex_triangle_candidate(std::int32_t vertex, std::int32_t t, int kx, int ky) const;
+  Candidate edge_edge_candidate(std::int32_t e1, std::int32_t e2, int kx, int ky) const;
   /// Evaluate pairs j = 0 .. n-1 at surface positions `surface` in batches
   /// of one kind: get(j) gives the candidate, is_vt(j) its kind; with
   /// `penalty` also energies and forces. sink(j, result, lane) takes each.
@@ -146,6 +145,11 @@ class ContactModel {
   // built_at_; which features have a moved node.
   FeatureGrid tri_grid_, edge_grid_, vertex_grid_;
   std::vector<Eigen::Vector3d> tri_lo_, tri_hi_, edge_lo_, edge_hi_, vertex_box_;
+  struct Ball {
+    Eigen::Vector3d center;
+    double radius;
+  };
+  std::vector<Ball> tri_ball_, edge_ball_;  ///< around each feature at built_at_
   std::vector<std::uint8_t> tri_hit_, edge_hit_;
   bool built_ = false;
   std::int64_t rebuilds_ = 0, partial_updates_ = 0, near_refreshes_ = 0;
