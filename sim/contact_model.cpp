@@ -163,10 +163,11 @@ std::size_t ContactModel::departed(const double* x, std::vector<double>& at, dou
   }
   moved_.assign(n, 0);
   // While every node stays within half the skin, any two sum to at most the
-  // skin. Once one has gone past, the nodes past a third of it are reset
-  // (so that resets come in batches), all of them once many have moved.
+  // skin. Once one has gone past, the nodes past a quarter of it are reset
+  // (so that resets come in batches: measured here, fewer and larger
+  // batches than from a third), all of them once many have moved.
   if (finite && !(first > 0.25 * skin * skin)) return 0;
-  const double reset2 = skin * skin / 9.0;
+  const double reset2 = skin * skin / 16.0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) count += !(departure_[i] <= reset2);
   if (!finite || count > n / 4) {

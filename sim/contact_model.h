@@ -4,12 +4,14 @@
 /// surface"): vertex-triangle and edge-edge pairs closer than the contact
 /// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2. Candidate pairs (closer
 /// than d_c + skin) come from a uniform grid of the features' boxes, made
-/// against reference positions of the surface nodes. Nodes that depart
-/// from their reference (less the mean displacement) by more than half the
-/// skin are reset, and only their features move in the grid and look for
-/// pairs again (all of them once a quarter of the nodes have moved). Each step evaluates only the
-/// candidates within range + near skin of a second reference, kept up to date in the same way.
-/// Pairs are evaluated in a fixed order, so forces are the same bits with
+/// against reference positions of the surface nodes. Once a node departs
+/// from its reference (less the mean displacement) by more than half the
+/// skin, the nodes past a quarter of it are reset, and only their features
+/// move in the grid and look for pairs again (all of them once a quarter of
+/// the nodes have moved). Each step evaluates only the candidates within
+/// range + near skin of a second reference, kept up to date in the same
+/// way, in batches of vector lanes (sim/pair_lanes.h). Pairs are evaluated
+/// and their forces added in a fixed order, so forces are the same bits with
 /// any thread count.
 
 #include <Eigen/Core>

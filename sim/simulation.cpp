@@ -48,7 +48,8 @@ void Simulation::apply_parameters() {
     ContactParams cp;
     cp.stiffness = scenario_.material.K * a * a;
     cp.range = scenario_.contact.range * a;
-    cp.skin = 0.3 * a;
+    // Skins measured fastest on sulcified states here (0.3 to 0.5 a tried).
+    cp.skin = 0.4 * a;
     cp.near_skin = 0.08 * a;
     if (contact_)
       contact_->set_params(cp);
