@@ -190,6 +190,7 @@ double Simulation::integrate_fire() {
   DynamicState& s = state_;
   const PowerSums before = power_sums(f, v, begin, end);
   double dt = s.fire_dt_ratio * this->dt();
+  PowerSums now = before;
   if (before.fv > 0.0) {
     if (++s.fire_positive_steps > kFireDelay) {
       s.fire_dt_ratio = std::min(s.fire_dt_ratio * kFireGrow, kFireMaxRatio);
@@ -206,15 +207,16 @@ double Simulation::integrate_fire() {
       v[i] = 0.0;
     }
     dt = s.fire_dt_ratio * this->dt();
+    now.fv = now.vv = 0.0;
   }
-  // Semi-implicit Euler, then mix the velocity towards the force direction.
+  // Semi-implicit Euler, then mix the velocity towards the force direction,
+  // in one pass: the kicked velocity v + c f has |v + c f|^2 = vv + 2 c fv +
+  // c^2 ff, so its mixing weight needs no pass of its own.
   const double c = dt / mass_;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = begin; i < end; ++i) v[i] += f[i] * c;
-  const PowerSums after = power_sums(f, v, begin, end);
-  const double mix = after.ff > 0.0 ? s.fire_alpha * std::sqrt(after.vv / after.ff) : 0.0;
+  const double kicked2 = std::max(0.0, now.vv + 2.0 * c * now.fv + c * c * now.ff);
+  const double mix = now.ff > 0.0 ? s.fire_alpha * std::sqrt(kicked2 / now.ff) : 0.0;
   const double keep = 1.0 - s.fire_alpha;
-  return move_nodes(dt, [&](double vi, double fi) { return keep * vi + mix * fi; });
+  return move_nodes(dt, [&](double vi, double fi) { return keep * (vi + fi * c) + mix * fi; });
 }
 
 double Simulation::integrate() {
