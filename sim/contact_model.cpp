@@ -593,10 +593,11 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
         [&](std::int64_t j) { return candidate(j) < nvt; }, true,
         [&](std::int64_t j, const PairBatchResult& r, int l) {
           if (!(r.distance[l] < params_.range)) return;
-          Hit h{std::int32_t(candidate(j)), r.energy[l], {}};
+          Hit& h = mine.emplace_back();
+          h.candidate = std::int32_t(candidate(j));
+          h.energy = r.energy[l];
           for (int k = 0; k < 4; ++k)
             for (int d = 0; d < 3; ++d) h.force[k][d] = r.force[k][d][l];
-          mine.push_back(h);
         });
   }
   // ...and are added to the nodes in that order, the same whatever the

@@ -158,6 +158,7 @@ class ContactModel {
   std::vector<std::uint8_t> in_contact_;
   // Per thread, the near pairs found in range in the last evaluation.
   struct Hit {
+    Hit() {}  // left unset: every field is written when a pair is found in range
     std::int32_t candidate;  ///< vertex-triangle first, then edge-edge
     double energy;
     double force[4][3];
