@@ -9,6 +9,7 @@
 
 #include "sim/pair_lanes.h"
 #include "sim/periodic.h"
+#include "sim/surface_geometry.h"
 
 namespace sulci {
 
@@ -65,26 +66,17 @@ Periods nearest_offset(const TetMesh& m, const Vec3& a, const Vec3& b) {
           int(std::clamp(nearest_periods(a.y() - b.y(), m.box_y), -100.0, 100.0))};
 }
 
-// A pair result of lane `l` of a batch as a PairContact.
-PairContact pair_contact(const PairBatchResult& r, int l) {
-  PairContact c;
-  c.distance = r.distance[l];
-  c.energy = r.energy[l];
-  for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) c.force(d, k) = r.force[k][d][l];
-  return c;
-}
-
-// One pair in lane 0 of a batch.
-template <class Kernel>
-PairContact one_pair(const Vec3 (&v)[4], const ContactParams& params, Kernel&& kernel) {
-  PairBatch in;
-  for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) in.corner[k][d][0] = v[k][d];
+// One pair through the batch kernels, as a PairContact.
+PairContact one_pair(bool vertex_triangle, const Vec3 (&v)[4], const ContactParams& params) {
   PairBatchResult r;
   const PenaltyParams penalty{params.stiffness, params.range};
-  kernel(in, 1, &penalty, r);
-  return pair_contact(r, 0);
+  evaluate_one_pair(vertex_triangle, v, &penalty, r);
+  PairContact c;
+  c.distance = r.distance[0];
+  c.energy = r.energy[0];
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) c.force(d, k) = r.force[k][d][0];
+  return c;
 }
 
 }  // namespace
@@ -101,12 +93,12 @@ double contact_penalty(double d, const ContactParams& p, double* magnitude) {
 
 PairContact vertex_triangle_contact(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
                                     const ContactParams& params) {
-  return one_pair({p, a, b, c}, params, vertex_triangle_batch);
+  return one_pair(true, {p, a, b, c}, params);
 }
 
 PairContact edge_edge_contact(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
                               const ContactParams& params) {
-  return one_pair({p0, p1, q0, q1}, params, edge_edge_batch);
+  return one_pair(false, {p0, p1, q0, q1}, params);
 }
 
 ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params)

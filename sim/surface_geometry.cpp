@@ -3,36 +3,27 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
-#include "sim/pair_lanes.h"
-
 namespace sulci {
 
-namespace {
-
-// One pair in lane 0 of a batch; its corner weights.
-template <class Kernel>
-const PairBatchResult& one_pair(const Eigen::Vector3d (&v)[4], Kernel&& kernel,
-                                PairBatchResult& out) {
+void evaluate_one_pair(bool vertex_triangle, const Eigen::Vector3d (&corners)[4],
+                       const PenaltyParams* penalty, PairBatchResult& out) {
   PairBatch in;
   for (int k = 0; k < 4; ++k)
-    for (int d = 0; d < 3; ++d) in.corner[k][d][0] = v[k][d];
-  kernel(in, 1, nullptr, out);
-  return out;
+    for (int d = 0; d < 3; ++d) in.corner[k][d][0] = corners[k][d];
+  (vertex_triangle ? vertex_triangle_batch : edge_edge_batch)(in, 1, penalty, out);
 }
-
-}  // namespace
 
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                           const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   PairBatchResult r;
-  one_pair({p, a, b, c}, vertex_triangle_batch, r);
+  evaluate_one_pair(true, {p, a, b, c}, nullptr, r);
   return {-r.weight[1][0], -r.weight[2][0], -r.weight[3][0]};
 }
 
 Eigen::Vector2d closest_points_of_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                            const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
   PairBatchResult r;
-  one_pair({p0, p1, q0, q1}, edge_edge_batch, r);
+  evaluate_one_pair(false, {p0, p1, q0, q1}, nullptr, r);
   return {r.weight[1][0], -r.weight[3][0]};
 }
 

@@ -6,7 +6,15 @@
 
 #include <Eigen/Core>
 
+#include "sim/pair_lanes.h"
+
 namespace sulci {
+
+/// One pair (vertex p and triangle a, b, c; or edges p0-p1 and q0-q1)
+/// through the batch kernels of sim/pair_lanes.h: its result in lane 0 of
+/// `out`, energies and forces with `penalty`.
+void evaluate_one_pair(bool vertex_triangle, const Eigen::Vector3d (&corners)[4],
+                       const PenaltyParams* penalty, PairBatchResult& out);
 
 /// Closest point on triangle (a, b, c) to p, as barycentric weights w
 /// (q = w0 a + w1 b + w2 c, all w >= 0, summing to 1).

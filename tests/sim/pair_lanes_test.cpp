@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sim/random.h"
+#include "sim/surface_geometry.h"
 
 namespace sulci {
 namespace {
@@ -81,11 +82,10 @@ void check_batch(bool vertex_triangle) {
     EXPECT_NEAR(diff.norm(), d, 1e-12) << "pair " << i;
     EXPECT_NEAR(weight_sum, 0.0, 1e-12) << "pair " << i;
     // Alone in lane 0 (the loop's remainder path).
-    PairBatch one;
-    for (int k = 0; k < 4; ++k)
-      for (int c = 0; c < 3; ++c) one.corner[k][c][0] = in.corner[k][c][i];
+    const Vec3 corners[4] = {corner_of(in, 0, i), corner_of(in, 1, i), corner_of(in, 2, i),
+                             corner_of(in, 3, i)};
     PairBatchResult single;
-    kernel(one, 1, &kPenalty, single);
+    evaluate_one_pair(vertex_triangle, corners, &kPenalty, single);
     EXPECT_NEAR(single.distance[0], d, 1e-13 * (1.0 + d)) << "pair " << i;
     EXPECT_NEAR(single.energy[0], all.energy[i], 1e-12) << "pair " << i;
     for (int k = 0; k < 4; ++k)
