@@ -82,13 +82,7 @@ PairContact one_pair(bool vertex_triangle, const Vec3 (&v)[4], const ContactPara
 }  // namespace
 
 double contact_penalty(double d, const ContactParams& p, double* magnitude) {
-  if (d >= p.range) {
-    *magnitude = 0.0;
-    return 0.0;
-  }
-  const double g = (p.range - d) / p.range;
-  *magnitude = 2.0 * p.stiffness * g / p.range;
-  return p.stiffness * g * g;
+  return penalty_at(d, {p.stiffness, p.range}, magnitude);
 }
 
 PairContact vertex_triangle_contact(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,

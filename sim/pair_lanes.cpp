@@ -43,10 +43,8 @@ inline void finish(const V& diff, const double w[4], int i, const PenaltyParams&
   out->distance[i] = d;
   for (int k = 0; k < 4; ++k) out->weight[k][i] = w[k];
   if constexpr (!kPenalty) return;
-  const double reach = (penalty.range - d) / penalty.range;
-  const double g = d < penalty.range ? reach : 0.0;
-  out->energy[i] = penalty.stiffness * g * g;
-  const double magnitude = 2.0 * penalty.stiffness * g / penalty.range;
+  double magnitude;
+  out->energy[i] = penalty_at(d, penalty, &magnitude);
   const double inv_d = 1.0 / (d > 0.0 ? d : 1.0);
   const double inv = d > 0.0 ? inv_d : 0.0;
   const V n{diff.x * inv, diff.y * inv, diff.z * inv};

@@ -40,6 +40,15 @@ struct PenaltyParams {
   double range;
 };
 
+/// The penalty K a^2 ((d_c - d)/d_c)^2 for d < d_c, else 0, and its slope
+/// `magnitude` = -dE/dd >= 0 (selects only: it runs in the batches' lanes).
+inline double penalty_at(double d, const PenaltyParams& p, double* magnitude) {
+  const double reach = (p.range - d) / p.range;
+  const double g = d < p.range ? reach : 0.0;
+  *magnitude = 2.0 * p.stiffness * g / p.range;
+  return p.stiffness * g * g;
+}
+
 /// Evaluate pairs 0 .. n-1 (n <= kPairBatch) of `in`: distances and weights
 /// always, energies and forces when `penalty` is non-null.
 void vertex_triangle_batch(const PairBatch& in, int n, const PenaltyParams* penalty,
