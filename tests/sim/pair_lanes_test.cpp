@@ -33,6 +33,14 @@ PairBatch awkward_batch(std::uint64_t seed) {
     for (int k = 0; k < 4; ++k)
       for (int d = 0; d < 3; ++d) in.corner[k][d][i] = v[k][d];
   };
+  // Every third lane: the first corner just off an interior point of the
+  // triangle of the other three (a vertex over a face's interior).
+  for (int i = 0; i < kPairBatch; i += 3) {
+    const double u = 0.1 + 0.3 * rng.uniform(), v = 0.1 + 0.3 * rng.uniform();
+    for (int d = 0; d < 3; ++d)
+      in.corner[0][d][i] = (1 - u - v) * in.corner[1][d][i] + u * in.corner[2][d][i] +
+                           v * in.corner[3][d][i] + 0.1 * rng.symmetric();
+  }
   set(3, {{0, 0, 0}, {1, 0, 0}, {0.2, 0.1, 0.1}, {1.2, 0.1, 0.1}});  // parallel edges
   set(7, {{0, 0, 0}, {1, 0, 0}, {1.1, 0, 0}, {2.0, 0, 0}});          // collinear edges
   set(11, {{1, 0, 0.2}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}});           // vertex over a corner
