@@ -5,6 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
+// Batches never overlap their results: the loops over a batch's pairs carry
+// no dependence. GCC is told so (it would otherwise give up on the many
+// run-time alias checks); other compilers (clang in the fuzzing build) are
+// left to their own judgement, where a forced request that fails would warn.
+#if defined(__GNUC__) && !defined(__clang__)
+#define SULCI_INDEPENDENT_LOOP _Pragma("GCC ivdep")
+#else
+#define SULCI_INDEPENDENT_LOOP
+#endif
+
 namespace sulci {
 
 namespace {
@@ -59,8 +69,7 @@ inline void finish(const V& diff, const double w[4], int i, const PenaltyParams&
 template <bool kPenalty>
 void vertex_triangle_lanes(const PairBatch* __restrict in, int n, const PenaltyParams penalty,
                            PairBatchResult* __restrict out) {
-  // Batches never overlap their results: no dependence between pairs.
-#pragma GCC ivdep
+  SULCI_INDEPENDENT_LOOP
   for (int i = 0; i < n; ++i) {
     const V p = corner(in, 0, i), a = corner(in, 1, i), b = corner(in, 2, i), c = corner(in, 3, i);
     // Inside the prism over the triangle the projection onto its plane is
@@ -105,8 +114,7 @@ void vertex_triangle_lanes(const PairBatch* __restrict in, int n, const PenaltyP
 template <bool kPenalty>
 void edge_edge_lanes(const PairBatch* __restrict in, int n, const PenaltyParams penalty,
                      PairBatchResult* __restrict out) {
-  // Batches never overlap their results: no dependence between pairs.
-#pragma GCC ivdep
+  SULCI_INDEPENDENT_LOOP
   for (int i = 0; i < n; ++i) {
     const V p0 = corner(in, 0, i), p1 = corner(in, 1, i), q0 = corner(in, 2, i),
             q1 = corner(in, 3, i);
