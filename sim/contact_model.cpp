@@ -51,13 +51,9 @@ EdgeGeom edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& 
       {feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
 }
 
-// Whole periods as a candidate stores them (a runaway node, caught later by
-// the simulation's fault check, must not overflow them).
-std::int8_t periods_i8(double k) {
-  return std::int8_t(k > -100.0 ? std::min(k, 100.0) : -100.0);
-}
-
-// Whole periods that bring offset (a - b, lateral) nearest to zero.
+// Whole periods that bring offset (a - b, lateral) nearest to zero, clamped
+// to +-100 so that a runaway node (caught later by the simulation's fault
+// check) cannot overflow a candidate's int8 periods.
 struct Periods {
   int x, y;
 };
@@ -173,7 +169,7 @@ ContactModel::Candidate ContactModel::vertex_triangle_candidate(std::int32_t ver
                                                                 int kx, int ky) const {
   const std::int32_t first = mesh_.first_surface_node();
   const SurfaceTriangle& tri = mesh_.surface[std::size_t(t)];
-  Candidate q{vertex, t, {vertex - first}, {{periods_i8(kx), periods_i8(ky)}}, 0};
+  Candidate q{vertex, t, {vertex - first}, {{std::int8_t(kx), std::int8_t(ky)}}, 0};
   for (int k = 0; k < 3; ++k) {
     q.node[k + 1] = tri.node[k] - first;
     q.period[k + 1][0] = std::int8_t((tri.image >> (2 * k)) & 1);
@@ -192,8 +188,8 @@ ContactModel::Candidate ContactModel::edge_edge_candidate(std::int32_t e1, std::
     q.period[k][0] = std::int8_t((a.image >> (2 * k)) & 1);
     q.period[k][1] = std::int8_t((a.image >> (2 * k + 1)) & 1);
     q.node[k + 2] = b.node[k] - first;
-    q.period[k + 2][0] = periods_i8(((b.image >> (2 * k)) & 1) + kx);
-    q.period[k + 2][1] = periods_i8(((b.image >> (2 * k + 1)) & 1) + ky);
+    q.period[k + 2][0] = std::int8_t(((b.image >> (2 * k)) & 1) + kx);
+    q.period[k + 2][1] = std::int8_t(((b.image >> (2 * k + 1)) & 1) + ky);
   }
   return q;
 }
@@ -224,6 +220,18 @@ void ContactModel::evaluate(const double* surface, std::int64_t n, Get&& get, Is
   }
 }
 
+template <class F>
+void ContactModel::distances(const double* surface, const std::vector<Candidate>& list,
+                             bool vertex_triangle, F&& f) const {
+  evaluate(
+      surface, std::int64_t(list.size()),
+      [&](std::int64_t j) -> const Candidate& { return list[std::size_t(j)]; },
+      [&](std::int64_t) { return vertex_triangle; }, false,
+      [&](std::int64_t j, const PairBatchResult& r, int lane) {
+        f(std::size_t(j), r.distance[lane]);
+      });
+}
+
 bool ContactModel::touches(const Candidate& c) const {
   return moved_[std::size_t(c.node[0])] | moved_[std::size_t(c.node[1])] |
          moved_[std::size_t(c.node[2])] | moved_[std::size_t(c.node[3])];
@@ -241,18 +249,13 @@ void ContactModel::update_near(bool all) {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
     std::vector<std::int32_t> touched;
     for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i)
-      if (all || touches(i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)]))
-        touched.push_back(std::int32_t(i));
+      if (all || touches(candidate(i))) touched.push_back(std::int32_t(i));
     evaluate(
         near_at_.data(), std::int64_t(touched.size()),
-        [&](std::int64_t j) -> const Candidate& {
-          const std::int64_t i = touched[std::size_t(j)];
-          return i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)];
-        },
+        [&](std::int64_t j) -> const Candidate& { return candidate(touched[std::size_t(j)]); },
         [&](std::int64_t j) { return touched[std::size_t(j)] < nvt; }, false,
         [&](std::int64_t j, const PairBatchResult& r, int l) {
-          const std::int64_t i = touched[std::size_t(j)];
-          (i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)]).near = r.distance[l] < reach;
+          candidate(touched[std::size_t(j)]).near = r.distance[l] < reach;
         });
   }
   ++near_refreshes_;
@@ -299,23 +302,21 @@ void ContactModel::place_features(bool all) {
   }
   // Moved features leave their old cells for their new ones (all enter
   // the new grids); the three grids side by side.
-  const std::size_t nt = m.surface.size(), ne = edges_.size();
+  auto move = [&](FeatureGrid& grid, const std::vector<std::uint8_t>& hit, std::vector<Vec3>& lo,
+                  std::vector<Vec3>& hi, auto&& new_box) {
+    for (std::size_t i = 0; i < hit.size(); ++i)
+      if (all || hit[i]) {
+        if (!all) grid.remove(std::int32_t(i), lo[i], hi[i]);
+        new_box(i);
+        grid.insert(std::int32_t(i), lo[i], hi[i]);
+      }
+  };
 #pragma omp parallel sections
   {
 #pragma omp section
-    for (std::size_t t = 0; t < nt; ++t)
-      if (all || tri_hit_[t]) {
-        if (!all) tri_grid_.remove(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
-        triangle_box(t);
-        tri_grid_.insert(std::int32_t(t), tri_lo_[t], tri_hi_[t]);
-      }
+    move(tri_grid_, tri_hit_, tri_lo_, tri_hi_, triangle_box);
 #pragma omp section
-    for (std::size_t e = 0; e < ne; ++e)
-      if (all || edge_hit_[e]) {
-        if (!all) edge_grid_.remove(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
-        edge_box(e);
-        edge_grid_.insert(std::int32_t(e), edge_lo_[e], edge_hi_[e]);
-      }
+    move(edge_grid_, edge_hit_, edge_lo_, edge_hi_, edge_box);
 #pragma omp section
     for (std::size_t v = 0; v < ns; ++v)
       if (moved_[v]) {
@@ -469,13 +470,7 @@ void ContactModel::update_candidates(bool all) {
       const bool is_vt = list == &vt;
       std::vector<Candidate>& l = *list;
       std::vector<std::uint8_t> keep(l.size());
-      evaluate(
-          built_at_.data(), std::int64_t(l.size()),
-          [&](std::int64_t j) -> const Candidate& { return l[std::size_t(j)]; },
-          [&](std::int64_t) { return is_vt; }, false,
-          [&](std::int64_t j, const PairBatchResult& r, int lane) {
-            keep[std::size_t(j)] = r.distance[lane] < cutoff;
-          });
+      distances(built_at_.data(), l, is_vt, [&](std::size_t j, double d) { keep[j] = d < cutoff; });
       std::size_t k = 0;
       for (std::size_t j = 0; j < l.size(); ++j)
         if (keep[j]) l[k++] = l[j];
@@ -498,13 +493,8 @@ void ContactModel::update_candidates(bool all) {
   auto add_new = [&](std::vector<Candidate>& kept, std::vector<Candidate>& found, bool is_vt) {
     std::sort(found.begin(), found.end(), before);
     found.erase(std::unique(found.begin(), found.end(), same), found.end());
-    evaluate(
-        near_at_.data(), std::int64_t(found.size()),
-        [&](std::int64_t j) -> const Candidate& { return found[std::size_t(j)]; },
-        [&](std::int64_t) { return is_vt; }, false,
-        [&](std::int64_t j, const PairBatchResult& r, int lane) {
-          found[std::size_t(j)].near = r.distance[lane] < reach;
-        });
+    distances(near_at_.data(), found, is_vt,
+              [&](std::size_t j, double d) { found[j].near = d < reach; });
     // Merged from the back, in place.
     std::size_t i = kept.size(), j = found.size();
     kept.resize(i + j);
@@ -569,18 +559,14 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
     const std::int64_t from = total * t / nt, to = total * (t + 1) / nt;
     std::vector<Hit>& mine = hits_[std::size_t(t)];
-    auto candidate = [&](std::int64_t j) { return std::int64_t(near_[std::size_t(from + j)]); };
+    auto index = [&](std::int64_t j) { return std::int64_t(near_[std::size_t(from + j)]); };
     evaluate(
-        surface, to - from,
-        [&](std::int64_t j) -> const Candidate& {
-          const std::int64_t i = candidate(j);
-          return i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)];
-        },
-        [&](std::int64_t j) { return candidate(j) < nvt; }, true,
+        surface, to - from, [&](std::int64_t j) -> const Candidate& { return candidate(index(j)); },
+        [&](std::int64_t j) { return index(j) < nvt; }, true,
         [&](std::int64_t j, const PairBatchResult& r, int l) {
           if (!(r.distance[l] < params_.range)) return;
           Hit& h = mine.emplace_back();
-          h.candidate = std::int32_t(candidate(j));
+          h.candidate = std::int32_t(index(j));
           h.energy = r.energy[l];
           for (int k = 0; k < 4; ++k)
             for (int d = 0; d < 3; ++d) h.force[k][d] = r.force[k][d][l];
@@ -597,8 +583,7 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
     std::fill(in_contact_.begin() + lo, in_contact_.begin() + hi, 0);
     for (const std::vector<Hit>& run : hits_)
       for (const Hit& h : run) {
-        const Candidate& q =
-            h.candidate < nvt ? vt_[std::size_t(h.candidate)] : ee_[std::size_t(h.candidate - nvt)];
+        const Candidate& q = candidate(h.candidate);
         for (int k = 0; k < 4; ++k) {
           const std::int32_t n = q.node[k];
           if (n < lo || n >= hi) continue;

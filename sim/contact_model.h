@@ -119,6 +119,14 @@ class ContactModel {
   void place_features(bool all);
   /// Re-pick the near flags of candidates with a moved node (all if `all`).
   void update_near(bool all);
+  /// Candidate i: vertex-triangle ones first, then edge-edge.
+  Candidate& candidate(std::int64_t i) {
+    const std::int64_t nvt = std::int64_t(vt_.size());
+    return i < nvt ? vt_[std::size_t(i)] : ee_[std::size_t(i - nvt)];
+  }
+  const Candidate& candidate(std::int64_t i) const {
+    return const_cast<ContactModel*>(this)->candidate(i);
+  }
   /// Whether candidate c has a node marked in moved_.
   bool touches(const Candidate& c) const;
   /// The candidate for vertex (mesh node) and triangle t, the vertex moved
@@ -128,6 +136,10 @@ class ContactModel {
   /// Evaluate pairs j = 0 .. n-1 at surface positions `surface` in batches
   /// of one kind: get(j) gives the candidate, is_vt(j) its kind; with
   /// `penalty` also energies and forces. sink(j, result, lane) takes each.
+  /// Distances of the pairs of one kind in `list` at `surface`: f(j, d).
+  template <class F>
+  void distances(const double* surface, const std::vector<Candidate>& list, bool vertex_triangle,
+                 F&& f) const;
   template <class Get, class IsVt, class Sink>
   void evaluate(const double* surface, std::int64_t n, Get&& get, IsVt&& is_vt, bool penalty,
                 Sink&& sink) const;
@@ -158,7 +170,7 @@ class ContactModel {
   std::vector<std::uint8_t> in_contact_;
   // Per thread, the near pairs found in range in the last evaluation.
   struct Hit {
-    Hit() {}  // left unset: every field is written when a pair is found in range
+    Hit() {}                 // left unset: every field is written when a pair is found in range
     std::int32_t candidate;  ///< vertex-triangle first, then edge-edge
     double energy;
     double force[4][3];
