@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <map>
 
@@ -33,33 +34,11 @@ Vec3 feature_vertex(const TetMesh& m, const Positions& x, std::int32_t node, std
   return x(node) + image_offset(m, image, v);
 }
 
-struct TriangleGeom {
-  Vec3 v[3];
-};
-struct EdgeGeom {
-  Vec3 v[2];
-};
-
-TriangleGeom triangle_geometry(const TetMesh& m, const Positions& x, const SurfaceTriangle& t) {
-  TriangleGeom g;
-  for (int k = 0; k < 3; ++k) g.v[k] = feature_vertex(m, x, t.node[k], t.image, k);
-  return g;
-}
-
-EdgeGeom edge_geometry(const TetMesh& m, const Positions& x, const SurfaceEdge& e) {
-  return {
-      {feature_vertex(m, x, e.node[0], e.image, 0), feature_vertex(m, x, e.node[1], e.image, 1)}};
-}
-
-// Whole periods that bring offset (a - b, lateral) nearest to zero, clamped
-// to +-100 so that a runaway node (caught later by the simulation's fault
-// check) cannot overflow a candidate's int8 periods.
-struct Periods {
-  int x, y;
-};
-Periods nearest_offset(const TetMesh& m, const Vec3& a, const Vec3& b) {
-  return {int(std::clamp(nearest_periods(a.x() - b.x(), m.box_x), -100.0, 100.0)),
-          int(std::clamp(nearest_periods(a.y() - b.y(), m.box_y), -100.0, 100.0))};
+// Whole periods nearest to offset / period, clamped to +-100 so that a
+// runaway node (caught later by the simulation's fault check) cannot
+// overflow a candidate's int8 periods.
+float nearest_whole_periods(float offset, float inverse_period) {
+  return std::clamp(std::floor(offset * inverse_period + 0.5f), -100.0f, 100.0f);
 }
 
 // One pair through the batch kernels, as a PairContact.
@@ -237,47 +216,100 @@ bool ContactModel::touches(const Candidate& c) const {
          moved_[std::size_t(c.node[2])] | moved_[std::size_t(c.node[3])];
 }
 
-void ContactModel::update_near(bool all) {
+void ContactModel::update_near(bool repick, bool all) {
   // Candidates with a node that moved are picked again (within range + near
   // skin at the near reference); until the nodes move past the near skin no
   // other candidate can come within range. Each thread takes one run of the
-  // candidates and evaluates its touched ones in batches.
+  // candidates, evaluates its touched ones in batches and lists its near
+  // ones: the runs in thread order are the near list, in candidate order.
   const double reach = params_.range + params_.near_skin;
   const std::int64_t nvt = std::int64_t(vt_.size()), total = nvt + std::int64_t(ee_.size());
+  int team = 1;
 #pragma omp parallel
   {
     const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
-    std::vector<std::int32_t> touched;
-    for (std::int64_t i = total * t / nt; i < total * (t + 1) / nt; ++i)
-      if (all || touches(candidate(i))) touched.push_back(std::int32_t(i));
-    evaluate(
-        near_at_.data(), std::int64_t(touched.size()),
-        [&](std::int64_t j) -> const Candidate& { return candidate(touched[std::size_t(j)]); },
-        [&](std::int64_t j) { return touched[std::size_t(j)] < nvt; }, false,
-        [&](std::int64_t j, const PairBatchResult& r, int l) {
-          candidate(touched[std::size_t(j)]).near = r.distance[l] < reach;
-        });
+#pragma omp single nowait
+    team = int(nt);
+    const std::int64_t from = total * t / nt, to = total * (t + 1) / nt;
+    std::vector<std::int32_t>& picked = scratch_[std::size_t(t)].picked;
+    picked.clear();
+    if (repick) {
+      for (std::int64_t i = from; i < to; ++i)
+        if (all || touches(candidate(i))) picked.push_back(std::int32_t(i));
+      evaluate(
+          near_at_.data(), std::int64_t(picked.size()),
+          [&](std::int64_t j) -> const Candidate& { return candidate(picked[std::size_t(j)]); },
+          [&](std::int64_t j) { return picked[std::size_t(j)] < nvt; }, false,
+          [&](std::int64_t j, const PairBatchResult& r, int l) {
+            candidate(picked[std::size_t(j)]).near = r.distance[l] < reach;
+          });
+      picked.clear();
+    }
+    for (std::int64_t i = from; i < to; ++i)
+      if (candidate(i).near) picked.push_back(std::int32_t(i));
   }
-  ++near_refreshes_;
+  near_.clear();
+  for (int t = 0; t < team; ++t)
+    near_.insert(near_.end(), scratch_[std::size_t(t)].picked.begin(),
+                 scratch_[std::size_t(t)].picked.end());
+  if (repick) ++near_refreshes_;
 }
+
+namespace {
+
+// The record of a feature with `count` vertices v (unwrapped) and nodes.
+template <class Record, int count>
+Record feature_bounds(const Vec3 (&v)[count], const std::int32_t* nodes) {
+  Vec3 lo = v[0], hi = v[0], c = v[0];
+  for (int k = 1; k < count; ++k) {
+    lo = lo.cwiseMin(v[k]);
+    hi = hi.cwiseMax(v[k]);
+    c += v[k];
+  }
+  c /= double(count);
+  double r2 = 0.0;
+  for (int k = 0; k < count; ++k) r2 = std::max(r2, (v[k] - c).squaredNorm());
+  Record b;
+  for (int d = 0; d < 3; ++d) {
+    b.lo[d] = float(lo[d]);
+    b.hi[d] = float(hi[d]);
+    b.center[d] = float(c[d]);
+  }
+  b.radius = float(std::sqrt(r2));
+  for (int k = 0; k < 3; ++k) b.node[k] = k < count ? nodes[k] : -1;
+  return b;
+}
+
+template <class B>
+Vec3 low_corner(const B& b) {
+  return {b.lo[0], b.lo[1], b.lo[2]};
+}
+template <class B>
+Vec3 high_corner(const B& b) {
+  return {b.hi[0], b.hi[1], b.hi[2]};
+}
+
+}  // namespace
 
 void ContactModel::place_features(bool all) {
   const TetMesh& m = mesh_;
   const Positions r{built_at_.data(), m.first_surface_node()};
-  // Boxes for the grids, balls for the pair tests.
-  auto triangle_box = [&](std::size_t t) {
-    const TriangleGeom g = triangle_geometry(m, r, m.surface[t]);
-    tri_lo_[t] = g.v[0].cwiseMin(g.v[1]).cwiseMin(g.v[2]);
-    tri_hi_[t] = g.v[0].cwiseMax(g.v[1]).cwiseMax(g.v[2]);
-    const Vec3 c = (g.v[0] + g.v[1] + g.v[2]) / 3.0;
-    tri_ball_[t] = {c, std::sqrt(std::max({(g.v[0] - c).squaredNorm(), (g.v[1] - c).squaredNorm(),
-                                           (g.v[2] - c).squaredNorm()}))};
+  auto triangle_record = [&](std::size_t t) {
+    const SurfaceTriangle& tri = m.surface[t];
+    Vec3 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = feature_vertex(m, r, tri.node[k], tri.image, k);
+    return feature_bounds<Bounds>(v, tri.node.data());
   };
-  auto edge_box = [&](std::size_t e) {
-    const EdgeGeom g = edge_geometry(m, r, edges_[e]);
-    edge_lo_[e] = g.v[0].cwiseMin(g.v[1]);
-    edge_hi_[e] = g.v[0].cwiseMax(g.v[1]);
-    edge_ball_[e] = {0.5 * (g.v[0] + g.v[1]), 0.5 * (g.v[1] - g.v[0]).norm()};
+  auto edge_record = [&](std::size_t e) {
+    const SurfaceEdge& edge = edges_[e];
+    Vec3 v[2];
+    for (int k = 0; k < 2; ++k) v[k] = feature_vertex(m, r, edge.node[k], edge.image, k);
+    return feature_bounds<Bounds>(v, edge.node.data());
+  };
+  auto vertex_record = [&](std::size_t s) {
+    const std::int32_t node = m.first_surface_node() + std::int32_t(s);
+    const Vec3 v[1] = {r(node)};
+    return feature_bounds<Bounds>(v, &node);
   };
   const std::size_t ns = moved_.size();
   if (all) {
@@ -292,38 +324,29 @@ void ContactModel::place_features(bool all) {
     // and per query, against more features per cell).
     for (FeatureGrid* g : {&tri_grid_, &edge_grid_, &vertex_grid_})
       g->reset(m.box_x, m.box_y, zmin - 4 * cutoff, zmax + 4 * cutoff, 2.5 * cutoff);
-    tri_lo_.resize(m.surface.size());
-    tri_hi_.resize(m.surface.size());
-    tri_ball_.resize(m.surface.size());
-    edge_lo_.resize(edges_.size());
-    edge_hi_.resize(edges_.size());
-    edge_ball_.resize(edges_.size());
-    vertex_box_.resize(ns);
+    tri_bounds_.resize(m.surface.size());
+    edge_bounds_.resize(edges_.size());
+    vertex_bounds_.resize(ns);
   }
   // Moved features leave their old cells for their new ones (all enter
   // the new grids); the three grids side by side.
-  auto move = [&](FeatureGrid& grid, const std::vector<std::uint8_t>& hit, std::vector<Vec3>& lo,
-                  std::vector<Vec3>& hi, auto&& new_box) {
+  auto move = [&](FeatureGrid& grid, const std::vector<std::uint8_t>& hit,
+                  std::vector<Bounds>& bounds, auto&& record) {
     for (std::size_t i = 0; i < hit.size(); ++i)
       if (all || hit[i]) {
-        if (!all) grid.remove(std::int32_t(i), lo[i], hi[i]);
-        new_box(i);
-        grid.insert(std::int32_t(i), lo[i], hi[i]);
+        if (!all) grid.remove(std::int32_t(i), low_corner(bounds[i]), high_corner(bounds[i]));
+        bounds[i] = record(i);
+        grid.insert(std::int32_t(i), low_corner(bounds[i]), high_corner(bounds[i]));
       }
   };
 #pragma omp parallel sections
   {
 #pragma omp section
-    move(tri_grid_, tri_hit_, tri_lo_, tri_hi_, triangle_box);
+    move(tri_grid_, tri_hit_, tri_bounds_, triangle_record);
 #pragma omp section
-    move(edge_grid_, edge_hit_, edge_lo_, edge_hi_, edge_box);
+    move(edge_grid_, edge_hit_, edge_bounds_, edge_record);
 #pragma omp section
-    for (std::size_t v = 0; v < ns; ++v)
-      if (moved_[v]) {
-        if (!all) vertex_grid_.remove(std::int32_t(v), vertex_box_[v], vertex_box_[v]);
-        vertex_box_[v] = r(m.first_surface_node() + std::int32_t(v));
-        vertex_grid_.insert(std::int32_t(v), vertex_box_[v], vertex_box_[v]);
-      }
+    move(vertex_grid_, moved_, vertex_bounds_, vertex_record);
   }
 }
 
@@ -388,79 +411,106 @@ void ContactModel::update_candidates(bool all) {
   // the pairs whose boxes come near into their own lists and keep those
   // within the cutoff; sorting afterwards makes the result independent of
   // the threads.
-  std::vector<Candidate> new_vt, new_ee;
+  std::vector<Candidate>&new_vt = found_vt_, &new_ee = found_ee_;
+  new_vt.clear();
+  new_ee.clear();
+  // The single-precision tests widen the cutoff by more than their rounding.
+  double largest = 1.0;
+  for (const double c : built_at_) largest = std::max(largest, std::abs(c));
+  const float wide = float(cutoff + 64.0 * double(FLT_EPSILON) * largest);
+  const float box_x = float(m.box_x), box_y = float(m.box_y);
+  const float inverse_x = 1.0f / box_x, inverse_y = 1.0f / box_y;
 #pragma omp parallel
   {
-    std::vector<Candidate> vt, ee;
+    Scratch& mine = scratch_[std::size_t(omp_get_thread_num())];
+    std::vector<Candidate>&vt = mine.vt, &ee = mine.ee;
+    vt.clear();
+    ee.clear();
     // Features met in the query cells, once each: a stamp per feature
-    // remembers the last query that took it.
-    std::vector<std::int32_t> near;
-    std::vector<std::int64_t> stamp(std::max({m.surface.size(), edges_.size(), ns}), -1);
-    std::int64_t query = 0;
-    auto gather = [&](const FeatureGrid& grid, const Vec3& lo, const Vec3& hi) {
+    // remembers the last query that took it (kept from update to update).
+    std::vector<std::int32_t>& near = mine.near;
+    std::vector<std::int32_t>& stamp = mine.stamp;
+    std::int32_t& query = mine.query;
+    const std::size_t features = std::max({m.surface.size(), edges_.size(), ns});
+    if (stamp.size() != features || query > (1 << 30)) {
+      stamp.assign(features, -1);
+      query = 0;
+    }
+    auto gather = [&](const FeatureGrid& grid, const Bounds& b) {
       near.clear();
       ++query;
-      grid.visit(lo, hi, [&](std::int32_t id) {
-        if (stamp[id] != query) {
-          stamp[id] = query;
-          near.push_back(id);
-        }
-      });
+      grid.visit(low_corner(b).array() - wide, high_corner(b).array() + wide,
+                 [&](std::int32_t id) {
+                   if (stamp[id] != query) {
+                     stamp[id] = query;
+                     near.push_back(id);
+                   }
+                 });
     };
     // Pairs pass when the vertex's (or second edge's) nearest image comes
     // within the cutoff of the triangle's (first edge's) box and ball: lower
     // bounds on their distance that need no closest point.
-    auto try_vertex_triangle = [&](std::int32_t vertex, std::int32_t t_index) {
-      const SurfaceTriangle& t = m.surface[t_index];
-      if (t.node[0] == vertex || t.node[1] == vertex || t.node[2] == vertex) return;
-      const Vec3& p = vertex_box_[vertex - first];
-      const Vec3& c = tri_ball_[t_index].center;
-      const Periods k = nearest_offset(m, p, c);
-      const Vec3 image(p.x() - k.x * m.box_x, p.y() - k.y * m.box_y, p.z());
-      if (((image.array() >= tri_lo_[t_index].array() - cutoff) &&
-           (image.array() <= tri_hi_[t_index].array() + cutoff))
-              .all() &&
-          (image - c).norm() - tri_ball_[t_index].radius < cutoff)
-        vt.push_back(vertex_triangle_candidate(vertex, t_index, -k.x, -k.y));
+    auto try_vertex_triangle = [&](std::int32_t s, std::int32_t t) {
+      const Bounds &p = vertex_bounds_[std::size_t(s)], &q = tri_bounds_[std::size_t(t)];
+      const std::int32_t vertex = p.node[0];
+      if (q.node[0] == vertex || q.node[1] == vertex || q.node[2] == vertex) return;
+      const float kx = nearest_whole_periods(p.center[0] - q.center[0], inverse_x);
+      const float ky = nearest_whole_periods(p.center[1] - q.center[1], inverse_y);
+      const float image[3] = {p.center[0] - kx * box_x, p.center[1] - ky * box_y, p.center[2]};
+      float d2 = 0.0f;
+      bool inside = true;
+      for (int d = 0; d < 3; ++d) {
+        inside = inside && image[d] >= q.lo[d] - wide && image[d] <= q.hi[d] + wide;
+        d2 += (image[d] - q.center[d]) * (image[d] - q.center[d]);
+      }
+      const float ball = q.radius + wide;
+      if (inside && d2 < ball * ball)
+        vt.push_back(vertex_triangle_candidate(vertex, t, -int(kx), -int(ky)));
     };
     auto try_edge_edge = [&](std::int32_t e1, std::int32_t e2) {
-      const Vec3 &c1 = edge_ball_[e1].center, &c2 = edge_ball_[e2].center;
-      const Periods k = nearest_offset(m, c2, c1);
-      const Vec3 image(c2.x() - k.x * m.box_x, c2.y() - k.y * m.box_y, c2.z());
-      const Vec3 shift = image - c2;
-      if (((edge_lo_[e2] + shift).array() <= edge_hi_[e1].array() + cutoff).all() &&
-          ((edge_hi_[e2] + shift).array() >= edge_lo_[e1].array() - cutoff).all() &&
-          (image - c1).norm() - edge_ball_[e1].radius - edge_ball_[e2].radius < cutoff)
-        ee.push_back(edge_edge_candidate(e1, e2, -k.x, -k.y));
+      const Bounds &a = edge_bounds_[std::size_t(e1)], &b = edge_bounds_[std::size_t(e2)];
+      const float kx = nearest_whole_periods(b.center[0] - a.center[0], inverse_x);
+      const float ky = nearest_whole_periods(b.center[1] - a.center[1], inverse_y);
+      const float shift[3] = {-kx * box_x, -ky * box_y, 0.0f};
+      float d2 = 0.0f;
+      bool overlap = true;
+      for (int d = 0; d < 3; ++d) {
+        overlap = overlap && b.lo[d] + shift[d] <= a.hi[d] + wide &&
+                  b.hi[d] + shift[d] >= a.lo[d] - wide;
+        const float c = b.center[d] + shift[d] - a.center[d];
+        d2 += c * c;
+      }
+      const float ball = a.radius + b.radius + wide;
+      if (overlap && d2 < ball * ball)
+        ee.push_back(edge_edge_candidate(e1, e2, -int(kx), -int(ky)));
     };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
       if (!moved_[std::size_t(s)]) continue;
-      const Vec3& p = vertex_box_[std::size_t(s)];
-      gather(tri_grid_, p.array() - cutoff, p.array() + cutoff);
-      for (const std::int32_t t_index : near) try_vertex_triangle(first + std::int32_t(s), t_index);
+      gather(tri_grid_, vertex_bounds_[std::size_t(s)]);
+      for (const std::int32_t t : near) try_vertex_triangle(std::int32_t(s), t);
     }
     // Unmoved vertices near moved triangles (none when all moved).
     if (!all) {
 #pragma omp for schedule(dynamic, 16) nowait
       for (std::int64_t t = 0; t < std::int64_t(m.surface.size()); ++t) {
         if (!tri_hit_[std::size_t(t)]) continue;
-        gather(vertex_grid_, tri_lo_[t].array() - cutoff, tri_hi_[t].array() + cutoff);
+        gather(vertex_grid_, tri_bounds_[std::size_t(t)]);
         for (const std::int32_t s : near)
-          if (!moved_[std::size_t(s)]) try_vertex_triangle(first + s, std::int32_t(t));
+          if (!moved_[std::size_t(s)]) try_vertex_triangle(s, std::int32_t(t));
       }
     }
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t e = 0; e < std::int64_t(edges_.size()); ++e) {
       if (!edge_hit_[std::size_t(e)]) continue;
-      const SurfaceEdge& e1 = edges_[e];
-      gather(edge_grid_, edge_lo_[e].array() - cutoff, edge_hi_[e].array() + cutoff);
+      const Bounds& b1 = edge_bounds_[std::size_t(e)];
+      gather(edge_grid_, b1);
       for (const std::int32_t other : near) {
         // A pair of two moved edges is taken from the first of them.
         if (edge_hit_[std::size_t(other)] && other <= std::int32_t(e)) continue;
-        const SurfaceEdge& e2 = edges_[other];
-        if (e1.node[0] == e2.node[0] || e1.node[0] == e2.node[1] || e1.node[1] == e2.node[0] ||
-            e1.node[1] == e2.node[1])
+        const Bounds& b2 = edge_bounds_[std::size_t(other)];
+        if (b1.node[0] == b2.node[0] || b1.node[0] == b2.node[1] || b1.node[1] == b2.node[0] ||
+            b1.node[1] == b2.node[1])
           continue;
         try_edge_edge(std::min(std::int32_t(e), other), std::max(std::int32_t(e), other));
       }
@@ -519,31 +569,21 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
   // nodes that moved since their references were taken.
   const std::size_t s0 = 3 * std::size_t(mesh_.first_surface_node());
   const std::size_t ns = std::size_t(mesh_.nx) * mesh_.ny;
-  bool changed = false;
+  scratch_.resize(std::size_t(omp_get_max_threads()));
   if (!built_) {
     built_ = true;
     built_at_.assign(x + s0, x + s0 + 3 * ns);
     near_at_ = built_at_;
     moved_.assign(ns, 1);
     update_candidates(true);
-    update_near(true);
-    changed = true;
+    update_near(true, true);
   } else {
-    if (const std::size_t n = departed(x, built_at_, params_.skin)) {
-      update_candidates(n == ns);
-      changed = true;
-    }
-    if (const std::size_t n = departed(x, near_at_, params_.near_skin)) {
-      update_near(n == ns);
-      changed = true;
-    }
-  }
-  if (changed) {
-    near_.clear();
-    for (std::size_t i = 0; i < vt_.size(); ++i)
-      if (vt_[i].near) near_.push_back(std::int32_t(i));
-    for (std::size_t i = 0; i < ee_.size(); ++i)
-      if (ee_[i].near) near_.push_back(std::int32_t(vt_.size() + i));
+    const std::size_t moved = departed(x, built_at_, params_.skin);
+    if (moved) update_candidates(moved == ns);
+    // The near list follows new candidates even where no node passed the
+    // near skin (then nothing is re-picked).
+    const std::size_t near_moved = departed(x, near_at_, params_.near_skin);
+    if (moved || near_moved) update_near(near_moved > 0, near_moved == ns);
   }
   const std::int64_t nvt = std::int64_t(vt_.size()), total = std::int64_t(near_.size());
 
@@ -566,7 +606,8 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
         [&](std::int64_t j, const PairBatchResult& r, int l) {
           if (!(r.distance[l] < params_.range)) return;
           Hit& h = mine.emplace_back();
-          h.candidate = std::int32_t(index(j));
+          const Candidate& q = candidate(index(j));
+          for (int k = 0; k < 4; ++k) h.node[k] = q.node[k];
           h.energy = r.energy[l];
           for (int k = 0; k < 4; ++k)
             for (int d = 0; d < 3; ++d) h.force[k][d] = r.force[k][d][l];
@@ -583,9 +624,8 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
     std::fill(in_contact_.begin() + lo, in_contact_.begin() + hi, 0);
     for (const std::vector<Hit>& run : hits_)
       for (const Hit& h : run) {
-        const Candidate& q = candidate(h.candidate);
         for (int k = 0; k < 4; ++k) {
-          const std::int32_t n = q.node[k];
+          const std::int32_t n = h.node[k];
           if (n < lo || n >= hi) continue;
           double* fn = f + s0 + 3 * std::size_t(n);
           for (int d = 0; d < 3; ++d) fn[d] += h.force[k][d];

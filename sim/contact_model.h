@@ -117,8 +117,9 @@ class ContactModel {
   /// Put the features with a moved node (all if `all`, on a new grid) into
   /// the cells of their boxes at the grid reference.
   void place_features(bool all);
-  /// Re-pick the near flags of candidates with a moved node (all if `all`).
-  void update_near(bool all);
+  /// Re-pick the near flags of candidates with a moved node (all if `all`;
+  /// none unless `repick`), then list the near candidates.
+  void update_near(bool repick, bool all);
   /// Candidate i: vertex-triangle ones first, then edge-edge.
   Candidate& candidate(std::int64_t i) {
     const std::int64_t nvt = std::int64_t(vt_.size());
@@ -155,27 +156,40 @@ class ContactModel {
   std::vector<std::int32_t> near_;
   std::vector<std::uint8_t> moved_;  ///< per surface node, from departed()
   std::vector<double> departure_;    ///< scratch of departed()
+  /// A feature at built_at_ as the grid's pair tests see it: its box, the
+  /// ball around its centre and its nodes (mesh ids; -1 past a vertex's one
+  /// or an edge's two), in one record per feature, in single precision (the
+  /// tests take a margin: they only drop pairs that are surely too far).
+  struct Bounds {
+    float lo[3], hi[3], center[3], radius;
+    std::int32_t node[3];
+  };
   // Triangles, edges and surface vertices in cells of their boxes at
   // built_at_; which features have a moved node.
   FeatureGrid tri_grid_, edge_grid_, vertex_grid_;
-  std::vector<Eigen::Vector3d> tri_lo_, tri_hi_, edge_lo_, edge_hi_, vertex_box_;
-  struct Ball {
-    Eigen::Vector3d center;
-    double radius;
-  };
-  std::vector<Ball> tri_ball_, edge_ball_;  ///< around each feature at built_at_
+  std::vector<Bounds> tri_bounds_, edge_bounds_, vertex_bounds_;
   std::vector<std::uint8_t> tri_hit_, edge_hit_;
   bool built_ = false;
   std::int64_t rebuilds_ = 0, partial_updates_ = 0, near_refreshes_ = 0;
   std::vector<std::uint8_t> in_contact_;
   // Per thread, the near pairs found in range in the last evaluation.
   struct Hit {
-    Hit() {}                 // left unset: every field is written when a pair is found in range
-    std::int32_t candidate;  ///< vertex-triangle first, then edge-edge
+    Hit() {}                // left unset: every field is written when a pair is found in range
+    std::int32_t node[4];   ///< the candidate's surface nodes
     double energy;
     double force[4][3];
   };
   std::vector<std::vector<Hit>> hits_;
+  /// Per thread, what the list updates reuse from one update to the next.
+  struct Scratch {
+    std::vector<Candidate> vt, ee;    ///< pairs found by this thread
+    std::vector<std::int32_t> near;   ///< features met by one grid query
+    std::vector<std::int32_t> stamp;  ///< per feature, the last query that met it
+    std::int32_t query = 0;
+    std::vector<std::int32_t> picked;  ///< candidates to re-pick, then the near ones
+  };
+  std::vector<Scratch> scratch_;
+  std::vector<Candidate> found_vt_, found_ee_;  ///< new pairs of an update, all threads
 };
 
 }  // namespace sulci
