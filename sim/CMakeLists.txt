@@ -3,7 +3,7 @@ add_library(sim STATIC
   atomic_file.cpp
   checkpoint.cpp
   contact_model.cpp
-  feature_grid.cpp
+  centre_grid.cpp
   elastic_forces.cpp
   energy_log.cpp
   homogeneous_state.cpp
@@ -31,6 +31,9 @@ target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 # The contact pairs' lanes take square roots that never see a negative
 # number: without errno to set, the compiler keeps them in vector lanes.
 set_property(SOURCE pair_lanes.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-math-errno")
+# The centre grid's lanes round to whole periods: GCC turns floor() into a
+# vector instruction only when no floating-point trap has to be kept.
+set_property(SOURCE centre_grid.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-trapping-math")
 # The fast pass's and the contact pairs' lanes (Eigen-free) use AVX-512 where
 # the building machine has it, though the rest of the program stays without
 # (see ../CMakeLists.txt).

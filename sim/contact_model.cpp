@@ -34,13 +34,6 @@ Vec3 feature_vertex(const TetMesh& m, const Positions& x, std::int32_t node, std
   return x(node) + image_offset(m, image, v);
 }
 
-// Whole periods nearest to offset / period, clamped to +-100 so that a
-// runaway node (caught later by the simulation's fault check) cannot
-// overflow a candidate's int8 periods.
-float nearest_whole_periods(float offset, float inverse_period) {
-  return std::clamp(std::floor(offset * inverse_period + 0.5f), -100.0f, 100.0f);
-}
-
 // One pair through the batch kernels, as a PairContact.
 PairContact one_pair(bool vertex_triangle, const Vec3 (&v)[4], const ContactParams& params) {
   PairBatchResult r;
@@ -257,9 +250,9 @@ void ContactModel::update_near(bool repick, bool all) {
 
 namespace {
 
-// The record of a feature with `count` vertices v (unwrapped) and nodes.
-template <class Record, int count>
-Record feature_bounds(const Vec3 (&v)[count], const std::int32_t* nodes) {
+// The grid record of a feature with `count` vertices v (unwrapped) and nodes.
+template <int count>
+CentreGrid::Feature feature_bounds(const Vec3 (&v)[count], const std::int32_t* nodes) {
   Vec3 lo = v[0], hi = v[0], c = v[0];
   for (int k = 1; k < count; ++k) {
     lo = lo.cwiseMin(v[k]);
@@ -269,7 +262,7 @@ Record feature_bounds(const Vec3 (&v)[count], const std::int32_t* nodes) {
   c /= double(count);
   double r2 = 0.0;
   for (int k = 0; k < count; ++k) r2 = std::max(r2, (v[k] - c).squaredNorm());
-  Record b;
+  CentreGrid::Feature b;
   for (int d = 0; d < 3; ++d) {
     b.lo[d] = float(lo[d]);
     b.hi[d] = float(hi[d]);
@@ -278,15 +271,6 @@ Record feature_bounds(const Vec3 (&v)[count], const std::int32_t* nodes) {
   b.radius = float(std::sqrt(r2));
   for (int k = 0; k < 3; ++k) b.node[k] = k < count ? nodes[k] : -1;
   return b;
-}
-
-template <class B>
-Vec3 low_corner(const B& b) {
-  return {b.lo[0], b.lo[1], b.lo[2]};
-}
-template <class B>
-Vec3 high_corner(const B& b) {
-  return {b.hi[0], b.hi[1], b.hi[2]};
 }
 
 }  // namespace
@@ -298,55 +282,43 @@ void ContactModel::place_features(bool all) {
     const SurfaceTriangle& tri = m.surface[t];
     Vec3 v[3];
     for (int k = 0; k < 3; ++k) v[k] = feature_vertex(m, r, tri.node[k], tri.image, k);
-    return feature_bounds<Bounds>(v, tri.node.data());
+    return feature_bounds(v, tri.node.data());
   };
   auto edge_record = [&](std::size_t e) {
     const SurfaceEdge& edge = edges_[e];
     Vec3 v[2];
     for (int k = 0; k < 2; ++k) v[k] = feature_vertex(m, r, edge.node[k], edge.image, k);
-    return feature_bounds<Bounds>(v, edge.node.data());
+    return feature_bounds(v, edge.node.data());
   };
   auto vertex_record = [&](std::size_t s) {
     const std::int32_t node = m.first_surface_node() + std::int32_t(s);
     const Vec3 v[1] = {r(node)};
-    return feature_bounds<Bounds>(v, &node);
+    return feature_bounds(v, &node);
   };
   const std::size_t ns = moved_.size();
   if (all) {
-    // A grid over the surface's z range with room for it to move.
-    const double cutoff = params_.range + params_.skin;
-    double zmin = 1e300, zmax = -1e300;
-    for (std::size_t i = 0; i < ns; ++i) {
-      zmin = std::min(zmin, built_at_[3 * i + 2]);
-      zmax = std::max(zmax, built_at_[3 * i + 2]);
-    }
-    // Cells of 2.5 cutoffs: measured fastest here (fewer cells per feature
-    // and per query, against more features per cell).
-    for (FeatureGrid* g : {&tri_grid_, &edge_grid_, &vertex_grid_})
-      g->reset(m.box_x, m.box_y, zmin - 4 * cutoff, zmax + 4 * cutoff, 2.5 * cutoff);
     tri_bounds_.resize(m.surface.size());
     edge_bounds_.resize(edges_.size());
     vertex_bounds_.resize(ns);
   }
-  // Moved features leave their old cells for their new ones (all enter
-  // the new grids); the three grids side by side.
-  auto move = [&](FeatureGrid& grid, const std::vector<std::uint8_t>& hit,
-                  std::vector<Bounds>& bounds, auto&& record) {
+  // The moved features' records anew (all of them on a rebuild), then the
+  // three grids of their centres made again, side by side.
+  const double cell = kCellWidth * (params_.range + params_.skin);
+  auto place = [&](CentreGrid& grid, const std::vector<std::uint8_t>& hit,
+                   std::vector<Bounds>& bounds, auto&& record) {
     for (std::size_t i = 0; i < hit.size(); ++i)
-      if (all || hit[i]) {
-        if (!all) grid.remove(std::int32_t(i), low_corner(bounds[i]), high_corner(bounds[i]));
-        bounds[i] = record(i);
-        grid.insert(std::int32_t(i), low_corner(bounds[i]), high_corner(bounds[i]));
-      }
+      if (all || hit[i]) bounds[i] = record(i);
+    grid.build(m.box_x, m.box_y, cell, bounds.size(),
+               [&](std::size_t i, CentreGrid::Feature& f) { f = bounds[i]; });
   };
 #pragma omp parallel sections
   {
 #pragma omp section
-    move(tri_grid_, tri_hit_, tri_bounds_, triangle_record);
+    place(tri_grid_, tri_hit_, tri_bounds_, triangle_record);
 #pragma omp section
-    move(edge_grid_, edge_hit_, edge_bounds_, edge_record);
+    place(edge_grid_, edge_hit_, edge_bounds_, edge_record);
 #pragma omp section
-    move(vertex_grid_, moved_, vertex_bounds_, vertex_record);
+    place(vertex_grid_, moved_, vertex_bounds_, vertex_record);
   }
 }
 
@@ -355,8 +327,7 @@ void ContactModel::update_candidates(bool all) {
   const double cutoff = params_.range + params_.skin;
   const std::int32_t first = m.first_surface_node();
   const std::size_t ns = std::size_t(m.nx) * m.ny;
-  // The features with a moved node lose their pairs and look for new ones;
-  // one that would leave the grid's z range makes the grid again.
+  // The features with a moved node lose their pairs and look for new ones.
   tri_hit_.assign(m.surface.size(), 1);
   edge_hit_.assign(edges_.size(), 1);
   if (!all) {
@@ -366,16 +337,6 @@ void ContactModel::update_candidates(bool all) {
     }
     for (std::size_t e = 0; e < edges_.size(); ++e)
       edge_hit_[e] = moved_[edges_[e].node[0] - first] | moved_[edges_[e].node[1] - first];
-    for (std::size_t s = 0; s < ns && !all; ++s)
-      if (moved_[s]) {
-        const double z = built_at_[3 * s + 2];
-        all = !std::isfinite(z) || !tri_grid_.covers_z(z - cutoff, z + cutoff);
-      }
-    if (all) {
-      std::fill(tri_hit_.begin(), tri_hit_.end(), 1);
-      std::fill(edge_hit_.begin(), edge_hit_.end(), 1);
-      std::fill(moved_.begin(), moved_.end(), 1);
-    }
   }
   if (all) {
     vt_.clear();
@@ -408,87 +369,38 @@ void ContactModel::update_candidates(bool all) {
   place_features(all);
 
   // New candidates within the cutoff that share no node. Threads gather
-  // the pairs whose boxes come near into their own lists and keep those
-  // within the cutoff; sorting afterwards makes the result independent of
-  // the threads.
-  std::vector<Candidate>&new_vt = found_vt_, &new_ee = found_ee_;
-  new_vt.clear();
-  new_ee.clear();
+  // the pairs that the grids pass into their own lists and keep those
+  // within the cutoff; sorting makes the result independent of the threads.
+  auto before = [](const Candidate& p, const Candidate& q) {
+    return p.a != q.a ? p.a < q.a : p.b < q.b;
+  };
+  int team = 1;
   // The single-precision tests widen the cutoff by more than their rounding.
   double largest = 1.0;
   for (const double c : built_at_) largest = std::max(largest, std::abs(c));
   const float wide = float(cutoff + 64.0 * double(FLT_EPSILON) * largest);
-  const float box_x = float(m.box_x), box_y = float(m.box_y);
-  const float inverse_x = 1.0f / box_x, inverse_y = 1.0f / box_y;
 #pragma omp parallel
   {
     Scratch& mine = scratch_[std::size_t(omp_get_thread_num())];
     std::vector<Candidate>&vt = mine.vt, &ee = mine.ee;
     vt.clear();
     ee.clear();
-    // Features met in the query cells, once each: a stamp per feature
-    // remembers the last query that took it (kept from update to update).
-    std::vector<std::int32_t>& near = mine.near;
-    std::vector<std::int32_t>& stamp = mine.stamp;
-    std::int32_t& query = mine.query;
-    const std::size_t features = std::max({m.surface.size(), edges_.size(), ns});
-    if (stamp.size() != features || query > (1 << 30)) {
-      stamp.assign(features, -1);
-      query = 0;
-    }
-    auto gather = [&](const FeatureGrid& grid, const Bounds& b) {
+    // The grids pass the features that share no node with the query and
+    // come within the cutoff of it by ball and box (lower bounds on their
+    // distance that need no closest point), with the periods that bring
+    // each nearest: candidates.
+    std::vector<CentreGrid::Met>& near = mine.near;
+    auto gather = [&](const CentreGrid& grid, const Bounds& b) {
       near.clear();
-      ++query;
-      grid.visit(low_corner(b).array() - wide, high_corner(b).array() + wide,
-                 [&](std::int32_t id) {
-                   if (stamp[id] != query) {
-                     stamp[id] = query;
-                     near.push_back(id);
-                   }
-                 });
-    };
-    // Pairs pass when the vertex's (or second edge's) nearest image comes
-    // within the cutoff of the triangle's (first edge's) box and ball: lower
-    // bounds on their distance that need no closest point.
-    auto try_vertex_triangle = [&](std::int32_t s, std::int32_t t) {
-      const Bounds &p = vertex_bounds_[std::size_t(s)], &q = tri_bounds_[std::size_t(t)];
-      const std::int32_t vertex = p.node[0];
-      if (q.node[0] == vertex || q.node[1] == vertex || q.node[2] == vertex) return;
-      const float kx = nearest_whole_periods(p.center[0] - q.center[0], inverse_x);
-      const float ky = nearest_whole_periods(p.center[1] - q.center[1], inverse_y);
-      const float image[3] = {p.center[0] - kx * box_x, p.center[1] - ky * box_y, p.center[2]};
-      float d2 = 0.0f;
-      bool inside = true;
-      for (int d = 0; d < 3; ++d) {
-        inside = inside && image[d] >= q.lo[d] - wide && image[d] <= q.hi[d] + wide;
-        d2 += (image[d] - q.center[d]) * (image[d] - q.center[d]);
-      }
-      const float ball = q.radius + wide;
-      if (inside && d2 < ball * ball)
-        vt.push_back(vertex_triangle_candidate(vertex, t, -int(kx), -int(ky)));
-    };
-    auto try_edge_edge = [&](std::int32_t e1, std::int32_t e2) {
-      const Bounds &a = edge_bounds_[std::size_t(e1)], &b = edge_bounds_[std::size_t(e2)];
-      const float kx = nearest_whole_periods(b.center[0] - a.center[0], inverse_x);
-      const float ky = nearest_whole_periods(b.center[1] - a.center[1], inverse_y);
-      const float shift[3] = {-kx * box_x, -ky * box_y, 0.0f};
-      float d2 = 0.0f;
-      bool overlap = true;
-      for (int d = 0; d < 3; ++d) {
-        overlap = overlap && b.lo[d] + shift[d] <= a.hi[d] + wide &&
-                  b.hi[d] + shift[d] >= a.lo[d] - wide;
-        const float c = b.center[d] + shift[d] - a.center[d];
-        d2 += c * c;
-      }
-      const float ball = a.radius + b.radius + wide;
-      if (overlap && d2 < ball * ball)
-        ee.push_back(edge_edge_candidate(e1, e2, -int(kx), -int(ky)));
+      grid.near(b, wide, near);
     };
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t s = 0; s < std::int64_t(ns); ++s) {
       if (!moved_[std::size_t(s)]) continue;
+      // The triangles met are moved to the vertex: the vertex by the opposite.
       gather(tri_grid_, vertex_bounds_[std::size_t(s)]);
-      for (const std::int32_t t : near) try_vertex_triangle(std::int32_t(s), t);
+      for (const CentreGrid::Met& t : near)
+        vt.push_back(vertex_triangle_candidate(first + std::int32_t(s), t.id, -t.kx, -t.ky));
     }
     // Unmoved vertices near moved triangles (none when all moved).
     if (!all) {
@@ -496,26 +408,27 @@ void ContactModel::update_candidates(bool all) {
       for (std::int64_t t = 0; t < std::int64_t(m.surface.size()); ++t) {
         if (!tri_hit_[std::size_t(t)]) continue;
         gather(vertex_grid_, tri_bounds_[std::size_t(t)]);
-        for (const std::int32_t s : near)
-          if (!moved_[std::size_t(s)]) try_vertex_triangle(s, std::int32_t(t));
+        for (const CentreGrid::Met& v : near)
+          if (!moved_[std::size_t(v.id)])
+            vt.push_back(vertex_triangle_candidate(first + v.id, std::int32_t(t), v.kx, v.ky));
       }
     }
 #pragma omp for schedule(dynamic, 64) nowait
     for (std::int64_t e = 0; e < std::int64_t(edges_.size()); ++e) {
       if (!edge_hit_[std::size_t(e)]) continue;
-      const Bounds& b1 = edge_bounds_[std::size_t(e)];
-      gather(edge_grid_, b1);
-      for (const std::int32_t other : near) {
-        // A pair of two moved edges is taken from the first of them.
-        if (edge_hit_[std::size_t(other)] && other <= std::int32_t(e)) continue;
-        const Bounds& b2 = edge_bounds_[std::size_t(other)];
-        if (b1.node[0] == b2.node[0] || b1.node[0] == b2.node[1] || b1.node[1] == b2.node[0] ||
-            b1.node[1] == b2.node[1])
-          continue;
-        try_edge_edge(std::min(std::int32_t(e), other), std::max(std::int32_t(e), other));
+      gather(edge_grid_, edge_bounds_[std::size_t(e)]);
+      const std::int32_t e1 = std::int32_t(e);
+      for (const CentreGrid::Met& o : near) {
+        // A pair of two moved edges is taken from the first of them; the
+        // second edge of a pair is the one moved by the periods.
+        if (edge_hit_[std::size_t(o.id)] && o.id <= e1) continue;
+        ee.push_back(o.id > e1 ? edge_edge_candidate(e1, o.id, o.kx, o.ky)
+                               : edge_edge_candidate(o.id, e1, -o.kx, -o.ky));
       }
     }
-    // Only the pairs within the cutoff at the grid reference stay.
+    // Only the pairs within the cutoff at the grid reference stay, with
+    // their near flags at the near reference, sorted.
+    const double reach = params_.range + params_.near_skin;
     for (std::vector<Candidate>* list : {&vt, &ee}) {
       const bool is_vt = list == &vt;
       std::vector<Candidate>& l = *list;
@@ -525,26 +438,25 @@ void ContactModel::update_candidates(bool all) {
       for (std::size_t j = 0; j < l.size(); ++j)
         if (keep[j]) l[k++] = l[j];
       l.resize(k);
+      distances(near_at_.data(), l, is_vt, [&](std::size_t j, double d) { l[j].near = d < reach; });
+      std::sort(l.begin(), l.end(), before);
     }
-#pragma omp critical
-    {
-      new_vt.insert(new_vt.end(), vt.begin(), vt.end());
-      new_ee.insert(new_ee.end(), ee.begin(), ee.end());
-    }
+#pragma omp single
+    team = omp_get_num_threads();
   }
-  // Sorted, without repeats, with their near flags at the near reference,
-  // and merged with the kept pairs (none of which has a moved feature, so
-  // the two lists are disjoint); the two kinds side by side.
-  auto before = [](const Candidate& p, const Candidate& q) {
-    return p.a != q.a ? p.a < q.a : p.b < q.b;
-  };
-  auto same = [](const Candidate& p, const Candidate& q) { return p.a == q.a && p.b == q.b; };
-  const double reach = params_.range + params_.near_skin;
-  auto add_new = [&](std::vector<Candidate>& kept, std::vector<Candidate>& found, bool is_vt) {
-    std::sort(found.begin(), found.end(), before);
-    found.erase(std::unique(found.begin(), found.end(), same), found.end());
-    distances(near_at_.data(), found, is_vt,
-              [&](std::size_t j, double d) { found[j].near = d < reach; });
+  // Each thread's sorted runs, merged (a pair is found by one query only,
+  // so there are no repeats), then merged with the kept pairs (none of
+  // which has a moved feature, so the two lists are disjoint); the two kinds
+  // side by side.
+  auto add_new = [&](std::vector<Candidate>& kept, std::vector<Candidate>& found,
+                     std::vector<Candidate> Scratch::*part) {
+    found.clear();
+    for (int t = 0; t < team; ++t) {
+      const std::vector<Candidate>& run = scratch_[std::size_t(t)].*part;
+      const std::ptrdiff_t middle = std::ptrdiff_t(found.size());
+      found.insert(found.end(), run.begin(), run.end());
+      std::inplace_merge(found.begin(), found.begin() + middle, found.end(), before);
+    }
     // Merged from the back, in place.
     std::size_t i = kept.size(), j = found.size();
     kept.resize(i + j);
@@ -558,9 +470,9 @@ void ContactModel::update_candidates(bool all) {
 #pragma omp parallel sections
   {
 #pragma omp section
-    add_new(vt_, new_vt, true);
+    add_new(vt_, found_vt_, &Scratch::vt);
 #pragma omp section
-    add_new(ee_, new_ee, false);
+    add_new(ee_, found_ee_, &Scratch::ee);
   }
 }
 

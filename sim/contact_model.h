@@ -3,12 +3,12 @@
 /// Self-avoidance of the free surface (supplement, "Self-avoidance of the
 /// surface"): vertex-triangle and edge-edge pairs closer than the contact
 /// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2. Candidate pairs (closer
-/// than d_c + skin) come from a uniform grid of the features' boxes, made
-/// against reference positions of the surface nodes. Once a node departs
-/// from its reference (less the mean displacement) by more than half the
-/// skin, the nodes past a quarter of it are reset, and only their features
-/// move in the grid and look for pairs again (all of them once a quarter of
-/// the nodes have moved). Each step evaluates only the candidates within
+/// than d_c + skin) come from uniform grids of the features' centres
+/// (sim/centre_grid.h), made against reference positions of the surface
+/// nodes. Once a node departs from its reference (less the mean
+/// displacement) by more than half the skin, the nodes past a quarter of it
+/// are reset, and only their features look for pairs again in grids made
+/// anew (all of them once a quarter of the nodes have moved). Each step evaluates only the candidates within
 /// range + near skin of a second reference, kept up to date in the same
 /// way, in batches of vector lanes (sim/pair_lanes.h). Pairs are evaluated
 /// and their forces added in a fixed order, so forces are the same bits with
@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/feature_grid.h"
+#include "sim/centre_grid.h"
 #include "sim/tet_mesh.h"
 
 namespace sulci {
@@ -114,8 +114,8 @@ class ContactModel {
   /// Drop the pairs of features with a moved node and find theirs anew at
   /// the grid reference (all pairs if `all`).
   void update_candidates(bool all);
-  /// Put the features with a moved node (all if `all`, on a new grid) into
-  /// the cells of their boxes at the grid reference.
+  /// Make the records of the features with a moved node (all if `all`) at
+  /// the grid reference, then the grids of all features.
   void place_features(bool all);
   /// Re-pick the near flags of candidates with a moved node (all if `all`;
   /// none unless `repick`), then list the near candidates.
@@ -156,17 +156,16 @@ class ContactModel {
   std::vector<std::int32_t> near_;
   std::vector<std::uint8_t> moved_;  ///< per surface node, from departed()
   std::vector<double> departure_;    ///< scratch of departed()
-  /// A feature at built_at_ as the grid's pair tests see it: its box, the
-  /// ball around its centre and its nodes (mesh ids; -1 past a vertex's one
-  /// or an edge's two), in one record per feature, in single precision (the
-  /// tests take a margin: they only drop pairs that are surely too far).
-  struct Bounds {
-    float lo[3], hi[3], center[3], radius;
-    std::int32_t node[3];
-  };
-  // Triangles, edges and surface vertices in cells of their boxes at
-  // built_at_; which features have a moved node.
-  FeatureGrid tri_grid_, edge_grid_, vertex_grid_;
+  /// A feature at built_at_ as the grids see it: box, ball and nodes (mesh
+  /// ids), in single precision (the tests take a margin: they only drop
+  /// pairs that are surely too far).
+  using Bounds = CentreGrid::Feature;
+  // Triangles, edges and surface vertices by their centres at built_at_;
+  // which features have a moved node.
+  CentreGrid tri_grid_, edge_grid_, vertex_grid_;
+  /// Grid rows, in candidate cutoffs: measured fastest here between 2.5 and
+  /// 5 (fewer rows per query against more features in each).
+  static constexpr double kCellWidth = 3.5;
   std::vector<Bounds> tri_bounds_, edge_bounds_, vertex_bounds_;
   std::vector<std::uint8_t> tri_hit_, edge_hit_;
   bool built_ = false;
@@ -183,9 +182,7 @@ class ContactModel {
   /// Per thread, what the list updates reuse from one update to the next.
   struct Scratch {
     std::vector<Candidate> vt, ee;    ///< pairs found by this thread
-    std::vector<std::int32_t> near;   ///< features met by one grid query
-    std::vector<std::int32_t> stamp;  ///< per feature, the last query that met it
-    std::int32_t query = 0;
+    std::vector<CentreGrid::Met> near;  ///< features met by one grid query
     std::vector<std::int32_t> picked;  ///< candidates to re-pick, then the near ones
   };
   std::vector<Scratch> scratch_;

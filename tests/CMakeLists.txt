@@ -1,4 +1,5 @@
 add_executable(sim_tests
+  sim/centre_grid_test.cpp
   sim/checkpoint_test.cpp
   sim/contact_model_test.cpp
   sim/pair_lanes_test.cpp

@@ -1,0 +1,194 @@
+#include "sim/centre_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sulci {
+
+namespace {
+
+// Whole cells below coordinate v for cells of width w; non-finite or absurd
+// coordinates land in cell 0 (the fault check rolls such states back).
+long whole_cells(float v, float w) {
+  const double q = std::floor(double(v) / double(w));
+  return std::abs(q) < 1e15 ? long(q) : 0L;
+}
+
+int wrap(long i, int n) { return int(((i % n) + n) % n); }
+
+constexpr std::uint32_t kLargeBit = 1u << 31;
+
+// Columns a quarter as wide as rows: a query's columns are one run of each
+// row (no cost per column), so narrow ones trim what each run tests.
+constexpr double kColumnShare = 0.25;
+
+}  // namespace
+
+// A query: the feature's centre, box widened by the reach, the reach plus
+// its radius, and its nodes (-2 past the last: never a feature's).
+struct CentreGrid::Query {
+  float c[3], lo[3], hi[3], reach_plus_r;
+  std::int32_t node[3];
+};
+
+void CentreGrid::Level::shape(double box_x, double box_y, double cell) {
+  const double column_width = cell * kColumnShare;
+  gx = box_x / column_width >= 1.0 ? int(box_x / column_width) : 1;
+  gy = box_y / cell >= 1.0 ? int(box_y / cell) : 1;
+  // A degenerate box must not make the grid explode.
+  gx = std::min(gx, 1 << 12);
+  gy = std::min(gy, 1 << 10);
+  cx = float(box_x / gx);
+  cy = float(box_y / gy);
+  largest = 0.0f;
+  start.assign(std::size_t(gx) * std::size_t(gy) + 1, 0);
+}
+
+long CentreGrid::Level::column_of(float v) const { return whole_cells(v, cx); }
+long CentreGrid::Level::row(float v) const { return whole_cells(v, cy); }
+
+std::size_t CentreGrid::Level::cell_of(const float c[3]) const {
+  return std::size_t(wrap(row(c[1]), gy)) * std::size_t(gx) + std::size_t(wrap(column_of(c[0]), gx));
+}
+
+void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
+  box_x_ = float(box_x);
+  box_y_ = float(box_y);
+  // The large features: past the 95th percentile of radii (none of a few),
+  // in cells widened by their largest radius.
+  float largest = 0.0f;
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, given_[i].radius);
+  float limit = largest;
+  if (n >= 100) {
+    sorted_radius_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) sorted_radius_[i] = given_[i].radius;
+    const auto at = sorted_radius_.begin() + std::ptrdiff_t(n * 95 / 100);
+    std::nth_element(sorted_radius_.begin(), at, sorted_radius_.end());
+    limit = *at;
+  }
+  levels_[0].shape(box_x, box_y, cell);
+  levels_[1].shape(box_x, box_y, cell + 2.0 * double(largest));
+  // A counting sort of each level's features by cell.
+  cell_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool large = !(given_[i].radius <= limit);
+    Level& level = levels_[large];
+    level.largest = std::max(level.largest, given_[i].radius);
+    const std::size_t c = level.cell_of(given_[i].center);
+    cell_of_[i] = std::uint32_t(c) | (large ? kLargeBit : 0u);
+    ++level.start[c + 1];
+  }
+  for (Level& level : levels_) {
+    for (std::size_t c = 1; c < level.start.size(); ++c) level.start[c] += level.start[c - 1];
+    for (std::vector<float>& column : level.column) column.resize(level.start.back());
+    for (std::vector<std::int32_t>& node : level.node) node.resize(level.start.back());
+    level.id.resize(level.start.back());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Level& level = levels_[(cell_of_[i] & kLargeBit) != 0];
+    // start[c] moves on as cell c fills: it ends where cell c + 1 began.
+    const std::size_t at = level.start[cell_of_[i] & ~kLargeBit]++;
+    const Feature& f = given_[i];
+    const float values[10] = {f.center[0], f.center[1], f.center[2], f.radius, f.lo[0],
+                              f.lo[1],     f.lo[2],     f.hi[0],     f.hi[1],  f.hi[2]};
+    for (int k = 0; k < 10; ++k) level.column[k][at] = values[k];
+    for (int k = 0; k < 3; ++k) level.node[k][at] = f.node[k];
+    level.id[at] = std::int32_t(i);
+  }
+  // Back to where each cell begins.
+  for (Level& level : levels_) {
+    for (std::size_t c = level.start.size() - 1; c > 0; --c) level.start[c] = level.start[c - 1];
+    level.start[0] = 0;
+  }
+}
+
+std::size_t CentreGrid::test_run(const Level& level, std::size_t begin, std::size_t end,
+                                 const Query& q, Met* o, std::size_t n) const {
+  // Lanes of up to 64 features at a time: each feature's nearest image,
+  // then the three tests without a branch; the passing ones are then
+  // written out. (Every value the lanes read is a local or a column: nothing
+  // that the loop writes could alias it, so the compiler keeps them in
+  // registers.)
+  constexpr std::size_t kLanes = 64;
+  const float box_x = box_x_, box_y = box_y_, inverse_x = 1.0f / box_x, inverse_y = 1.0f / box_y;
+  const float cx = q.c[0], cy = q.c[1], cz = q.c[2], reach = q.reach_plus_r;
+  const float lo_x = q.lo[0], lo_y = q.lo[1], lo_z = q.lo[2];
+  const float hi_x = q.hi[0], hi_y = q.hi[1], hi_z = q.hi[2];
+  const std::int32_t q0 = q.node[0], q1 = q.node[1], q2 = q.node[2];
+  const float *x = level.column[0].data(), *y = level.column[1].data(),
+              *z = level.column[2].data(), *r = level.column[3].data();
+  const float *lx = level.column[4].data(), *ly = level.column[5].data(),
+              *lz = level.column[6].data(), *hx = level.column[7].data(),
+              *hy = level.column[8].data(), *hz = level.column[9].data();
+  const std::int32_t *n0 = level.node[0].data(), *n1 = level.node[1].data(),
+                     *n2 = level.node[2].data();
+  std::int32_t pass[kLanes], kx[kLanes], ky[kLanes];
+  for (std::size_t b = begin; b < end; b += kLanes) {
+    const std::size_t lanes = std::min(kLanes, end - b);
+    for (std::size_t k = 0; k < lanes; ++k) {
+      const std::size_t i = b + k;
+      const float px = std::clamp(-std::floor((x[i] - cx) * inverse_x + 0.5f), -100.0f, 100.0f);
+      const float py = std::clamp(-std::floor((y[i] - cy) * inverse_y + 0.5f), -100.0f, 100.0f);
+      const float sx = px * box_x, sy = py * box_y;
+      const float dx = x[i] + sx - cx, dy = y[i] + sy - cy, dz = z[i] - cz;
+      const float s = reach + r[i];
+      const bool ball = dx * dx + dy * dy + dz * dz < s * s;
+      const bool box = (lx[i] + sx <= hi_x) & (hx[i] + sx >= lo_x) & (ly[i] + sy <= hi_y) &
+                       (hy[i] + sy >= lo_y) & (lz[i] <= hi_z) & (hz[i] >= lo_z);
+      const bool shared = (n0[i] == q0) | (n0[i] == q1) | (n0[i] == q2) | (n1[i] == q0) |
+                          (n1[i] == q1) | (n1[i] == q2) | (n2[i] == q0) | (n2[i] == q1) |
+                          (n2[i] == q2);
+      pass[k] = std::int32_t(ball & box & !shared);
+      kx[k] = std::int32_t(px);
+      ky[k] = std::int32_t(py);
+    }
+    const std::int32_t* id = level.id.data() + b;
+    for (std::size_t k = 0; k < lanes; ++k) {
+      o[n] = {id[k], std::int16_t(kx[k]), std::int16_t(ky[k])};
+      n += std::size_t(pass[k]);
+    }
+  }
+  return n;
+}
+
+void CentreGrid::near(const Level& level, const Query& q, std::vector<Met>& out) const {
+  if (level.id.empty()) return;
+  // Cells whose features may reach: the centre's cell range widened by the
+  // largest radius, at most one period of columns and rows; each row's
+  // columns are one run of the level (two where they wrap).
+  const float range = q.reach_plus_r + level.largest;
+  const float* c = q.c;
+  const long x0 = level.column_of(c[0] - range), y0 = level.row(c[1] - range);
+  const long nx = std::min(level.column_of(c[0] + range) - x0 + 1, long(level.gx));
+  const long ny = std::min(level.row(c[1] + range) - y0 + 1, long(level.gy));
+  const long wx0 = wrap(x0, level.gx);
+  const long first_run = std::min(long(level.gx) - wx0, nx);
+  auto each_run = [&](auto&& run) {
+    for (long m = 0, j = wrap(y0, level.gy); m < ny; ++m, j = (j + 1 == level.gy ? 0 : j + 1)) {
+      const std::uint32_t* s = level.start.data() + j * level.gx;
+      if (s[wx0] != s[wx0 + first_run]) run(s[wx0], s[wx0 + first_run]);
+      if (first_run < nx && s[0] != s[nx - first_run]) run(s[0], s[nx - first_run]);
+    }
+  };
+  // Room for every feature of the runs, then the passing ones.
+  std::size_t most = 0;
+  each_run([&](std::size_t b, std::size_t e) { most += e - b; });
+  std::size_t n = out.size();
+  out.resize(n + most);
+  each_run([&](std::size_t b, std::size_t e) { n = test_run(level, b, e, q, out.data(), n); });
+  out.resize(n);
+}
+
+void CentreGrid::near(const Feature& f, float reach, std::vector<Met>& out) const {
+  Query q;
+  for (int d = 0; d < 3; ++d) {
+    q.c[d] = f.center[d];
+    q.lo[d] = f.lo[d] - reach;
+    q.hi[d] = f.hi[d] + reach;
+    q.node[d] = f.node[d] < 0 ? -2 : f.node[d];
+  }
+  q.reach_plus_r = reach + f.radius;
+  for (const Level& level : levels_) near(level, q, out);
+}
+
+}  // namespace sulci
