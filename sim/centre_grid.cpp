@@ -18,6 +18,9 @@ int wrap(long i, int n) { return int(((i % n) + n) % n); }
 
 constexpr std::uint32_t kLargeBit = 1u << 31;
 
+// Features tested together: one AVX2 vector of floats.
+constexpr std::size_t kGroup = 8;
+
 // Columns a quarter as wide as rows: a query's columns are one run of each
 // row (no cost per column), so narrow ones trim what each run tests.
 constexpr double kColumnShare = 0.25;
@@ -80,7 +83,8 @@ void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
   }
   for (Level& level : levels_) {
     for (std::size_t c = 1; c < level.start.size(); ++c) level.start[c] += level.start[c - 1];
-    for (std::vector<float>& column : level.column) column.resize(level.start.back());
+    // Padded: the last group of a run may read past the end.
+    for (std::vector<float>& column : level.column) column.assign(level.start.back() + kGroup, 0.0f);
     for (std::vector<std::int32_t>& node : level.node) node.resize(level.start.back());
     level.id.resize(level.start.back());
   }
@@ -104,48 +108,52 @@ void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
 
 std::size_t CentreGrid::test_run(const Level& level, std::size_t begin, std::size_t end,
                                  const Query& q, Met* o, std::size_t n) const {
-  // Lanes of up to 64 features at a time: each feature's nearest image,
-  // then the three tests without a branch; the passing ones are then
-  // written out. (Every value the lanes read is a local or a column: nothing
-  // that the loop writes could alias it, so the compiler keeps them in
-  // registers.)
-  constexpr std::size_t kLanes = 64;
+  // Lanes of up to 64 features at a time: each feature's nearest image and
+  // both bounds without a branch (every value the lanes read is a local or
+  // a column: nothing that the loop writes could alias it, so the compiler
+  // keeps them in registers); then the few that pass are checked for a
+  // shared node and written out.
   const float box_x = box_x_, box_y = box_y_, inverse_x = 1.0f / box_x, inverse_y = 1.0f / box_y;
   const float cx = q.c[0], cy = q.c[1], cz = q.c[2], reach = q.reach_plus_r;
   const float lo_x = q.lo[0], lo_y = q.lo[1], lo_z = q.lo[2];
   const float hi_x = q.hi[0], hi_y = q.hi[1], hi_z = q.hi[2];
-  const std::int32_t q0 = q.node[0], q1 = q.node[1], q2 = q.node[2];
   const float *x = level.column[0].data(), *y = level.column[1].data(),
               *z = level.column[2].data(), *r = level.column[3].data();
   const float *lx = level.column[4].data(), *ly = level.column[5].data(),
               *lz = level.column[6].data(), *hx = level.column[7].data(),
               *hy = level.column[8].data(), *hz = level.column[9].data();
-  const std::int32_t *n0 = level.node[0].data(), *n1 = level.node[1].data(),
-                     *n2 = level.node[2].data();
-  std::int32_t pass[kLanes], kx[kLanes], ky[kLanes];
-  for (std::size_t b = begin; b < end; b += kLanes) {
-    const std::size_t lanes = std::min(kLanes, end - b);
-    for (std::size_t k = 0; k < lanes; ++k) {
+  // Whole groups of kGroup lanes (the columns are padded past their end):
+  // a loop of a fixed count that the compiler turns into one vector of each.
+  std::int32_t pass[kGroup];
+  float periods_x[kGroup], periods_y[kGroup];
+  for (std::size_t b = begin; b < end; b += kGroup) {
+    for (std::size_t k = 0; k < kGroup; ++k) {
       const std::size_t i = b + k;
-      const float px = std::clamp(-std::floor((x[i] - cx) * inverse_x + 0.5f), -100.0f, 100.0f);
-      const float py = std::clamp(-std::floor((y[i] - cy) * inverse_y + 0.5f), -100.0f, 100.0f);
+      const float px = -std::floor((x[i] - cx) * inverse_x + 0.5f);
+      const float py = -std::floor((y[i] - cy) * inverse_y + 0.5f);
       const float sx = px * box_x, sy = py * box_y;
       const float dx = x[i] + sx - cx, dy = y[i] + sy - cy, dz = z[i] - cz;
       const float s = reach + r[i];
       const bool ball = dx * dx + dy * dy + dz * dz < s * s;
       const bool box = (lx[i] + sx <= hi_x) & (hx[i] + sx >= lo_x) & (ly[i] + sy <= hi_y) &
                        (hy[i] + sy >= lo_y) & (lz[i] <= hi_z) & (hz[i] >= lo_z);
-      const bool shared = (n0[i] == q0) | (n0[i] == q1) | (n0[i] == q2) | (n1[i] == q0) |
-                          (n1[i] == q1) | (n1[i] == q2) | (n2[i] == q0) | (n2[i] == q1) |
-                          (n2[i] == q2);
-      pass[k] = std::int32_t(ball & box & !shared);
-      kx[k] = std::int32_t(px);
-      ky[k] = std::int32_t(py);
+      pass[k] = std::int32_t(ball & box);
+      periods_x[k] = px;
+      periods_y[k] = py;
     }
-    const std::int32_t* id = level.id.data() + b;
-    for (std::size_t k = 0; k < lanes; ++k) {
-      o[n] = {id[k], std::int16_t(kx[k]), std::int16_t(ky[k])};
-      n += std::size_t(pass[k]);
+    unsigned bits = 0;
+    for (std::size_t k = 0; k < kGroup; ++k) bits |= unsigned(pass[k]) << k;
+    bits &= end - b >= kGroup ? ~0u : (1u << (end - b)) - 1u;
+    for (; bits != 0; bits &= bits - 1) {
+      const std::size_t k = std::size_t(__builtin_ctz(bits));
+      const std::size_t i = b + k;
+      const std::int32_t f[3] = {level.node[0][i], level.node[1][i], level.node[2][i]};
+      bool shared = false;
+      for (const std::int32_t node : f)
+        shared = shared || node == q.node[0] || node == q.node[1] || node == q.node[2];
+      if (shared) continue;
+      o[n++] = {level.id[i], std::int16_t(std::clamp(periods_x[k], -100.0f, 100.0f)),
+                std::int16_t(std::clamp(periods_y[k], -100.0f, 100.0f))};
     }
   }
   return n;
