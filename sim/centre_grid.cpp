@@ -83,8 +83,9 @@ void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
   }
   for (Level& level : levels_) {
     for (std::size_t c = 1; c < level.start.size(); ++c) level.start[c] += level.start[c - 1];
-    // Padded: the last group of a run may read past the end.
-    for (std::vector<float>& column : level.column) column.assign(level.start.back() + kGroup, 0.0f);
+    // Padded: the last group of a run may read past the end (lanes that
+    // are masked out whatever they hold).
+    for (std::vector<float>& column : level.column) column.resize(level.start.back() + kGroup);
     for (std::vector<std::int32_t>& node : level.node) node.resize(level.start.back());
     level.id.resize(level.start.back());
   }
@@ -152,8 +153,8 @@ std::size_t CentreGrid::test_run(const Level& level, std::size_t begin, std::siz
       for (const std::int32_t node : f)
         shared = shared || node == q.node[0] || node == q.node[1] || node == q.node[2];
       if (shared) continue;
-      o[n++] = {level.id[i], std::int16_t(std::clamp(periods_x[k], -100.0f, 100.0f)),
-                std::int16_t(std::clamp(periods_y[k], -100.0f, 100.0f))};
+      o[n++] = Met(level.id[i], std::int16_t(std::clamp(periods_x[k], -100.0f, 100.0f)),
+                   std::int16_t(std::clamp(periods_y[k], -100.0f, 100.0f)));
     }
   }
   return n;

@@ -25,6 +25,8 @@ class CentreGrid {
   };
   /// A feature met by a query, with the whole periods that bring it nearest.
   struct Met {
+    Met() {}  // left unset: near() makes room first and writes each one it keeps
+    Met(std::int32_t i, std::int16_t x, std::int16_t y) : id(i), kx(x), ky(y) {}
     std::int32_t id;
     std::int16_t kx, ky;
   };
