@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <map>
 
 #include "sim/pair_lanes.h"
-#include "sim/periodic.h"
 #include "sim/surface_geometry.h"
 
 namespace sulci {
@@ -180,12 +180,17 @@ void ContactModel::evaluate(const double* surface, std::int64_t n, Get&& get, Is
     int lanes = 0;
     for (; j < n && lanes < kPairBatch && is_vt(j) == vt; ++j, ++lanes) {
       const Candidate& q = get(j);
+      // Most pairs lie off the seam: no periods to add.
+      std::uint64_t wraps;
+      static_assert(sizeof q.period == sizeof wraps);
+      std::memcpy(&wraps, q.period, sizeof wraps);
       for (int k = 0; k < 4; ++k) {
         const double* p = surface + 3 * std::size_t(q.node[k]);
-        in.corner[k][0][lanes] = p[0] + q.period[k][0] * box[0];
-        in.corner[k][1][lanes] = p[1] + q.period[k][1] * box[1];
-        in.corner[k][2][lanes] = p[2];
+        for (int d = 0; d < 3; ++d) in.corner[k][d][lanes] = p[d];
       }
+      if (wraps)
+        for (int k = 0; k < 4; ++k)
+          for (int d = 0; d < 2; ++d) in.corner[k][d][lanes] += q.period[k][d] * box[d];
     }
     (vt ? vertex_triangle_batch : edge_edge_batch)(in, lanes, penalty ? &params : nullptr, out);
     for (int l = 0; l < lanes; ++l) sink(start + l, out, l);
