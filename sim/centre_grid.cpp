@@ -14,7 +14,9 @@ long whole_cells(float v, float w) {
   return std::abs(q) < 1e15 ? long(q) : 0L;
 }
 
-int wrap(long i, int n) { return int(((i % n) + n) % n); }
+int wrap(long i, int n) {
+  return int(((i % n) + n) % n);
+}
 
 constexpr std::uint32_t kLargeBit = 1u << 31;
 
@@ -47,24 +49,30 @@ void CentreGrid::Level::shape(double box_x, double box_y, double cell) {
   start.assign(std::size_t(gx) * std::size_t(gy) + 1, 0);
 }
 
-long CentreGrid::Level::column_of(float v) const { return whole_cells(v, cx); }
-long CentreGrid::Level::row(float v) const { return whole_cells(v, cy); }
-
-std::size_t CentreGrid::Level::cell_of(const float c[3]) const {
-  return std::size_t(wrap(row(c[1]), gy)) * std::size_t(gx) + std::size_t(wrap(column_of(c[0]), gx));
+long CentreGrid::Level::column_of(float v) const {
+  return whole_cells(v, cx);
+}
+long CentreGrid::Level::row(float v) const {
+  return whole_cells(v, cy);
 }
 
-void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
+std::size_t CentreGrid::Level::cell_of(const float c[3]) const {
+  return std::size_t(wrap(row(c[1]), gy)) * std::size_t(gx) +
+         std::size_t(wrap(column_of(c[0]), gx));
+}
+
+void CentreGrid::build(double box_x, double box_y, double cell, const std::vector<Feature>& given) {
+  const std::size_t n = given.size();
   box_x_ = float(box_x);
   box_y_ = float(box_y);
   // The large features: past the 95th percentile of radii (none of a few),
   // in cells widened by their largest radius.
   float largest = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, given_[i].radius);
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, given[i].radius);
   float limit = largest;
   if (n >= 100) {
     sorted_radius_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) sorted_radius_[i] = given_[i].radius;
+    for (std::size_t i = 0; i < n; ++i) sorted_radius_[i] = given[i].radius;
     const auto at = sorted_radius_.begin() + std::ptrdiff_t(n * 95 / 100);
     std::nth_element(sorted_radius_.begin(), at, sorted_radius_.end());
     limit = *at;
@@ -74,10 +82,10 @@ void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
   // A counting sort of each level's features by cell.
   cell_of_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const bool large = !(given_[i].radius <= limit);
+    const bool large = !(given[i].radius <= limit);
     Level& level = levels_[large];
-    level.largest = std::max(level.largest, given_[i].radius);
-    const std::size_t c = level.cell_of(given_[i].center);
+    level.largest = std::max(level.largest, given[i].radius);
+    const std::size_t c = level.cell_of(given[i].center);
     cell_of_[i] = std::uint32_t(c) | (large ? kLargeBit : 0u);
     ++level.start[c + 1];
   }
@@ -93,7 +101,7 @@ void CentreGrid::place(double box_x, double box_y, double cell, std::size_t n) {
     Level& level = levels_[(cell_of_[i] & kLargeBit) != 0];
     // start[c] moves on as cell c fills: it ends where cell c + 1 began.
     const std::size_t at = level.start[cell_of_[i] & ~kLargeBit]++;
-    const Feature& f = given_[i];
+    const Feature& f = given[i];
     const float values[10] = {f.center[0], f.center[1], f.center[2], f.radius, f.lo[0],
                               f.lo[1],     f.lo[2],     f.hi[0],     f.hi[1],  f.hi[2]};
     for (int k = 0; k < 10; ++k) level.column[k][at] = values[k];
@@ -118,8 +126,8 @@ std::size_t CentreGrid::test_run(const Level& level, std::size_t begin, std::siz
   const float cx = q.c[0], cy = q.c[1], cz = q.c[2], reach = q.reach_plus_r;
   const float lo_x = q.lo[0], lo_y = q.lo[1], lo_z = q.lo[2];
   const float hi_x = q.hi[0], hi_y = q.hi[1], hi_z = q.hi[2];
-  const float *x = level.column[0].data(), *y = level.column[1].data(),
-              *z = level.column[2].data(), *r = level.column[3].data();
+  const float *x = level.column[0].data(), *y = level.column[1].data(), *z = level.column[2].data(),
+              *r = level.column[3].data();
   const float *lx = level.column[4].data(), *ly = level.column[5].data(),
               *lz = level.column[6].data(), *hx = level.column[7].data(),
               *hy = level.column[8].data(), *hz = level.column[9].data();

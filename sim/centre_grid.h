@@ -30,11 +30,10 @@ class CentreGrid {
     std::int32_t id;
     std::int16_t kx, ky;
   };
-  /// Bin n features: feature(i, f) fills feature i. Cells about `cell` wide
-  /// over [0, box_x) x [0, box_y) (periodic); all z in each (the surface is
-  /// a sheet: layers would mostly be empty).
-  template <class Fill>
-  void build(double box_x, double box_y, double cell, std::size_t n, Fill&& feature);
+  /// Bin the features (a feature's index is its id). Cells about `cell`
+  /// wide over [0, box_x) x [0, box_y) (periodic); all z in each (the
+  /// surface is a sheet: layers would mostly be empty).
+  void build(double box_x, double box_y, double cell, const std::vector<Feature>& features);
 
   /// Append to `out` every feature that shares no node with q and whose
   /// nearest periodic image comes within `reach` of q by both bounds: its
@@ -53,7 +52,7 @@ class CentreGrid {
     int gx = 1, gy = 1;
     float cx = 1, cy = 1, largest = 0;
     std::vector<std::uint32_t> start;  ///< per cell, where its features begin (and the end)
-    std::vector<float> column[10];    ///< centre xyz, radius, lo xyz, hi xyz
+    std::vector<float> column[10];     ///< centre xyz, radius, lo xyz, hi xyz
     std::vector<std::int32_t> node[3];
     std::vector<std::int32_t> id;
     void shape(double box_x, double box_y, double cell);
@@ -61,7 +60,6 @@ class CentreGrid {
     long column_of(float x) const;
     long row(float y) const;
   };
-  void place(double box_x, double box_y, double cell, std::size_t n);
   struct Query;
   void near(const Level& level, const Query& q, std::vector<Met>& out) const;
   // Test features [begin, end) of `level` against q into o
@@ -71,17 +69,9 @@ class CentreGrid {
 
   float box_x_ = 1, box_y_ = 1;
   Level levels_[2];  ///< most features, then the large ones in wider cells
-  // The features as given, and their cells (scratch of build()).
-  std::vector<Feature> given_;
+  // Scratch of build(): the radii in order, each feature's cell.
   std::vector<float> sorted_radius_;
   std::vector<std::uint32_t> cell_of_;
 };
-
-template <class Fill>
-void CentreGrid::build(double box_x, double box_y, double cell, std::size_t n, Fill&& feature) {
-  given_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) feature(i, given_[i]);
-  place(box_x, box_y, cell, n);
-}
 
 }  // namespace sulci

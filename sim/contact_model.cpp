@@ -313,8 +313,7 @@ void ContactModel::place_features(bool all) {
                    std::vector<Bounds>& bounds, auto&& record) {
     for (std::size_t i = 0; i < hit.size(); ++i)
       if (all || hit[i]) bounds[i] = record(i);
-    grid.build(m.box_x, m.box_y, cell, bounds.size(),
-               [&](std::size_t i, CentreGrid::Feature& f) { f = bounds[i]; });
+    grid.build(m.box_x, m.box_y, cell, bounds);
   };
 #pragma omp parallel sections
   {

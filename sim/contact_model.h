@@ -8,11 +8,11 @@
 /// nodes. Once a node departs from its reference (less the mean
 /// displacement) by more than half the skin, the nodes past a quarter of it
 /// are reset, and only their features look for pairs again in grids made
-/// anew (all of them once a quarter of the nodes have moved). Each step evaluates only the candidates within
-/// range + near skin of a second reference, kept up to date in the same
-/// way, in batches of vector lanes (sim/pair_lanes.h). Pairs are evaluated
-/// and their forces added in a fixed order, so forces are the same bits with
-/// any thread count.
+/// anew (all of them once a quarter of the nodes have moved). Each step
+/// evaluates only the candidates within range + near skin of a second
+/// reference, kept up to date in the same way, in batches of vector lanes
+/// (sim/pair_lanes.h). Pairs are evaluated and their forces added in a fixed
+/// order, so forces are the same bits with any thread count.
 
 #include <Eigen/Core>
 #include <array>
@@ -173,17 +173,17 @@ class ContactModel {
   std::vector<std::uint8_t> in_contact_;
   // Per thread, the near pairs found in range in the last evaluation.
   struct Hit {
-    Hit() {}                // left unset: every field is written when a pair is found in range
-    std::int32_t node[4];   ///< the candidate's surface nodes
+    Hit() {}               // left unset: every field is written when a pair is found in range
+    std::int32_t node[4];  ///< the candidate's surface nodes
     double energy;
     double force[4][3];
   };
   std::vector<std::vector<Hit>> hits_;
   /// Per thread, what the list updates reuse from one update to the next.
   struct Scratch {
-    std::vector<Candidate> vt, ee;    ///< pairs found by this thread
+    std::vector<Candidate> vt, ee;      ///< pairs found by this thread
     std::vector<CentreGrid::Met> near;  ///< features met by one grid query
-    std::vector<std::int32_t> picked;  ///< candidates to re-pick, then the near ones
+    std::vector<std::int32_t> picked;   ///< candidates to re-pick, then the near ones
   };
   std::vector<Scratch> scratch_;
   std::vector<Candidate> found_vt_, found_ee_;  ///< new pairs of an update, all threads

@@ -16,8 +16,8 @@ using sulci::CentreGrid;
 // it: nodes drift out of [0, box)), a few stretched ones among them.
 std::vector<CentreGrid::Feature> strewn_features(double box_x, double box_y, int n,
                                                  std::mt19937& rng) {
-  std::uniform_real_distribution<double> ux(-0.3 * box_x, 1.3 * box_x), uy(-0.3 * box_y, 1.3 * box_y),
-      uz(-2.0, 2.0), unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> ux(-0.3 * box_x, 1.3 * box_x),
+      uy(-0.3 * box_y, 1.3 * box_y), uz(-2.0, 2.0), unit(-1.0, 1.0);
   std::vector<CentreGrid::Feature> out;
   for (int i = 0; i < n; ++i) {
     const int corners = 1 + i % 3;
@@ -51,9 +51,11 @@ std::vector<CentreGrid::Feature> strewn_features(double box_x, double box_y, int
     std::uniform_int_distribution<int> pool(0, n / 25);
     for (int k = 0; k < 3; ++k) {
       f.node[k] = -1;
-      if (k < corners)
-        do f.node[k] = pool(rng);
-        while ((k > 0 && f.node[k] == f.node[0]) || (k > 1 && f.node[k] == f.node[1]));
+      auto repeated = [&] {
+        return f.node[k] < 0 || (k > 0 && f.node[k] == f.node[0]) ||
+               (k > 1 && f.node[k] == f.node[1]);
+      };
+      while (k < corners && repeated()) f.node[k] = pool(rng);
     }
     out.push_back(f);
   }
@@ -62,8 +64,8 @@ std::vector<CentreGrid::Feature> strewn_features(double box_x, double box_y, int
 
 // Whether g's image shifted by (kx, ky) periods meets q within reach by
 // ball and box, in double precision.
-bool meets(const CentreGrid::Feature& q, const CentreGrid::Feature& g, int kx, int ky,
-           double box_x, double box_y, double reach) {
+bool meets(const CentreGrid::Feature& q, const CentreGrid::Feature& g, int kx, int ky, double box_x,
+           double box_y, double reach) {
   const double shift[3] = {kx * box_x, ky * box_y, 0.0};
   double d2 = 0.0;
   bool box = true;
@@ -94,8 +96,7 @@ TEST(CentreGrid, FindsEveryFeatureWithinReachWithItsNearestImage) {
     const double box_x = box, box_y = 0.8 * box;
     const std::vector<CentreGrid::Feature> features = strewn_features(box_x, box_y, 600, rng);
     CentreGrid grid;
-    grid.build(box_x, box_y, 1.5, features.size(),
-               [&](std::size_t i, CentreGrid::Feature& f) { f = features[i]; });
+    grid.build(box_x, box_y, 1.5, features);
     EXPECT_GT(grid.large_features(), 0u);
     const float reach = 0.7f;
     std::vector<CentreGrid::Met> met;
