@@ -1,10 +1,11 @@
 #pragma once
 /// @file centre_grid.h
 /// Features (each a box and a ball around its centre) binned by their
-/// centres in a uniform grid over the periodic box (x, y) and a z range, kept
-/// in cell order in single-precision columns: a query walks each row of
-/// cells it overlaps as one contiguous run and tests every feature of it in
-/// vector lanes, and meets each feature once (no marks against repeats). The
+/// centres in a uniform grid of rows and columns over the periodic box (x,
+/// y), all z in each cell, kept in cell order in single-precision columns: a
+/// query walks each row of cells it overlaps as one contiguous run and tests
+/// every feature of it in vector lanes, and meets each feature once (no marks
+/// against repeats). The
 /// features larger than most (past the 95th percentile of radii) are kept in
 /// a second grid of wider cells, so that a few stretched features do not
 /// widen every query. The contact model makes it anew, a counting sort of all
