@@ -220,7 +220,7 @@ void ContactModel::update_near(bool repick, bool all) {
   // other candidate can come within range. Each thread takes one run of the
   // candidates, evaluates its touched ones in batches and lists its near
   // ones: the runs in thread order are the near list, in candidate order.
-  const double reach = params_.range + params_.near_skin;
+  const double reach = near_reach();
   const std::int64_t nvt = std::int64_t(vt_.size()), total = nvt + std::int64_t(ee_.size());
   int team = 1;
 #pragma omp parallel
@@ -430,19 +430,19 @@ void ContactModel::update_candidates(bool all) {
                                : edge_edge_candidate(o.id, e1, -o.kx, -o.ky));
       }
     }
-    // Only the pairs within the cutoff at the grid reference stay, with
-    // their near flags at the near reference, sorted.
-    const double reach = params_.range + params_.near_skin;
+    // Only the pairs within the cutoff at the grid reference stay (the near
+    // flag holds that until it is set at the near reference), sorted.
     for (std::vector<Candidate>* list : {&vt, &ee}) {
       const bool is_vt = list == &vt;
       std::vector<Candidate>& l = *list;
-      std::vector<std::uint8_t> keep(l.size());
-      distances(built_at_.data(), l, is_vt, [&](std::size_t j, double d) { keep[j] = d < cutoff; });
+      distances(built_at_.data(), l, is_vt,
+                [&](std::size_t j, double d) { l[j].near = d < cutoff; });
       std::size_t k = 0;
       for (std::size_t j = 0; j < l.size(); ++j)
-        if (keep[j]) l[k++] = l[j];
+        if (l[j].near) l[k++] = l[j];
       l.resize(k);
-      distances(near_at_.data(), l, is_vt, [&](std::size_t j, double d) { l[j].near = d < reach; });
+      distances(near_at_.data(), l, is_vt,
+                [&](std::size_t j, double d) { l[j].near = d < near_reach(); });
       std::sort(l.begin(), l.end(), before);
     }
 #pragma omp single

@@ -117,6 +117,8 @@ class ContactModel {
   /// Make the records of the features with a moved node (all if `all`) at
   /// the grid reference, then the grids of all features.
   void place_features(bool all);
+  /// How close a candidate is at the near reference to be a near pair.
+  double near_reach() const { return params_.range + params_.near_skin; }
   /// Re-pick the near flags of candidates with a moved node (all if `all`;
   /// none unless `repick`), then list the near candidates.
   void update_near(bool repick, bool all);
