@@ -6,11 +6,11 @@
 
 #include "app/output_folder.h"
 #include "render/colormap.h"
-#include "render/png_image.h"
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/homogeneous_state.h"
-#include "sim/surface_analysis.h"
+#include "common/png_image.h"
+#include "common/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/core/homogeneous_state.h"
+#include "sim/analysis/surface_analysis.h"
 
 namespace sulci {
 

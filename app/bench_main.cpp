@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/checkpoint.h"
-#include "sim/cube_kernel.h"
-#include "sim/simulation.h"
+#include "sim/io/checkpoint.h"
+#include "sim/elastic/cube_kernel.h"
+#include "sim/dynamics/simulation.h"
 
 namespace {
 

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/vtu_export.h"
+#include "common/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/vtu_export.h"
 
 namespace sulci {
 

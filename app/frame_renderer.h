@@ -8,7 +8,7 @@
 #include <string>
 
 #include "render/offscreen_context.h"
-#include "render/png_image.h"
+#include "common/png_image.h"
 #include "render/surface_renderer.h"
 
 namespace sulci {

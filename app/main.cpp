@@ -11,7 +11,7 @@
 #include "app/run_command.h"
 #include "app/scan_command.h"
 #include "app/sweep_command.h"
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace sulci {
 

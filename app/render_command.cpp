@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/surface_snapshot.h"
+#include "common/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/analysis/surface_snapshot_builder.h"
 
 namespace sulci {
 

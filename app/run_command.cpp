@@ -12,12 +12,12 @@
 
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
-#include "sim/energy_log.h"
-#include "sim/protocol_runner.h"
-#include "sim/simulation.h"
-#include "sim/surface_snapshot.h"
+#include "common/atomic_file.h"
+#include "sim/io/checkpoint.h"
+#include "sim/io/energy_log.h"
+#include "sim/protocol/protocol_runner.h"
+#include "sim/dynamics/simulation.h"
+#include "sim/analysis/surface_snapshot_builder.h"
 
 namespace sulci {
 

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "app/output_folder.h"
-#include "sim/atomic_file.h"
-#include "sim/side_scan.h"
+#include "common/atomic_file.h"
+#include "sim/protocol/cell_side_scan.h"
 
 namespace sulci {
 

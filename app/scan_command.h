@@ -1,7 +1,7 @@
 #pragma once
 /// @file scan_command.h
 /// `sulci scan SCENARIO --sides LIST --out DIR`: the scenario's protocol
-/// run on unit cells of each side (sim/side_scan.h); DIR/scan.csv holds one
+/// run on unit cells of each side (sim/protocol/cell_side_scan.h); DIR/scan.csv holds one
 /// row per side and the command prints the side of lowest energy.
 
 #include <string>

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "app/output_folder.h"
-#include "sim/atomic_file.h"
-#include "sim/sweep_spec.h"
+#include "common/atomic_file.h"
+#include "sim/protocol/sweep_spec.h"
 
 namespace sulci {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file sweep_command.h
-/// `sulci sweep SPEC --out DIR`: a sweep spec (sim/sweep_spec.h) expanded
+/// `sulci sweep SPEC --out DIR`: a sweep spec (sim/protocol/sweep_spec.h) expanded
 /// into DIR/jobs/job_NNNN/scenario.json, a job list DIR/jobs.txt with one
 /// shell command per line (for GNU parallel: `parallel -j 2 < DIR/jobs.txt`),
 /// a Slurm array script DIR/slurm.sbatch running the same lines, and

@@ -10,11 +10,11 @@ add_custom_command(
 
 # Drawing of surface snapshots: GL through a loaded function table, no GLFW, no ImGui.
 add_library(render STATIC
-  colormap.cpp gl_api.cpp orbit_camera.cpp png_image.cpp surface_renderer.cpp text_quads.cpp
+  colormap.cpp gl_api.cpp orbit_camera.cpp surface_renderer.cpp text_quads.cpp
   ${SHADER_HEADER})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
-target_link_libraries(render PUBLIC sim Eigen3::Eigen PRIVATE ${STB_LIBRARIES} sulci_warnings)
+target_link_libraries(render PUBLIC sulci_common Eigen3::Eigen PRIVATE sulci_warnings)
 
 # The headless GL context (OSMesa), kept apart so a windowed program need not load it.
 add_library(render_offscreen STATIC offscreen_context.cpp)

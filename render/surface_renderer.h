@@ -12,7 +12,7 @@
 
 #include "render/gl_api.h"
 #include "render/orbit_camera.h"
-#include "sim/surface_snapshot.h"
+#include "common/surface_snapshot.h"
 
 namespace sulci {
 

@@ -1,46 +1,45 @@
 # The physics library: Eigen and OpenMP only, never GL, GLFW or ImGui.
 add_library(sim STATIC
-  atomic_file.cpp
-  checkpoint.cpp
-  contact_model.cpp
-  centre_grid.cpp
-  elastic_forces.cpp
-  energy_log.cpp
-  homogeneous_state.cpp
-  scenario.cpp
-  simulation.cpp
-  surface_geometry.cpp
-  surface_intersections.cpp
-  surface_snapshot.cpp
-  tet_mesh.cpp
-  hex_prism_mesh.cpp
-  layer_mesh.cpp
-  mold_stamp.cpp
-  protocol_runner.cpp
-  step_table.cpp
-  sulcus_analysis.cpp
-  sweep_spec.cpp
-  side_scan.cpp
-  vtu_export.cpp
-  surface_analysis.cpp
-  cube_kernel.cpp
-  cube_lanes.cpp
-  pair_lanes.cpp
+  scenario/scenario.cpp
+  core/homogeneous_state.cpp
+  mesh/tet_mesh.cpp
+  mesh/layer_mesh.cpp
+  mesh/hex_prism_mesh.cpp
+  elastic/elastic_forces.cpp
+  elastic/cube_kernel.cpp
+  elastic/cube_force_batch.cpp
+  contact/contact_model.cpp
+  contact/feature_centre_grid.cpp
+  contact/contact_pair_batch.cpp
+  contact/surface_geometry.cpp
+  contact/surface_intersections.cpp
+  contact/mold_stamp.cpp
+  dynamics/simulation.cpp
+  analysis/sulcus_analysis.cpp
+  analysis/surface_analysis.cpp
+  analysis/surface_snapshot_builder.cpp
+  protocol/protocol_runner.cpp
+  protocol/sweep_spec.cpp
+  protocol/cell_side_scan.cpp
+  io/checkpoint.cpp
+  io/vtu_export.cpp
+  io/step_table.cpp
+  io/energy_log.cpp
 )
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 # The contact pairs' lanes take square roots that never see a negative
 # number: without errno to set, the compiler keeps them in vector lanes.
-set_property(SOURCE pair_lanes.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-math-errno")
+set_property(SOURCE contact/contact_pair_batch.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-math-errno")
 # The centre grid's lanes round to whole periods: GCC turns floor() into a
 # vector instruction only when no floating-point trap has to be kept.
-set_property(SOURCE centre_grid.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-trapping-math")
+set_property(SOURCE contact/feature_centre_grid.cpp APPEND PROPERTY COMPILE_OPTIONS "-fno-trapping-math")
 # The fast pass's and the contact pairs' lanes (Eigen-free) use AVX-512 where
 # the building machine has it, though the rest of the program stays without
 # (see ../CMakeLists.txt).
 if(SULCI_NATIVE_AVX512)
-  set_property(SOURCE cube_lanes.cpp pair_lanes.cpp APPEND PROPERTY COMPILE_OPTIONS
+  set_property(SOURCE elastic/cube_force_batch.cpp contact/contact_pair_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
                "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
 endif()
 target_link_libraries(sim
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PUBLIC sulci_common Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE nlohmann_json::nlohmann_json sulci_warnings)

@@ -1,23 +1,23 @@
 add_executable(sim_tests
-  sim/centre_grid_test.cpp
-  sim/checkpoint_test.cpp
-  sim/contact_model_test.cpp
-  sim/pair_lanes_test.cpp
-  sim/cube_kernel_test.cpp
-  sim/elastic_forces_test.cpp
-  sim/hex_prism_mesh_test.cpp
-  sim/homogeneous_state_test.cpp
-  sim/mold_stamp_test.cpp
-  sim/paper_bounds_test.cpp
-  sim/protocol_runner_test.cpp
-  sim/scenario_test.cpp
-  sim/side_scan_test.cpp
-  sim/simulation_test.cpp
-  sim/sulcus_analysis_test.cpp
-  sim/surface_analysis_test.cpp
-  sim/sweep_spec_test.cpp
-  sim/tet_mesh_test.cpp
-  sim/vtu_export_test.cpp
+  sim/contact/feature_centre_grid_test.cpp
+  sim/io/checkpoint_test.cpp
+  sim/contact/contact_model_test.cpp
+  sim/contact/contact_pair_batch_test.cpp
+  sim/elastic/cube_kernel_test.cpp
+  sim/elastic/elastic_forces_test.cpp
+  sim/mesh/hex_prism_mesh_test.cpp
+  sim/core/homogeneous_state_test.cpp
+  sim/contact/mold_stamp_test.cpp
+  sim/protocol/paper_bounds_test.cpp
+  sim/protocol/protocol_runner_test.cpp
+  sim/scenario/scenario_test.cpp
+  sim/protocol/cell_side_scan_test.cpp
+  sim/dynamics/simulation_test.cpp
+  sim/analysis/sulcus_analysis_test.cpp
+  sim/analysis/surface_analysis_test.cpp
+  sim/protocol/sweep_spec_test.cpp
+  sim/mesh/tet_mesh_test.cpp
+  sim/io/vtu_export_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main sulci_warnings)
@@ -27,7 +27,7 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 add_executable(render_tests render/colormap_test.cpp render/surface_renderer_test.cpp)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE SULCI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/goldens")
-target_link_libraries(render_tests PRIVATE render_offscreen GTest::gtest_main sulci_warnings)
+target_link_libraries(render_tests PRIVATE render_offscreen sim GTest::gtest_main sulci_warnings)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # The GUI's thread hand-off, with no OpenMP so ThreadSanitizer sees every access.

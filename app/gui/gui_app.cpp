@@ -20,9 +20,9 @@
 #include "app/gui/protocol_panel.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/widgets.h"
-#include "render/png_image.h"
+#include "common/png_image.h"
 #include "render/surface_renderer.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace sulci {
 

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace sulci {
 

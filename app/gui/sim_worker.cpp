@@ -6,8 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/atomic_file.h"
-#include "sim/checkpoint.h"
+#include "common/atomic_file.h"
+#include "sim/analysis/surface_snapshot_builder.h"
+#include "sim/io/checkpoint.h"
 
 namespace sulci {
 

@@ -15,10 +15,10 @@
 
 #include "app/command_queue.h"
 #include "app/snapshot_exchange.h"
-#include "sim/protocol_runner.h"
-#include "sim/scenario.h"
-#include "sim/simulation.h"
-#include "sim/surface_snapshot.h"
+#include "sim/protocol/protocol_runner.h"
+#include "sim/scenario/scenario.h"
+#include "sim/dynamics/simulation.h"
+#include "common/surface_snapshot.h"
 
 namespace sulci {
 

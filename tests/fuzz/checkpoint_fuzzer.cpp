@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/checkpoint.h"
+#include "sim/io/checkpoint.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);

@@ -10,10 +10,11 @@
 #include <sstream>
 
 #include "render/colormap.h"
+#include "sim/analysis/surface_snapshot_builder.h"
 #include "render/offscreen_context.h"
-#include "render/png_image.h"
-#include "sim/atomic_file.h"
-#include "sim/simulation.h"
+#include "common/png_image.h"
+#include "common/atomic_file.h"
+#include "sim/dynamics/simulation.h"
 #include "synthetic_surface.h"
 
 #ifndef SULCI_GOLDEN_DIR

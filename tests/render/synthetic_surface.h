@@ -3,7 +3,7 @@
 #include <cmath>
 #include <functional>
 
-#include "sim/surface_snapshot.h"
+#include "common/surface_snapshot.h"
 
 namespace sulci::testing {
 

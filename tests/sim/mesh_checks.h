@@ -10,8 +10,8 @@
 #include <set>
 #include <vector>
 
-#include "sim/simulation.h"
-#include "sim/tet_mesh.h"
+#include "sim/dynamics/simulation.h"
+#include "sim/mesh/tet_mesh.h"
 
 namespace sulci::testing {
 

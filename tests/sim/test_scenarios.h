@@ -1,6 +1,6 @@
 #pragma once
 // Small scenarios shared by the simulation tests.
-#include "sim/scenario.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci::testing {
 

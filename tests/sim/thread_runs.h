@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "sim/simulation.h"
+#include "sim/dynamics/simulation.h"
 
 namespace sulci::testing {
 

@@ -1,0 +1,91 @@
+#include "sim/analysis/surface_snapshot_builder.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+#include "sim/dynamics/simulation.h"
+
+namespace sulci {
+
+SurfaceSnapshot make_surface_snapshot(Simulation& sim) {
+  // Diagnostics first: the force evaluation also refreshes the contact flags.
+  const Diagnostics d = sim.diagnostics();
+  return make_surface_snapshot(sim, d);
+}
+
+SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& d) {
+  const TetMesh& m = sim.mesh();
+  const auto& x = sim.state().x;
+  SurfaceSnapshot s;
+  s.nx = m.nx;
+  s.ny = m.ny;
+  s.box_x = float(m.box_x);
+  s.box_y = float(m.box_y);
+  const int gx = m.nx + 1, gy = m.ny + 1;
+  const int s0 = m.first_surface_node();
+  s.position.resize(3 * std::size_t(gx) * gy);
+  double zsum = 0;
+  for (int j = 0; j < gy; ++j)
+    for (int i = 0; i < gx; ++i) {
+      const int n = m.node_index(i % m.nx, j % m.ny, m.nz - 1);
+      const std::size_t g = s.grid_index(i, j);
+      s.position[3 * g + 0] = float(x[3 * n + 0] + (i == m.nx ? m.box_x : 0.0));
+      s.position[3 * g + 1] = float(x[3 * n + 1] + (j == m.ny ? m.box_y : 0.0));
+      s.position[3 * g + 2] = float(x[3 * n + 2]);
+      if (i < m.nx && j < m.ny) zsum += x[3 * n + 2];
+    }
+  s.mean_height = float(zsum / (double(m.nx) * m.ny));
+  for (const SurfaceTriangle& t : m.surface)
+    for (int v = 0; v < 3; ++v) {
+      const int local = t.node[v] - s0;
+      const int i = local % m.nx + ((t.image >> (2 * v)) & 1) * m.nx;
+      const int j = local / m.nx + ((t.image >> (2 * v + 1)) & 1) * m.ny;
+      s.triangles.push_back(std::uint32_t(s.grid_index(i, j)));
+    }
+
+  // Stress and energy density: averages over the top-layer elements at each node.
+  const std::size_t ns = std::size_t(m.nx) * m.ny;
+  std::vector<Eigen::Matrix3d> sigma(ns, Eigen::Matrix3d::Zero());
+  std::vector<double> energy(ns, 0.0);
+  std::vector<int> count(ns, 0);
+  const GrownShapes& shapes = sim.grown_shapes();
+  const NeoHookean& mat = sim.material();
+  for (const Tet& t : m.tets) {
+    bool top = false;
+    for (int v = 0; v < 4; ++v) top = top || t.node[v] >= s0;
+    if (!top) continue;
+    const Eigen::Matrix3d F = edge_matrix(m, t, x.data()) * shapes.dm_inv[t.shape];
+    if (!(F.determinant() > 0.0)) continue;
+    const Eigen::Matrix3d sg = mat.cauchy_stress(F);
+    const double w = mat.energy_density(F);
+    for (int v = 0; v < 4; ++v)
+      if (t.node[v] >= s0) {
+        sigma[t.node[v] - s0] += sg;
+        energy[t.node[v] - s0] += w;
+        ++count[t.node[v] - s0];
+      }
+  }
+  const auto& contact = sim.contact_flags();
+  std::vector<float> node_field[4];
+  for (auto& f : node_field) f.resize(ns);
+  for (std::size_t k = 0; k < ns; ++k) {
+    const Eigen::Matrix3d avg = sigma[k] / std::max(1, count[k]);
+    const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(avg, Eigen::EigenvaluesOnly).eigenvalues()[0];
+    node_field[int(SurfaceField::kCompressiveStress)][k] = float(std::max(0.0, -lowest));
+    node_field[int(SurfaceField::kHeight)][k] = float(x[3 * (s0 + k) + 2] - s.mean_height);
+    node_field[int(SurfaceField::kEnergyDensity)][k] = float(energy[k] / std::max(1, count[k]));
+    node_field[int(SurfaceField::kContact)][k] = float(contact[k]);
+  }
+  for (int f = 0; f < 4; ++f) {
+    s.field[f].resize(std::size_t(gx) * gy);
+    for (int j = 0; j < gy; ++j)
+      for (int i = 0; i < gx; ++i) s.field[f][s.grid_index(i, j)] = node_field[f][(j % m.ny) * m.nx + i % m.nx];
+  }
+  s.step = d.step;
+  s.lambda_x = d.lambda_x;
+  s.lambda_y = d.lambda_y;
+  s.energy_ratio = d.energy / d.energy_ref;
+  return s;
+}
+
+}  // namespace sulci

@@ -1,0 +1,63 @@
+#pragma once
+/// @file mold_stamp.h
+/// The mold of the paper's Fig. 2: a rigid stamp, flat where it touches the
+/// compressed layer's top, with knife-edge ridges (depth D (1 - d/w) at
+/// distance d < w from a line) along the lines of an ordered sulcus pattern.
+/// The ridges are lowered gradually (set_pressed) so no element is
+/// crushed by a sudden indentation. Surface nodes above the stamp's underside are
+/// pushed out by a one-sided penalty E = k/2 (z - z_s(x, y))^2, so the
+/// ridges indent the surface along the pattern's lines while the flat
+/// part keeps the rest from folding; released, the indentations close into
+/// sulci and, the transition being hysteretic, the pattern persists.
+///
+/// Patterns, each repeating over a whole number of unit cells that fit the
+/// periodic box:
+/// - "square": a cell of side a_s with two horizontal and two vertical I's
+///   of alternating orientation on a square lattice of spacing a_s / 2;
+/// - "hex": Y's with arms at 120 degrees on a triangular lattice of
+///   spacing a_h, in a rectangular cell a_h x sqrt(3) a_h holding two.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/scenario/scenario.h"
+#include "sim/mesh/tet_mesh.h"
+
+namespace sulci {
+
+/// A straight ridge line in the plane of the box.
+struct MoldSegment {
+  Eigen::Vector2d p, q;
+};
+
+class MoldStamp {
+ public:
+  /// The stamp for `spec` over `mesh`'s box, its flat underside at height
+  /// `top` (the compressed layer's top). Throws std::invalid_argument for
+  /// pattern "none" or a spacing the box cannot hold.
+  MoldStamp(const MoldSpec& spec, const TetMesh& mesh, double top, double bulk_modulus);
+
+  /// Height of the stamp's underside at (x, y); its gradient into `grad`.
+  double underside(double x, double y, Eigen::Vector2d* grad) const;
+
+  /// Adds the stamp's forces on the surface nodes (exactly -dE/dx) and
+  /// returns its energy E. Serial in node order: the same bits on any thread count.
+  double add_forces(const double* x, double* f) const;
+
+  /// How far the ridges are lowered, 0 (touching the flat top) to 1 (full depth).
+  void set_pressed(double fraction) { pressed_ = fraction; }
+  double pressed() const { return pressed_; }
+
+  const std::vector<MoldSegment>& segments() const { return segments_; }
+  /// Unit cells along x and y that the box holds.
+  int cells_x() const { return cells_x_; }
+  int cells_y() const { return cells_y_; }
+
+ private:
+  const TetMesh& mesh_;
+  std::vector<MoldSegment> segments_;
+  double top_ = 0.0, depth_ = 0.0, width_ = 1.0, stiffness_ = 1.0, pressed_ = 1.0;
+  int cells_x_ = 1, cells_y_ = 1;
+};
+
+}  // namespace sulci

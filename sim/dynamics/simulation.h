@@ -1,0 +1,205 @@
+#pragma once
+/// @file simulation.h
+/// The simulated layer: mesh, material, growth and the damped Newtonian
+/// dynamics of the supplement. One thread owns a Simulation; it is stepped,
+/// queried and changed between steps.
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/contact/contact_model.h"
+#include "sim/elastic/cube_kernel.h"
+#include "sim/elastic/elastic_forces.h"
+#include "sim/contact/mold_stamp.h"
+#include "sim/analysis/sulcus_analysis.h"
+#include "sim/scenario/scenario.h"
+#include "sim/mesh/tet_mesh.h"
+
+namespace sulci {
+
+/// Figures of the current state, computed on demand.
+struct Diagnostics {
+  std::int64_t step = 0;
+  double time = 0.0;
+  double lambda_x = 1.0, lambda_y = 1.0;
+  double energy = 0.0;      ///< elastic energy U
+  double energy_ref = 0.0;  ///< U_ref of the homogeneous state at the same stretches
+  double kinetic = 0.0;
+  double residual = 0.0;    ///< largest nodal force magnitude on a free node
+  std::int64_t inverted = 0;  ///< elements with J <= 0
+  double contact_energy = 0.0;
+  std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
+  double dt = 0.0;            ///< current time step
+  std::int64_t recoveries = 0;  ///< faults recovered from by rollback in the whole run
+  double mold_energy = 0.0;     ///< stamp penalty energy while the mold is pressed
+  SulcusCounts sulci;           ///< I's, Y's, networks and junctions (sim/analysis/sulcus_analysis.h)
+};
+
+/// A numerical fault the simulation recovered from (or gave up on).
+struct FaultEvent {
+  std::int64_t step = 0;      ///< step at which the fault was detected
+  std::int64_t rolled_back_to = 0;
+  std::string reason;         ///< "non-finite forces" or "N inverted elements"
+  double new_dt_scale = 1.0;
+};
+
+/// Thrown by advance() after repeated faults: the run cannot go on.
+class SimulationFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The part of the state that evolves: what a checkpoint stores besides the scenario.
+struct DynamicState {
+  std::int64_t step = 0;
+  double time = 0.0;
+  double lambda_x = 1.0, lambda_y = 1.0;
+  double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
+  std::int64_t recoveries = 0;  ///< faults recovered from by rollback so far
+  // FIRE's own state (dynamics.integrator = "fire"): its time step in units
+  // of dt(), the mixing factor, and the steps since the power was last negative.
+  double fire_dt_ratio = 1.0;
+  double fire_alpha = 0.25;
+  std::int64_t fire_positive_steps = 0;
+  // Where a protocol (sim/protocol/protocol_runner.h) stands: its stage and the steps
+  // taken in it, and whether the mold is pressed.
+  std::int64_t protocol_stage = 0;
+  std::int64_t protocol_stage_steps = 0;
+  bool mold_pressed = false;
+  double mold_depth = 1.0;  ///< fraction of mold.depth the ridges are lowered to
+  std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
+};
+
+class Simulation {
+ public:
+  /// Builds the mesh, the homogeneous compressed state and the seeded
+  /// perturbation. Throws ScenarioError for an invalid scenario or one whose
+  /// memory estimate exceeds the machine's memory.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const Scenario& scenario() const { return scenario_; }
+  const TetMesh& mesh() const { return mesh_; }
+
+  /// Advance n steps. Returns the residual (largest nodal force on a free
+  /// node) of the last state whose forces were computed.
+  ///
+  /// After every step the forces are checked: non-finite values or inverted
+  /// elements roll the state back to the last good one (kept every
+  /// kGoodStateEvery steps), halve the time step and return at once (fewer
+  /// than n steps on); each such event is kept in faults(). Below 1/64 of the scenario's time step it throws
+  /// SimulationFault, leaving the last good state in place.
+  double advance(std::int64_t n = 1);
+
+  static constexpr std::int64_t kGoodStateEvery = 100;
+  static constexpr double kSmallestDtScale = 1.0 / 64.0;
+
+  /// Faults recovered from since construction or restore, oldest first.
+  const std::vector<FaultEvent>& faults() const { return faults_; }
+
+  /// Forces on every node (xyz interleaved) in the current state, without
+  /// stepping; base nodes carry their reaction forces.
+  const std::vector<double>& evaluate_forces();
+
+  /// Energy, kinetic energy, residual and inverted count of the current state.
+  Diagnostics diagnostics();
+
+  /// Take new material, load, dynamics and contact parameters from a
+  /// scenario with the same mesh, keeping the state (positions, velocities,
+  /// step). Throws ScenarioError if it is invalid or its mesh differs.
+  void update_parameters(const Scenario& scenario);
+
+  /// Change the imposed stretches (through the growth G); positions are kept.
+  void set_stretch(double lambda_x, double lambda_y);
+
+  /// Put the layer in the homogeneous state at the current stretches,
+  /// at rest, with the scenario's seeded perturbation (or none).
+  void reset_homogeneous(bool perturb);
+
+  /// Add the scenario's seeded random vertical displacements to the surface.
+  void add_perturbation();
+
+  double dt() const { return dt_ * state_.dt_scale; }
+  double node_mass() const { return mass_; }
+  std::int64_t step_count() const { return state_.step; }
+  const DynamicState& state() const { return state_; }
+
+  /// Replace the evolving state (from a checkpoint); sizes must match the mesh.
+  void restore(const DynamicState& state);
+
+  /// U_ref at the current stretches: W_hom times the grown reference volume.
+  double reference_energy() const;
+
+  /// Per surface node (n - first_surface_node), 1 where it was in
+  /// self-contact at the last force evaluation; all 0 with contact off.
+  const std::vector<std::uint8_t>& contact_flags() const;
+
+  /// The reference shapes grown by the current G, and the material.
+  const GrownShapes& grown_shapes() const { return shapes_; }
+  const NeoHookean& material() const { return params_.material; }
+
+  /// Record where a protocol stands (kept in the state and checkpoints).
+  void set_protocol_progress(std::int64_t stage, std::int64_t steps_in_stage) {
+    state_.protocol_stage = stage;
+    state_.protocol_stage_steps = steps_in_stage;
+  }
+
+  /// Press the scenario's mold (mold.*) onto the layer, its flat underside
+  /// at the homogeneous state's top at the current stretch; throws
+  /// ScenarioError when mold.pattern is "none" or cannot fit the box.
+  void press_mold();
+  /// Lower the pressed mold's ridges to this fraction (0 to 1) of mold.depth.
+  void set_mold_depth(double fraction);
+  /// Lift the mold off; the layer keeps its shape and relaxes from there.
+  void release_mold();
+  /// The pressed stamp, or null.
+  const MoldStamp* mold() const { return mold_.get(); }
+
+  /// The contact model, or null when contact is disabled.
+  /// Whether the steps use the fast cube kernel (dynamics.kernel "fast",
+  /// or "auto" on a rect mesh without viscosity).
+  bool uses_fast_kernel() const { return fast_ != nullptr; }
+  const ContactModel* contact() const { return contact_.get(); }
+
+ private:
+  /// Forces at the current state; `for_step` lets the fast kernel serve
+  /// (energies, diagnostics and checks keep the reference pass).
+  void compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step = false);
+  /// Material, time step, damping and contact from scenario_.
+  void apply_parameters();
+  double integrate();
+  /// FIRE 2.0 (Guenole et al. 2020) with semi-implicit Euler steps.
+  double integrate_fire();
+  /// Set each free velocity component to new_velocity(v, f), move the nodes
+  /// by v dt, advance the clock; returns the residual of f.
+  template <class VelocityUpdate>
+  double move_nodes(double dt, VelocityUpdate&& new_velocity);
+  /// Press or lift the mold to match state_.mold_pressed.
+  void sync_mold();
+  /// Roll back to the last good state and halve the time step.
+  void recover(const std::string& reason);
+
+  Scenario scenario_;
+  TetMesh mesh_;
+  GrownShapes shapes_;
+  ElasticParams params_;
+  double dt_ = 0.0, mass_ = 1.0, gamma_ = 1.0;
+  DynamicState state_;
+  std::vector<double> force_;
+  std::vector<double> batch_energy_;
+  std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
+  std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
+  std::unique_ptr<CubeKernel> fast_;       ///< dynamics.kernel = "fast"; refers to mesh_
+  double mold_energy_ = 0.0;
+  std::vector<std::uint8_t> no_contact_;
+  DynamicState last_good_;
+  std::vector<FaultEvent> faults_;
+  std::int64_t last_inverted_ = 0;
+};
+
+}  // namespace sulci

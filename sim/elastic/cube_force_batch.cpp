@@ -1,0 +1,269 @@
+// The fast pass's arithmetic: slabs of float rows, cubes in vector lanes.
+#include "sim/elastic/cube_force_batch.h"
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+// The vector helpers below never cross a library boundary, so the note
+// that their ABI depends on the target (-Wpsabi) does not apply.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+namespace sulci {
+
+namespace {
+
+// One vector register of floats: 16 lanes where the target has AVX-512, else
+// 8 (GCC's vector extensions lower them to whatever the target offers).
+#if defined(__AVX512F__)
+constexpr int kLanes = 16;
+#else
+constexpr int kLanes = 8;
+#endif
+typedef float vf __attribute__((vector_size(4 * kLanes)));
+typedef int vi __attribute__((vector_size(4 * kLanes)));
+
+// Lane shuffles with the lane patterns spelled out at compile time
+// (__builtin_shufflevector: GCC 12 and clang alike).
+template <std::size_t... I>
+vf even_lanes(vf lo, vf hi, std::index_sequence<I...>) {
+  return __builtin_shufflevector(lo, hi, int(2 * I)...);
+}
+template <std::size_t... I>
+vf odd_lanes(vf lo, vf hi, std::index_sequence<I...>) {
+  return __builtin_shufflevector(lo, hi, int(2 * I + 1)...);
+}
+// Interleave e and o from lane From of each: e[From] o[From] e[From+1] ...
+template <std::size_t From, std::size_t... I>
+vf interleave_from(vf e, vf o, std::index_sequence<I...>) {
+  return __builtin_shufflevector(e, o, int((I & 1) ? kLanes + From + I / 2 : From + I / 2)...);
+}
+using Lanes = std::make_index_sequence<kLanes>;
+template <std::size_t... I>
+constexpr vi lane_numbers(std::index_sequence<I...>) {
+  return vi{int(I)...};
+}
+
+vf load(const float* p) {
+  vf v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void store(float* p, vf v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// The five tetrahedra of kLanes cubes: forces added to force[corner][xyz];
+// lanes where `live` is 0 get none. Returns -1 per lane for each inverted element.
+vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* volume, float mu,
+                 float K, const vf (*rel)[3], vi live, vf (*force)[3]) {
+  vi bad = vi{};
+  const vf zero = vf{}, one = zero + 1.0f;
+  for (int t = 0; t < 5; ++t) {
+    const int* v = local[t];
+    const float* D = dm_inv[t];
+    // F = Ds Dm^-1, Ds's columns the edges from corner v[0].
+    vf F[3][3];
+    for (int r = 0; r < 3; ++r) {
+      const vf e1 = rel[v[1]][r] - rel[v[0]][r], e2 = rel[v[2]][r] - rel[v[0]][r],
+               e3 = rel[v[3]][r] - rel[v[0]][r];
+      for (int k = 0; k < 3; ++k)
+        F[r][k] = e1 * D[0 * 3 + k] + e2 * D[1 * 3 + k] + e3 * D[2 * 3 + k];
+    }
+    // Cofactor matrix J F^-T from the columns of F.
+    vf cof[3][3];
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      cof[0][k] = F[1][k1] * F[2][k2] - F[2][k1] * F[1][k2];
+      cof[1][k] = F[2][k1] * F[0][k2] - F[0][k1] * F[2][k2];
+      cof[2][k] = F[0][k1] * F[1][k2] - F[1][k1] * F[0][k2];
+    }
+    const vf J = F[0][0] * cof[0][0] + F[1][0] * cof[1][0] + F[2][0] * cof[2][0];
+    const vi ok = (J > zero) & live;
+    bad += live & ~ok;  // -1 where a live element is inverted
+    const vf Js = ok ? J : one;
+    vf I1 = zero;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) I1 += F[r][k] * F[r][k];
+    // y = J^(-1/3): a first guess from the float's bits (exponent over -3,
+    // within a few per cent for any normal J), then three Newton steps
+    // y <- y (4 - J y^3) / 3, each squaring the error, to float precision.
+    const vf bits = __builtin_convertvector((vi)Js, vf);
+    const vi guess = __builtin_convertvector(1419967118.0f - bits * (1.0f / 3.0f), vi);
+    vf y = (vf)guess;
+    for (int it = 0; it < 3; ++it) y = y * (4.0f - Js * y * y * y) * (1.0f / 3.0f);
+    const vf y2 = y * y;
+    const vf a = mu * y2;
+    // 1 / J = y^3: no division.
+    const vf bterm = (K * (Js - 1.0f) - a * I1 * (1.0f / 3.0f)) * (y2 * y);
+    // P = a F + bterm cof; H = -V P Dm^-T; inverted and dead lanes get none.
+    const vf scale = ok ? zero - volume[t] : zero;
+    for (int r = 0; r < 3; ++r) {
+      const vf P0 = a * F[r][0] + bterm * cof[r][0], P1 = a * F[r][1] + bterm * cof[r][1],
+               P2 = a * F[r][2] + bterm * cof[r][2];
+      const vf H0 = scale * (P0 * D[0] + P1 * D[1] + P2 * D[2]);
+      const vf H1 = scale * (P0 * D[3] + P1 * D[4] + P2 * D[5]);
+      const vf H2 = scale * (P0 * D[6] + P1 * D[7] + P2 * D[8]);
+      force[v[1]][r] += H0;
+      force[v[2]][r] += H1;
+      force[v[3]][r] += H2;
+      force[v[0]][r] -= H0 + H1 + H2;
+    }
+  }
+  return bad;
+}
+
+// How add_cube_forces cuts the layer: a row of one coordinate holds nx
+// nodes, the periodic copy of node 0 and padding the last group's loads may
+// reach; slabs of whole rows of cubes, an even number of them fixed by ny
+// alone.
+struct SlabPlan {
+  int groups, row_length, slabs, max_rows;
+};
+SlabPlan slab_plan(const CubeLattice& m) {
+  SlabPlan p;
+  p.groups = (m.nx / 2 + kLanes - 1) / kLanes;
+  p.row_length = 2 * p.groups * kLanes + kLanes;
+  p.slabs = std::max(2, (m.ny / 2) & ~1);
+  p.max_rows = m.ny / p.slabs + 2;
+  return p;
+}
+
+}  // namespace
+
+int cube_vector_width() {
+  return kLanes;
+}
+
+double cube_buffer_bytes(const CubeLattice& lattice) {
+  const SlabPlan p = slab_plan(lattice);
+  return 2.0 * 3 * double(p.max_rows) * lattice.nz * p.row_length * sizeof(float);
+}
+
+std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x, double* f,
+                             ForceMode mode) {
+  const int nx = m.nx, ny = m.ny, nz = m.nz, half = nx / 2;
+  const SlabPlan plan = slab_plan(m);
+  const int groups = plan.groups, L = plan.row_length, slabs = plan.slabs, max_rows = plan.max_rows;
+  // Even slabs first, then odd ones: slabs running at once share no node,
+  // and every node gets its additions in one order for any thread count.
+  // Positions are kept in float as offsets from the lattice i dx, j dy, k hz
+  // (hz the layer's current spacing at node 0): small numbers keep their
+  // precision, and the periodic copies equal the originals exactly.
+  const double hx = m.dx, hy = m.dy;
+  const double hz =
+      nz > 1 ? (x[3 * std::size_t(nz - 1) * std::size_t(ny) * nx + 2] - x[2]) / (nz - 1) : m.a;
+  float offset[8][3];
+  for (int c = 0; c < 8; ++c) {
+    offset[c][0] = float((c & 1) * hx);
+    offset[c][1] = float(((c >> 1) & 1) * hy);
+    offset[c][2] = float((c >> 2) * hz);
+  }
+  const vi lane = lane_numbers(Lanes{});
+  std::int64_t inverted = 0;
+#pragma omp parallel reduction(+ : inverted)
+  {
+    const std::size_t buffer = 3 * std::size_t(max_rows) * nz * L;
+    std::vector<float> pos(buffer, 0.0f), frc(buffer, 0.0f);
+    for (int phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(static)
+      for (int sl = phase; sl < slabs; sl += 2) {
+        const int j0 = sl * ny / slabs, j1 = (sl + 1) * ny / slabs, R = j1 - j0 + 1;
+        const std::size_t plane = std::size_t(R) * nz * L;
+        // The slab's node rows (the last may be the periodic copy of row 0).
+        for (int jj = 0; jj < R; ++jj) {
+          const int j = (j0 + jj) % ny;
+          for (int k = 0; k < nz; ++k) {
+            const double* xr = x + 3 * (std::size_t(k) * ny + j) * nx;
+            float* X = pos.data() + std::size_t(jj * nz + k) * L;
+            float *Y = X + plane, *Z = X + 2 * plane;
+            const double yo = j * hy, zo = k * hz;
+            for (int i = 0; i < nx; ++i) {
+              X[i] = float(xr[3 * i] - i * hx);
+              Y[i] = float(xr[3 * i + 1] - yo);
+              Z[i] = float(xr[3 * i + 2] - zo);
+            }
+            X[nx] = X[0];
+            Y[nx] = Y[0];
+            Z[nx] = Z[0];
+          }
+        }
+        std::fill(frc.begin(), frc.begin() + std::ptrdiff_t(3 * plane), 0.0f);
+        for (int jj = 0; jj + 1 < R; ++jj)
+          for (int k = 0; k + 1 < nz; ++k) {
+            // Node rows of corners (c >> 1) = dy + 2 dz.
+            const std::size_t q[4] = {
+                std::size_t(jj * nz + k) * L, std::size_t((jj + 1) * nz + k) * L,
+                std::size_t(jj * nz + k + 1) * L, std::size_t((jj + 1) * nz + k + 1) * L};
+            for (int parity = 0; parity < 2; ++parity) {
+              const int i_first = (parity - (j0 + jj) - k) & 1;
+              for (int g = 0; g < groups; ++g) {
+                // Cubes i_first + 2 (g kLanes + lane): their even corners
+                // are the even columns from `col`, their odd ones the odd.
+                const std::size_t col = std::size_t(i_first + 2 * g * kLanes);
+                vf rel[8][3];
+                for (int p = 0; p < 4; ++p)
+                  for (int r = 0; r < 3; ++r) {
+                    const float* src = pos.data() + r * plane + q[p] + col;
+                    const vf lo = load(src), hi = load(src + kLanes);
+                    rel[2 * p][r] = even_lanes(lo, hi, Lanes{});
+                    rel[2 * p + 1][r] = odd_lanes(lo, hi, Lanes{});
+                  }
+                for (int r = 0; r < 3; ++r) {
+                  const vf base = rel[0][r];
+                  for (int c = 0; c < 8; ++c) rel[c][r] = (rel[c][r] - base) + offset[c][r];
+                }
+                const vi live = lane < (half - g * kLanes);
+                vf force[8][3] = {};
+                const vi bad = tets_of_cubes(s.local[parity], s.dm_inv[parity], s.volume[parity],
+                                             s.mu, s.K, rel, live, force);
+                for (int l = 0; l < kLanes; ++l) inverted -= bad[l];
+                for (int p = 0; p < 4; ++p)
+                  for (int r = 0; r < 3; ++r) {
+                    float* dst = frc.data() + r * plane + q[p] + col;
+                    const vf e = force[2 * p][r], o = force[2 * p + 1][r];
+                    store(dst, load(dst) + interleave_from<0>(e, o, Lanes{}));
+                    store(dst + kLanes,
+                          load(dst + kLanes) + interleave_from<kLanes / 2>(e, o, Lanes{}));
+                  }
+              }
+            }
+          }
+        // The slab's forces into f; the periodic copy's onto node 0. Even
+        // slabs reach every row first, odd ones only their inner rows
+        // first: those rows may be overwritten when f is not to be added to.
+        for (int jj = 0; jj < R; ++jj) {
+          const int j = (j0 + jj) % ny;
+          const bool first_touch =
+              mode == ForceMode::kAssign && (phase == 0 || (jj > 0 && jj < R - 1));
+          for (int k = 0; k < nz; ++k) {
+            double* fr = f + 3 * (std::size_t(k) * ny + j) * nx;
+            const float* X = frc.data() + std::size_t(jj * nz + k) * L;
+            const float *Y = X + plane, *Z = X + 2 * plane;
+            if (first_touch)
+              for (int i = 0; i < nx; ++i) {
+                fr[3 * i] = double(X[i]);
+                fr[3 * i + 1] = double(Y[i]);
+                fr[3 * i + 2] = double(Z[i]);
+              }
+            else
+              for (int i = 0; i < nx; ++i) {
+                fr[3 * i] += double(X[i]);
+                fr[3 * i + 1] += double(Y[i]);
+                fr[3 * i + 2] += double(Z[i]);
+              }
+            fr[0] += double(X[nx]);
+            fr[1] += double(Y[nx]);
+            fr[2] += double(Z[nx]);
+          }
+        }
+      }
+    }
+  }
+  return inverted;
+}
+
+}  // namespace sulci

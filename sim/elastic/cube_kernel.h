@@ -1,0 +1,53 @@
+#pragma once
+/// @file cube_kernel.h
+/// The fast elastic force pass of the rectangular lattice: the five
+/// tetrahedra of a cube are evaluated together from its eight corners, one
+/// cube of one parity along a row per vector lane (sim/elastic/cube_force_batch.h), in
+/// single precision. A thread copies a slab of node rows into float
+/// structure-of-arrays rows (offsets from the lattice, so small numbers keep
+/// their precision), so a cube's corners are the even and odd columns of
+/// four rows; its forces gather the same way and are added to the double
+/// force array. Cubes of one parity share the five reference shapes, so no
+/// per-element data is stored or streamed. Slabs run even then odd: slabs
+/// running at once share no node, and each node's additions come in one
+/// order for any thread count.
+///
+/// Forces only: energies and diagnostics keep the double-precision
+/// reference pass (sim/elastic/elastic_forces.h). No viscosity (eta must be 0).
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/elastic/cube_force_batch.h"
+#include "sim/elastic/elastic_forces.h"
+#include "sim/mesh/tet_mesh.h"
+
+namespace sulci {
+
+class CubeKernel {
+ public:
+  /// Precomputes the corners of every cube of a "rect" mesh (throws
+  /// std::invalid_argument for any other layout).
+  explicit CubeKernel(const TetMesh& mesh);
+
+  /// Take the grown shapes and material (after every change of stretch or material).
+  void set_shapes(const GrownShapes& shapes, const NeoHookean& material);
+
+  /// Adds the elastic forces at positions x to f; returns the number of
+  /// inverted elements (which get no force).
+  std::int64_t add_forces(const double* x, double* f) const;
+
+  /// As add_forces, but overwrites f (no need to clear it first).
+  std::int64_t set_forces(const double* x, double* f) const;
+
+  /// Bytes the kernel keeps per tetrahedron.
+  double bytes_per_tet() const;
+
+ private:
+  const TetMesh& mesh_;
+  CubeLattice lattice_;
+  CubeShapes shapes_;
+};
+
+}  // namespace sulci

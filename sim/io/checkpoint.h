@@ -1,0 +1,46 @@
+#pragma once
+/// @file checkpoint.h
+/// Versioned binary checkpoints: the scenario (as JSON) and the evolving
+/// state, guarded by a checksum, written atomically.
+///
+/// Layout (little-endian): "SULCICKP", u32 version, u32 0, u64 payload size,
+/// payload, u64 FNV-1a checksum of the payload. The payload holds the
+/// scenario JSON, step, time, lambda_x, lambda_y, dt_scale, recoveries, the
+/// FIRE state, the protocol's stage, steps in it and mold flag (version 2), then positions and velocities as float64.
+
+#include <stdexcept>
+#include <string>
+
+#include "sim/scenario/scenario.h"
+#include "sim/dynamics/simulation.h"
+
+namespace sulci {
+
+inline constexpr unsigned kCheckpointVersion = 2;
+
+/// A checkpoint that cannot be read: the message says why (missing,
+/// truncated, corrupt, other version).
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a checkpoint holds.
+struct Checkpoint {
+  Scenario scenario;
+  DynamicState state;
+};
+
+/// Serialise to the file format's bytes.
+std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state);
+
+/// Parse bytes; `origin` names the source in errors. Throws CheckpointError.
+Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin);
+
+/// Write a simulation's checkpoint atomically (throws OutputError).
+void save_checkpoint(const std::string& path, const Simulation& sim);
+
+/// Read a checkpoint file (throws CheckpointError).
+Checkpoint load_checkpoint(const std::string& path);
+
+}  // namespace sulci

@@ -1,0 +1,157 @@
+#include "sim/protocol/protocol_runner.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "sim/dynamics/simulation.h"
+
+namespace sulci {
+
+double ProtocolPoint::measure() const { return lambda_x * std::sqrt(lambda_y); }
+
+double lambda_y_for_ratio(double lambda_x, double ratio) { return 1.0 + ratio * (lambda_x - 1.0); }
+
+namespace {
+
+// Increments of fixed size from `from` towards `to`, the last one landing on `to`.
+void add_ramp(std::vector<ProtocolStage>& out, double from, double to, const ProtocolSpec& p) {
+  double l = from;
+  while (std::abs(to - l) > 1e-12) {
+    l = std::abs(to - l) <= p.increment * (1 + 1e-9) ? to : l + std::copysign(p.increment, to - l);
+    out.push_back({l < from ? "load" : "unload", l, lambda_y_for_ratio(l, p.strain_ratio), false, false,
+                   p.max_steps, 0, p.tolerance});
+    from = l;
+  }
+}
+
+}  // namespace
+
+std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
+  const ProtocolSpec& p = s.protocol;
+  const double l0 = s.load.lambda_x;
+  std::vector<ProtocolStage> st;
+  if (p.kind == "steps") {
+    st.push_back({"hold", l0, s.load.lambda_y, false, false, std::numeric_limits<std::int64_t>::max(), 0,
+                  s.run.tolerance});
+  } else if (p.kind == "relax") {
+    st.push_back({"relax", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
+  } else if (p.kind == "ramp" || p.kind == "cycle") {
+    const double ly0 = lambda_y_for_ratio(l0, p.strain_ratio);
+    if (!(ly0 > 0.0))
+      throw ScenarioError("protocol.strain_ratio = " + std::to_string(p.strain_ratio) +
+                          " makes lambda_y <= 0 at load.lambda_x; allowed: lambda_y = 1 + ratio (lambda_x - 1) > 0");
+    const bool cycle = p.kind == "cycle";
+    if (!cycle && std::abs(p.target - l0) < 1e-12)
+      throw ScenarioError("protocol.target = load.lambda_x: the ramp goes nowhere; allowed: any other lambda_x");
+    if (cycle && !(p.turn < l0 && p.target > p.turn))
+      throw ScenarioError("a cycle loads from load.lambda_x down to protocol.turn, then unloads up to "
+                          "protocol.target; allowed: protocol.turn < load.lambda_x and protocol.target > "
+                          "protocol.turn");
+    st.push_back({cycle ? "load" : "relax", l0, ly0, false, false, p.max_steps, 0, p.tolerance});
+    if (!cycle) {
+      // A ramp from a freshly perturbed layer: time for its sulci to form.
+      st.back().min_steps = p.hold_steps;
+      st.back().cap = std::max(p.max_steps, p.hold_steps);
+    }
+    if (cycle) {
+      // Quasistatic loading relaxes the noise away and keeps the layer flat
+      // past the Biot point; the turn seeds it again and holds long enough
+      // for sulci to grow.
+      add_ramp(st, l0, p.turn, p);
+      st.back().min_steps = p.hold_steps;
+      st.back().perturb = true;
+      st.back().cap = std::max(p.max_steps, p.hold_steps);
+      add_ramp(st, p.turn, p.target, p);
+    } else {
+      add_ramp(st, l0, p.target, p);
+    }
+  } else if (p.kind == "mold") {
+    st.push_back({"mold", l0, s.load.lambda_y, true, true, p.mold_steps, 0, 0.0});
+    st.push_back({"release", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
+  }
+  return st;
+}
+
+ProtocolRunner::ProtocolRunner(Simulation& sim, Start start) : stages_(protocol_stages(sim.scenario())) {
+  if (start == Start::kNow) {
+    begin_stage(sim, 0);
+    return;
+  }
+  if (sim.step_count() == 0 && sim.state().protocol_stage == 0) {
+    const ProtocolStage& first = stages_.front();
+    const bool moved = first.lambda_x != sim.state().lambda_x || first.lambda_y != sim.state().lambda_y;
+    begin_stage(sim, 0);
+    // A fresh layer starts in the homogeneous state of the first stage.
+    if (moved) sim.reset_homogeneous(true);
+  }
+}
+
+void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
+  sim.set_protocol_progress(stage, 0);
+  if (stage >= std::int64_t(stages_.size())) {
+    if (sim.mold()) sim.release_mold();
+    return;
+  }
+  const ProtocolStage& s = stages_[std::size_t(stage)];
+  if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) sim.set_stretch(s.lambda_x, s.lambda_y);
+  if (s.perturb) sim.add_perturbation();
+  if (s.mold && !sim.mold()) {
+    sim.set_mold_depth(0.0);
+    sim.press_mold();
+  }
+  if (!s.mold && sim.mold()) sim.release_mold();
+}
+
+bool ProtocolRunner::done(const Simulation& sim) const {
+  return sim.state().protocol_stage >= std::int64_t(stages_.size());
+}
+
+bool ProtocolRunner::after_step(Simulation& sim, double residual) {
+  if (done(sim)) return false;
+  const std::int64_t stage = sim.state().protocol_stage;
+  // A rollback may have returned to an earlier stage.
+  while (!points_.empty() && points_.back().stage >= stage) points_.pop_back();
+  const std::int64_t steps = sim.state().protocol_stage_steps + 1;
+  sim.set_protocol_progress(stage, steps);
+  const ProtocolStage& s = stages_[std::size_t(stage)];
+  // The mold's ridges go down over the first half of its stage, then hold.
+  if (s.mold) sim.set_mold_depth(std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
+  const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
+  if (!relaxed && steps < s.cap) return false;
+  const Diagnostics d = sim.diagnostics();
+  ProtocolPoint p;
+  p.stage = stage;
+  p.step = d.step;
+  p.phase = s.phase;
+  p.lambda_x = d.lambda_x;
+  p.lambda_y = d.lambda_y;
+  p.energy = d.energy;
+  p.energy_ref = d.energy_ref;
+  p.residual = d.residual;
+  p.contacts = d.contacts;
+  p.sulci = d.sulci;
+  p.steps = steps;
+  p.relaxed = relaxed;
+  points_.push_back(p);
+  begin_stage(sim, stage + 1);
+  return true;
+}
+
+std::string ProtocolRunner::csv_header() {
+  return "step,stage,phase,lambda_x,lambda_y,lambda_x_sqrt_lambda_y,energy_ratio,energy,energy_ref,residual,"
+         "contacts,sulci_I,sulci_Y,networks,junctions,steps,relaxed";
+}
+
+std::string ProtocolRunner::format_point(const ProtocolPoint& p) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%d",
+                static_cast<long long>(p.step), static_cast<long long>(p.stage), p.phase.c_str(), p.lambda_x,
+                p.lambda_y, p.measure(), p.energy / p.energy_ref, p.energy, p.energy_ref, p.residual,
+                static_cast<long long>(p.contacts), p.sulci.I, p.sulci.Y, p.sulci.networks, p.sulci.junctions,
+                static_cast<long long>(p.steps), p.relaxed ? 1 : 0);
+  return buf;
+}
+
+}  // namespace sulci

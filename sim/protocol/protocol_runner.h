@@ -1,0 +1,85 @@
+#pragma once
+/// @file protocol_runner.h
+/// The paper's protocols as a list of stages run one after another on a
+/// Simulation: relax at fixed stretch, quasistatic ramps and load/unload
+/// cycles holding eps_y/eps_x, and pressing then releasing the mold.
+/// Where the run stands (stage, steps in it, mold pressed) lives in the
+/// simulation's DynamicState, so checkpoints and fault rollbacks carry it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario.h"
+#include "sim/analysis/sulcus_analysis.h"
+
+namespace sulci {
+
+class Simulation;
+struct Diagnostics;
+
+/// One stage of a protocol.
+struct ProtocolStage {
+  std::string phase;  ///< "hold", "relax", "load", "unload", "mold" or "release"
+  double lambda_x = 1.0, lambda_y = 1.0;
+  bool mold = false;   ///< the mold is pressed during the stage
+  bool fixed = false;  ///< runs exactly `cap` steps instead of until relaxed
+  std::int64_t cap = 0;      ///< step cap (or the steps of a fixed stage)
+  std::int64_t min_steps = 0;  ///< not relaxed before this many steps (time for sulci to form)
+  double tolerance = 0.0;    ///< relaxed once the residual is below it (0: never)
+  bool perturb = false;      ///< the scenario's perturbation is added as the stage begins
+};
+
+/// The state at the end of a stage.
+struct ProtocolPoint {
+  std::int64_t stage = 0, step = 0;
+  std::string phase;
+  double lambda_x = 1.0, lambda_y = 1.0;
+  double energy = 0.0, energy_ref = 0.0, residual = 0.0;
+  std::int64_t contacts = 0;
+  SulcusCounts sulci;
+  std::int64_t steps = 0;  ///< steps the stage took
+  bool relaxed = false;    ///< false when the cap ended it
+  /// The paper's threshold measure lambda_x sqrt(lambda_y).
+  double measure() const;
+};
+
+/// The stretch lambda_y that keeps eps_y / eps_x = ratio at lambda_x.
+double lambda_y_for_ratio(double lambda_x, double ratio);
+
+/// The stages of the scenario's protocol. Throws ScenarioError for a ramp
+/// or cycle that goes nowhere.
+std::vector<ProtocolStage> protocol_stages(const Scenario& s);
+
+class ProtocolRunner {
+ public:
+  /// kResume: a fresh simulation (step 0) starts the first stage; one
+  /// restored from a checkpoint carries on where it was. kNow: the first
+  /// stage starts from the current state (a protocol begun in the window).
+  enum class Start { kResume, kNow };
+
+  /// Runs sim.scenario()'s protocol.
+  explicit ProtocolRunner(Simulation& sim, Start start = Start::kResume);
+
+  /// Call after each step with its residual. Returns true when a stage
+  /// ended: its point is points().back() and the next stage has begun.
+  bool after_step(Simulation& sim, double residual);
+
+  bool done(const Simulation& sim) const;
+  const std::vector<ProtocolStage>& stages() const { return stages_; }
+  /// Points of the stages ended since construction (after a rollback, those
+  /// of stages that will run again are dropped).
+  const std::vector<ProtocolPoint>& points() const { return points_; }
+
+  /// protocol.csv's header and rows.
+  static std::string csv_header();
+  static std::string format_point(const ProtocolPoint& p);
+
+ private:
+  void begin_stage(Simulation& sim, std::int64_t stage);
+
+  std::vector<ProtocolStage> stages_;
+  std::vector<ProtocolPoint> points_;
+};
+
+}  // namespace sulci

@@ -1,0 +1,135 @@
+// The fast cube kernel against the double-precision reference pass.
+#include "sim/elastic/cube_kernel.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sim/core/random.h"
+#include "sim/dynamics/simulation.h"
+#include "tests/sim/test_scenarios.h"
+#include "tests/sim/thread_runs.h"
+
+namespace sulci {
+namespace {
+
+struct Case {
+  TetMesh mesh;
+  GrownShapes shapes;
+  std::vector<double> x;
+};
+
+// A rough layer at the stretches given, every node moved up to `noise`.
+Case rough_layer(int nx, int ny, int nz, double lx, double ly, double noise, double box_x = 0.0,
+                 double box_y = 0.0) {
+  Case c{build_rect_lattice(nx, ny, nz, 1.0, box_x, box_y), {}, {}};
+  c.shapes = grow_shapes(c.mesh, Eigen::Vector3d(1.0 / lx, 1.0 / ly, 1.0));
+  c.x = c.mesh.rest;
+  SplitMix64 rng(7);
+  for (std::size_t n = 3 * std::size_t(c.mesh.first_free_node()); n < c.x.size(); ++n)
+    c.x[n] += noise * rng.symmetric();
+  return c;
+}
+
+// Small and wide rows (partly filled vectors, several per row), a box that
+// is not nx by ny, and one far from the origin (float offsets keep precision).
+struct Layout {
+  int nx, ny, nz;
+  double box_x, box_y;
+};
+constexpr Layout kLayouts[] = {
+    {8, 6, 5, 0.0, 0.0}, {34, 10, 6, 0.0, 0.0}, {20, 8, 4, 30.0, 6.0}, {96, 4, 4, 0.0, 0.0}};
+
+TEST(CubeKernel, ForcesMatchTheReferencePassToSinglePrecision) {
+  for (const Layout& lay : kLayouts)
+    for (auto [lx, ly, noise] : {std::tuple{0.54, 0.54, 0.2}, {0.8, 0.6, 0.2}, {1.0, 1.0, 0.05}}) {
+      Case c = rough_layer(lay.nx, lay.ny, lay.nz, lx, ly, noise, lay.box_x, lay.box_y);
+      const NeoHookean mat{1.0, 30.0};
+      std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
+      ElasticParams params{mat, 0.0};
+      const auto inv_ref = add_elastic_forces(c.mesh, c.shapes, params, c.x.data(), nullptr,
+                                              ref.data(), nullptr, nullptr);
+      CubeKernel kernel(c.mesh);
+      kernel.set_shapes(c.shapes, mat);
+      const auto inv_fast = kernel.add_forces(c.x.data(), fast.data());
+      EXPECT_EQ(inv_fast, inv_ref);
+      double scale = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < ref.size(); ++i) scale = std::max(scale, std::abs(ref[i]));
+      for (std::size_t i = 0; i < ref.size(); ++i)
+        worst = std::max(worst, std::abs(fast[i] - ref[i]));
+      EXPECT_GT(scale, 1.0);
+      EXPECT_LT(worst, 5e-6 * scale)
+          << lay.nx << " x " << lay.ny << " x " << lay.nz << ", lambda " << lx << "," << ly;
+    }
+}
+
+TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
+  Case c = rough_layer(6, 6, 4, 0.8, 0.8, 0.0);
+  const int n = c.mesh.node_index(2, 2, 2);
+  c.x[3 * std::size_t(n) + 2] -= 2.5;  // through the layer below
+  const NeoHookean mat{1.0, 30.0};
+  std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
+  const auto inv_ref = add_elastic_forces(c.mesh, c.shapes, ElasticParams{mat, 0.0}, c.x.data(),
+                                          nullptr, ref.data(), nullptr, nullptr);
+  CubeKernel kernel(c.mesh);
+  kernel.set_shapes(c.shapes, mat);
+  EXPECT_GT(inv_ref, 0);
+  EXPECT_EQ(kernel.add_forces(c.x.data(), fast.data()), inv_ref);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < ref.size(); ++i) worst = std::max(worst, std::abs(fast[i] - ref[i]));
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(CubeKernel, OneAndTwoThreadsGiveBitIdenticalRuns) {
+  Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
+  s.dynamics.kernel = "fast";
+  const auto a = testing::run_with_threads(s, 1, 200).state.x,
+             b = testing::run_with_threads(s, 2, 200).state.x;
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+TEST(CubeKernel, FastRunsFollowTheReferenceAndRelaxToTheSameEnergy) {
+  Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
+  Scenario f = s;
+  f.dynamics.kernel = "fast";
+  Simulation a(s), b(f);
+  a.advance(2000);
+  b.advance(2000);
+  const Diagnostics da = a.diagnostics(), db = b.diagnostics();
+  EXPECT_NEAR(db.energy / db.energy_ref, da.energy / da.energy_ref, 1e-6);
+  EXPECT_NEAR(db.energy / db.energy_ref, 1.0, 1e-4);
+}
+
+TEST(CubeKernel, RefusedWhereItDoesNotApply) {
+  Scenario s = testing::small_layer(9, 6, 4, 0.8, 0.0);
+  s.mesh.kind = "hex";
+  s.dynamics.kernel = "fast";
+  EXPECT_THROW(validate(s), ScenarioError);
+  Scenario v = testing::small_layer(8, 8, 4, 0.8, 0.0);
+  v.dynamics.kernel = "fast";
+  v.material.eta = 0.1;
+  EXPECT_THROW(validate(v), ScenarioError);
+  EXPECT_THROW(CubeKernel(build_hex_prism_lattice(9, 6, 3, 1.0)), std::invalid_argument);
+}
+
+TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
+  Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.0);
+  s.dynamics.kernel = "auto";
+  Simulation rect(s);
+  EXPECT_TRUE(rect.uses_fast_kernel());
+  s.material.eta = 0.1;
+  rect.update_parameters(s);  // viscosity on: the reference pass
+  EXPECT_FALSE(rect.uses_fast_kernel());
+  Scenario h = testing::small_layer(9, 6, 4, 0.8, 0.0);
+  h.mesh.kind = "hex";
+  h.dynamics.kernel = "auto";
+  EXPECT_FALSE(Simulation(h).uses_fast_kernel());
+  s.dynamics.kernel = "reference";
+  s.material.eta = 0.0;
+  EXPECT_FALSE(Simulation(s).uses_fast_kernel());
+}
+
+}  // namespace
+}  // namespace sulci

@@ -1,0 +1,108 @@
+#include "sim/io/checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "common/atomic_file.h"
+#include "tests/sim/test_scenarios.h"
+
+namespace sulci {
+namespace {
+
+using testing::small_layer;
+
+std::string expect_refused(const std::string& bytes) {
+  try {
+    decode_checkpoint(bytes, "test.ckpt");
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "a damaged checkpoint was accepted";
+  return "";
+}
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  CheckpointTest() : sim(small_layer(8, 6, 4, 0.6, 0.01)) {
+    sim.set_stretch(0.61, 0.58);
+    sim.advance(37);
+    bytes = encode_checkpoint(sim.scenario(), sim.state());
+  }
+  Simulation sim;
+  std::string bytes;
+};
+
+TEST_F(CheckpointTest, RoundTripIsBitExact) {
+  const Checkpoint c = decode_checkpoint(bytes, "test.ckpt");
+  EXPECT_EQ(to_json(c.scenario), to_json(sim.scenario()));
+  EXPECT_EQ(c.state.step, 37);
+  EXPECT_EQ(c.state.time, sim.state().time);
+  EXPECT_EQ(c.state.lambda_x, 0.61);
+  EXPECT_EQ(c.state.lambda_y, 0.58);
+  ASSERT_EQ(c.state.x.size(), sim.state().x.size());
+  EXPECT_EQ(std::memcmp(c.state.x.data(), sim.state().x.data(), c.state.x.size() * 8), 0);
+  EXPECT_EQ(std::memcmp(c.state.v.data(), sim.state().v.data(), c.state.v.size() * 8), 0);
+}
+
+TEST_F(CheckpointTest, ResumingGivesTheSameTrajectoryAsRunningOn) {
+  Simulation resumed(decode_checkpoint(bytes, "test.ckpt").scenario);
+  resumed.restore(decode_checkpoint(bytes, "test.ckpt").state);
+  sim.advance(50);
+  resumed.advance(50);
+  EXPECT_EQ(std::memcmp(sim.state().x.data(), resumed.state().x.data(), sim.state().x.size() * 8), 0);
+  EXPECT_EQ(sim.diagnostics().energy, resumed.diagnostics().energy);
+}
+
+TEST_F(CheckpointTest, TruncatedFileIsRefused) {
+  for (std::size_t keep : {bytes.size() - 1, bytes.size() - 100, std::size_t(30), std::size_t(5)}) {
+    const std::string msg = expect_refused(bytes.substr(0, keep));
+    EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("not a Sulci") != std::string::npos)
+        << msg;
+  }
+  EXPECT_NE(expect_refused(bytes.substr(0, bytes.size() - 9)).find("truncated"), std::string::npos);
+}
+
+TEST_F(CheckpointTest, CorruptByteIsRefusedByTheChecksum) {
+  for (std::size_t at : {std::size_t(40), bytes.size() / 2, bytes.size() - 20}) {
+    std::string bad = bytes;
+    bad[at] = char(bad[at] ^ 0x10);
+    EXPECT_NE(expect_refused(bad).find("corrupt"), std::string::npos) << "byte " << at;
+  }
+}
+
+TEST_F(CheckpointTest, OtherVersionAndOtherFormatAreRefused) {
+  std::string other = bytes;
+  other[8] = 7;
+  EXPECT_NE(expect_refused(other).find("version 7"), std::string::npos);
+  EXPECT_NE(expect_refused("hello world, this is not a checkpoint at all").find("not a Sulci"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(bytes + "xx").find("trailing"), std::string::npos);
+}
+
+TEST_F(CheckpointTest, FileRoundTripAndMissingFile) {
+  const std::string path = ::testing::TempDir() + "/sulci_ckpt_test.ckpt";
+  save_checkpoint(path, sim);
+  const Checkpoint c = load_checkpoint(path);
+  EXPECT_EQ(c.state.x, sim.state().x);
+  std::filesystem::remove(path);
+  EXPECT_THROW(load_checkpoint(path), CheckpointError);
+}
+
+TEST(AtomicFile, UnwritableFolderIsReportedAndOldFileKept) {
+  EXPECT_THROW(write_file_atomically("/nonexistent-folder/x.csv", "a"), OutputError);
+  const std::string path = ::testing::TempDir() + "/sulci_atomic_test.txt";
+  write_file_atomically(path, "first");
+  write_file_atomically(path, "second");
+  std::ifstream in(path);
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "second");
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace sulci

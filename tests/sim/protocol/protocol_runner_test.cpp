@@ -1,0 +1,203 @@
+// The protocols: the stages they expand into, what a run of them produces,
+// and that a checkpoint taken mid-protocol resumes exactly.
+#include "sim/protocol/protocol_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "sim/io/checkpoint.h"
+#include "sim/dynamics/simulation.h"
+#include "tests/sim/test_scenarios.h"
+
+namespace sulci {
+namespace {
+
+Scenario ramp_scenario(double from, double to, double increment, double ratio) {
+  Scenario s = testing::small_layer(8, 8, 4, from, 0.0);
+  s.protocol.kind = "ramp";
+  s.protocol.target = to;
+  s.protocol.increment = increment;
+  s.protocol.strain_ratio = ratio;
+  s.protocol.tolerance = 1e-6;
+  s.protocol.max_steps = 5000;
+  s.run.steps = 1000000;
+  return s;
+}
+
+std::vector<ProtocolPoint> run_to_end(Simulation& sim, ProtocolRunner& p) {
+  while (!p.done(sim)) p.after_step(sim, sim.advance(1));
+  return p.points();
+}
+
+TEST(ProtocolStages, RampHasMonotoneLambdaInTheRequestedIncrementsOnTheStrainRatioLine) {
+  const auto st = protocol_stages(ramp_scenario(0.6, 0.7, 0.03, 0.5));
+  ASSERT_EQ(st.size(), 5u);  // relax at 0.60, then 0.63, 0.66, 0.69 and the target 0.70
+  const double expect[] = {0.6, 0.63, 0.66, 0.69, 0.7};
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    EXPECT_NEAR(st[i].lambda_x, expect[i], 1e-12);
+    EXPECT_NEAR(st[i].lambda_y, 1.0 + 0.5 * (st[i].lambda_x - 1.0), 1e-12);
+    EXPECT_EQ(st[i].phase, i == 0 ? "relax" : "unload");
+    EXPECT_FALSE(st[i].mold);
+  }
+}
+
+TEST(ProtocolStages, CycleLoadsToTheTurnThenUnloads) {
+  Scenario s = ramp_scenario(0.8, 0.8, 0.05, 1.0);
+  s.protocol.kind = "cycle";
+  s.protocol.turn = 0.6;
+  const auto st = protocol_stages(s);
+  const double expect[] = {0.8, 0.75, 0.7, 0.65, 0.6, 0.65, 0.7, 0.75, 0.8};
+  ASSERT_EQ(st.size(), 9u);
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    EXPECT_NEAR(st[i].lambda_x, expect[i], 1e-12);
+    EXPECT_EQ(st[i].phase, i <= 4 ? "load" : "unload") << i;
+  }
+}
+
+TEST(ProtocolStages, MoldPressesForItsStepsThenReleases) {
+  Scenario s = testing::small_layer(8, 8, 4, 0.54, 0.0);
+  s.protocol.kind = "mold";
+  s.mold.pattern = "hex";
+  s.protocol.mold_steps = 77;
+  const auto st = protocol_stages(s);
+  ASSERT_EQ(st.size(), 2u);
+  EXPECT_TRUE(st[0].mold && st[0].fixed);
+  EXPECT_EQ(st[0].cap, 77);
+  EXPECT_FALSE(st[1].mold);
+  EXPECT_EQ(st[1].phase, "release");
+}
+
+TEST(ProtocolStages, RampsThatGoNowhereAreRefusedWithTheReason) {
+  Scenario s = ramp_scenario(0.7, 0.7, 0.01, 1.0);
+  EXPECT_THROW(protocol_stages(s), ScenarioError);
+  s.protocol.kind = "cycle";
+  s.protocol.turn = 0.8;  // above the start: nothing to load
+  try {
+    protocol_stages(s);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("protocol.turn"), std::string::npos);
+  }
+}
+
+TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
+  Simulation sim(ramp_scenario(0.8, 0.7, 0.02, 0.5));
+  ProtocolRunner p(sim);
+  const auto pts = run_to_end(sim, p);
+  ASSERT_EQ(pts.size(), 6u);  // 0.80, 0.78, ..., 0.70
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_NEAR(pts[i].lambda_x, 0.8 - 0.02 * double(i), 1e-12);
+    EXPECT_NEAR(pts[i].lambda_y, 1.0 + 0.5 * (pts[i].lambda_x - 1.0), 1e-12);
+    EXPECT_NEAR(pts[i].measure(), pts[i].lambda_x * std::sqrt(pts[i].lambda_y), 1e-15);
+    EXPECT_TRUE(pts[i].relaxed);
+    EXPECT_LT(pts[i].residual, 2e-6);
+    EXPECT_NEAR(pts[i].energy / pts[i].energy_ref, 1.0, 1e-6) << "a flat layer stays homogeneous";
+    if (i > 0) {
+      EXPECT_GT(pts[i].step, pts[i - 1].step);
+    }
+  }
+  // The CSV row carries the same numbers.
+  const std::string row = ProtocolRunner::format_point(pts[2]);
+  EXPECT_EQ(row.substr(0, row.find(',')), std::to_string(pts[2].step));
+  EXPECT_NE(row.find(",load,0.76"), std::string::npos) << row;
+}
+
+// The supplement's hysteresis: loaded quasistatically from flat, the layer
+// stays smooth past the Biot point; once sulci have formed at the turn,
+// unloading keeps them where loading found none, at lower energy, until
+// they unfold and both branches are flat again. A 24 x 24 x 7 layer relaxed
+// by FIRE. (Close to unfolding this coarse layer's sulci are metastable
+// above U_ref, so the comparison stops at lambda = 0.6.)
+TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
+  Scenario s = testing::small_layer(24, 24, 7, 0.8, 2e-2);
+  s.dynamics.integrator = "fire";
+  s.protocol.kind = "cycle";
+  s.protocol.turn = 0.5;
+  s.protocol.target = 0.8;
+  s.protocol.increment = 0.03;
+  s.protocol.tolerance = 1e-3;
+  s.protocol.max_steps = 1000;
+  s.protocol.hold_steps = 2500;
+  s.run.steps = 1000000;
+  Simulation sim(s);
+  ProtocolRunner p(sim);
+  const auto pts = run_to_end(sim, p);
+  std::map<long, ProtocolPoint> load, unload;
+  for (const auto& q : pts) (q.phase == "load" ? load : unload)[std::lround(q.lambda_x * 1000)] = q;
+  ASSERT_EQ(load.size(), 11u);
+  ASSERT_EQ(unload.size(), 10u);
+  EXPECT_GT(load[500].contacts, 0) << "sulci at the turn";
+  int kept = 0;
+  for (const auto& [l, u] : unload) {
+    const ProtocolPoint& d = load.at(l);
+    if (l <= 600) {
+      EXPECT_EQ(d.contacts, 0) << "loading stays flat at lambda " << double(l) / 1000.0;
+      EXPECT_GT(u.contacts, 0) << "unloading keeps its sulci at lambda " << double(l) / 1000.0;
+      EXPECT_LT(u.energy / u.energy_ref, d.energy / d.energy_ref - 0.005) << double(l) / 1000.0;
+      ++kept;
+    }
+    if (l >= 710) {
+      EXPECT_EQ(u.contacts, 0) << "unfolded by lambda " << double(l) / 1000.0;
+      EXPECT_NEAR(u.energy / u.energy_ref, d.energy / d.energy_ref, 1e-5) << double(l) / 1000.0;
+    }
+  }
+  EXPECT_EQ(kept, 3);  // 0.53, 0.56, 0.59
+}
+
+TEST(ProtocolRunner, CheckpointTakenMidProtocolResumesBitExactly) {
+  Scenario s = ramp_scenario(0.62, 0.56, 0.02, 1.0);
+  s.perturbation.amplitude = 0.05;
+  s.protocol.max_steps = 60;
+  s.protocol.tolerance = 1e-9;  // every stage runs to its cap
+  Simulation a(s);
+  ProtocolRunner pa(a);
+  const auto straight = run_to_end(a, pa);
+  ASSERT_EQ(straight.size(), 4u);
+
+  Simulation b(s);
+  ProtocolRunner pb(b);
+  for (int i = 0; i < 130; ++i) pb.after_step(b, b.advance(1));
+  ASSERT_EQ(b.state().protocol_stage, 2);
+  const Checkpoint c = decode_checkpoint(encode_checkpoint(b.scenario(), b.state()), "memory");
+  EXPECT_EQ(c.state.protocol_stage, 2);
+  EXPECT_EQ(c.state.protocol_stage_steps, 10);
+  Simulation r(c.scenario);
+  r.restore(c.state);
+  ProtocolRunner pr(r);
+  const auto rest = run_to_end(r, pr);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(rest.back().step, straight.back().step);
+  EXPECT_EQ(rest.back().energy, straight.back().energy);
+  EXPECT_EQ(std::memcmp(r.state().x.data(), a.state().x.data(), a.state().x.size() * sizeof(double)), 0);
+}
+
+TEST(ProtocolRunner, MoldIsPressedDuringItsStageAndLiftedAfter) {
+  Scenario s = testing::small_layer(16, 16, 5, 0.54, 0.0);
+  s.protocol.kind = "mold";
+  s.mold.pattern = "square";
+  s.protocol.mold_steps = 30;
+  s.protocol.max_steps = 20;
+  Simulation sim(s);
+  ProtocolRunner p(sim);
+  ASSERT_NE(sim.mold(), nullptr);
+  EXPECT_TRUE(sim.state().mold_pressed);
+  for (int i = 0; i < 29; ++i) p.after_step(sim, sim.advance(1));
+  EXPECT_NE(sim.mold(), nullptr);
+  EXPECT_GT(sim.diagnostics().mold_energy, 0.0) << "the ridges press into the surface";
+  p.after_step(sim, sim.advance(1));
+  EXPECT_EQ(sim.mold(), nullptr);
+  EXPECT_FALSE(sim.state().mold_pressed);
+  // A checkpoint taken while pressed presses it again on restore.
+  Simulation pressed(s);
+  ProtocolRunner pp(pressed);
+  Simulation restored(s);
+  restored.release_mold();
+  restored.restore(pressed.state());
+  EXPECT_NE(restored.mold(), nullptr);
+}
+
+}  // namespace
+}  // namespace sulci

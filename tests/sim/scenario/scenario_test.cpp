@@ -1,0 +1,130 @@
+#include "sim/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/dynamics/simulation.h"
+
+namespace sulci {
+namespace {
+
+// The error for `json`, which must name every one of `words`.
+void expect_error(const std::string& json, std::initializer_list<const char*> words) {
+  try {
+    parse_scenario(json, "bad.json");
+    ADD_FAILURE() << "accepted: " << json;
+  } catch (const ScenarioError& e) {
+    const std::string msg = e.what();
+    for (const char* w : words) EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' missing in: " << msg;
+  }
+}
+
+TEST(Scenario, DefaultsAreThePapersFigure1Start) {
+  const Scenario s = parse_scenario("{}", "empty");
+  EXPECT_EQ(s.load.lambda_x, 0.54);
+  EXPECT_EQ(s.load.lambda_y, 0.54);
+  EXPECT_EQ(s.material.K, 30.0);
+  EXPECT_EQ(s.material.mu, 1.0);
+  EXPECT_EQ(s.dynamics.dt_factor, 1.0);
+  EXPECT_EQ(s.dynamics.gamma, 1.0);
+  EXPECT_EQ(s.perturbation.amplitude, 1e-3);
+  EXPECT_EQ(s.mesh.nx / (s.mesh.nz - 1), 8);
+}
+
+TEST(Scenario, KeysAreReadFromTheirSections) {
+  const Scenario s = parse_scenario(
+      R"({"mesh": {"nx": 10, "ny": 12, "nz": 4, "a": 0.5}, "material": {"K": 2, "eta": 0.1},
+          "load": {"lambda_x": 0.6, "lambda_y": 0.7}, "dynamics": {"dt_factor": 0.5, "gamma": 2},
+          "perturbation": {"amplitude": 0.01, "seed": 9}, "run": {"steps": 10, "tolerance": 1e-6},
+          "output": {"every": 5}})",
+      "ok.json");
+  EXPECT_EQ(s.mesh.nx, 10);
+  EXPECT_EQ(s.mesh.ny, 12);
+  EXPECT_EQ(s.mesh.a, 0.5);
+  EXPECT_EQ(s.material.K, 2.0);
+  EXPECT_EQ(s.load.lambda_y, 0.7);
+  EXPECT_EQ(s.dynamics.dt_factor, 0.5);
+  EXPECT_EQ(s.perturbation.seed, 9);
+  EXPECT_EQ(s.run.tolerance, 1e-6);
+  EXPECT_EQ(s.output.every, 5);
+}
+
+TEST(Scenario, EachInvalidValueNamesKeyValueAndRange) {
+  expect_error(R"({"load": {"lambda_x": 0}})", {"load.lambda_x", "= 0", "(0, 4]"});
+  expect_error(R"({"load": {"lambda_y": -0.5}})", {"load.lambda_y", "-0.5", "(0, 4]"});
+  expect_error(R"({"material": {"K": 0}})", {"material.K", "= 0", "(0,"});
+  expect_error(R"({"material": {"K": -3}})", {"material.K", "-3"});
+  expect_error(R"({"material": {"mu": "soft"}})", {"material.mu", "not a number"});
+  expect_error(R"({"mesh": {"nx": 7}})", {"mesh.nx", "7", "even"});
+  expect_error(R"({"mesh": {"ny": 2}})", {"mesh.ny", "[4, 4096]"});
+  expect_error(R"({"mesh": {"nz": 1}})", {"mesh.nz", "[2, 1024]"});
+  expect_error(R"({"mesh": {"nx": 9.5}})", {"mesh.nx", "not an integer"});
+  expect_error(R"({"mesh": {"kind": "triangle"}})", {"mesh.kind", "\"rect\""});
+  expect_error(R"({"dynamics": {"dt_factor": 20}})", {"dynamics.dt_factor", "20", "(0, 10]"});
+  expect_error(R"({"perturbation": {"amplitude": -1}})", {"perturbation.amplitude", "[0, 1]"});
+  expect_error(R"({"run": {"steps": -5}})", {"run.steps", "-5"});
+  expect_error(R"({"output": {"every": 0}})", {"output.every", "[1,"});
+  expect_error(R"({"mesh": {"nx": 4000, "ny": 4000, "nz": 100}})", {"nodes", "2e8"});
+}
+
+TEST(Scenario, UnknownKeysSectionsAndBadJsonAreRefused) {
+  expect_error(R"({"mesh": {"nq": 4}})", {"unknown key", "mesh.nq", "mesh.nx"});
+  expect_error(R"({"meshes": {}})", {"unknown section", "meshes"});
+  expect_error(R"({"mesh": 4})", {"mesh", "object"});
+  expect_error(R"({"mesh": {"nx": 4)", {"bad.json", "not valid JSON"});
+  expect_error(R"([1, 2])", {"top level"});
+  // Found by the scenario fuzzer: a number beyond double range.
+  expect_error(R"({"run": {"steps": 1e55555555555555535}})", {"bad.json", "not valid JSON", "overflow"});
+}
+
+TEST(Scenario, OverridesParseValidateAndRefuseNaN) {
+  Scenario s;
+  apply_override(s, "load.lambda_x=0.61");
+  apply_override(s, "mesh.nx=32");
+  EXPECT_EQ(s.load.lambda_x, 0.61);
+  EXPECT_EQ(s.mesh.nx, 32);
+  auto refused = [&](const std::string& a, const char* word) {
+    try {
+      apply_override(s, a);
+      ADD_FAILURE() << "accepted " << a;
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  refused("load.lambda_x=nan", "load.lambda_x");
+  refused("material.K=-1", "material.K");
+  refused("material.K=1e999", "material.K");
+  refused("mesh.nx=31", "even");
+  refused("load.lambda=0.5", "unknown key");
+  refused("lambda_x", "section.key=value");
+  EXPECT_EQ(s.load.lambda_x, 0.61) << "a refused override must not change the scenario";
+}
+
+TEST(Scenario, JsonRoundTripKeepsEveryKey) {
+  Scenario s;
+  apply_override(s, "material.K=2.5");
+  apply_override(s, "perturbation.seed=123456789");
+  apply_override(s, "load.lambda_y=0.71");
+  const Scenario back = parse_scenario(to_json(s), "roundtrip");
+  EXPECT_EQ(to_json(back), to_json(s));
+  EXPECT_EQ(back.material.K, 2.5);
+  EXPECT_EQ(back.perturbation.seed, 123456789);
+}
+
+TEST(Scenario, MeshLargerThanMemoryIsRefusedWithTheEstimate) {
+  Scenario s;
+  apply_override(s, "mesh.nx=1000");
+  apply_override(s, "mesh.ny=1000");
+  apply_override(s, "mesh.nz=50");
+  try {
+    check_memory_fits(s, 1e9);
+    FAIL() << "not refused";
+  } catch (const ScenarioError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("1000 x 1000 x 50"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("GB"), std::string::npos) << msg;
+  }
+  EXPECT_NO_THROW(check_memory_fits(s, 1e12));
+}
+
+}  // namespace
+}  // namespace sulci
