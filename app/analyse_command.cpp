@@ -8,6 +8,7 @@
 #include "render/colormap.h"
 #include "common/png_image.h"
 #include "common/atomic_file.h"
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/io/checkpoint.h"
 #include "sim/core/homogeneous_state.h"
 #include "sim/analysis/surface_analysis.h"
@@ -24,7 +25,7 @@ int analyse_command(const AnalyseOptions& o) {
     const Checkpoint c = load_checkpoint(o.checkpoint);
     Simulation sim(c.scenario);
     sim.restore(c.state);
-    const Diagnostics d = sim.diagnostics();
+    const Diagnostics d = measure_state(sim);
     const TetMesh& m = sim.mesh();
     const double h = (m.nz - 1) * m.a;
     prepare_output_folder(o.out_dir, o.force);

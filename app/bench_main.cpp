@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/io/checkpoint.h"
 #include "sim/elastic/cube_kernel.h"
 #include "sim/dynamics/simulation.h"
@@ -39,10 +40,10 @@ int bench_contact(const std::string& path, int repeats, int steps) {
   }
   // The fast force pass wherever it applies, whatever the run that saved
   // the state used.
-  c.scenario.dynamics.kernel = "auto";
+  c.scenario.dynamics.kernel = sulci::ForceKernel::kAuto;
   sulci::Simulation sim(c.scenario);
   sim.restore(c.state);
-  const sulci::Diagnostics d = sim.diagnostics();
+  const sulci::Diagnostics d = sulci::measure_state(sim);
   const double tets = double(sim.mesh().tets.size());
   sulci::ContactModel model(sim.mesh(),
                             sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
@@ -70,14 +71,14 @@ int bench_contact(const std::string& path, int repeats, int steps) {
     row("force pass (elastic + contact)", elastic);
     // Whole steps from the state under each integrator, with how often the
     // contact lists were made again.
-    for (const char* integrator : {"damped", "fire"}) {
+    for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
       sulci::Scenario run = c.scenario;
       run.dynamics.integrator = integrator;
       sulci::Simulation stepper(run);
       stepper.restore(c.state);
       const sulci::ContactModel* cm = stepper.contact();
       const double step = median_seconds(repeats, [&] { stepper.advance(steps); }) / steps;
-      const std::string name = std::string("whole step (") + integrator + ")";
+      const std::string name = "whole step (" + sulci::mode_name(integrator) + ")";
       row(name.c_str(), step);
       std::printf(
           "%-34s %8d %14lld   grid rebuilds, %lld partial updates, %lld near-list updates in %d "
@@ -102,7 +103,7 @@ int bench_relax(int nx, int ny, int nz) {
       nx, ny, nz);
   std::printf("%-10s %10s %10s %14s\n", "minimiser", "steps", "seconds", "U/U_ref - 1");
   omp_set_num_threads(2);
-  for (const char* integrator : {"damped", "fire"}) {
+  for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
     sulci::Scenario s;
     s.mesh.nx = nx;
     s.mesh.ny = ny;
@@ -118,13 +119,13 @@ int bench_relax(int nx, int ny, int nz) {
     double excess = 1.0;
     while (sim.step_count() < 400000) {
       sim.advance(10);
-      const sulci::Diagnostics d = sim.diagnostics();
+      const sulci::Diagnostics d = sulci::measure_state(sim);
       excess = d.energy / d.energy_ref - 1.0;
       if (excess < 1e-3) break;
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-10s %10lld %10.1f %14.2e\n", integrator,
+    std::printf("%-10s %10lld %10.1f %14.2e\n", sulci::mode_name(integrator).c_str(),
                 static_cast<long long>(sim.step_count()), seconds, excess);
   }
   return 0;
@@ -138,17 +139,17 @@ int bench_patterns(std::int64_t steps) {
   std::printf("%-10s %10s %12s %10s %6s %6s %9s\n", "minimiser", "seconds", "U/U_ref", "contacts",
               "I", "Y", "networks");
   omp_set_num_threads(2);
-  for (const char* integrator : {"damped", "fire"}) {
+  for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
     sulci::Scenario s;
     s.dynamics.integrator = integrator;
-    s.dynamics.kernel = "fast";
+    s.dynamics.kernel = sulci::ForceKernel::kFast;
     sulci::Simulation sim(s);
     const auto start = std::chrono::steady_clock::now();
     while (sim.step_count() < steps) sim.advance(steps - sim.step_count());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const sulci::Diagnostics d = sim.diagnostics();
-    std::printf("%-10s %10.1f %12.6f %10lld %6d %6d %9d\n", integrator, seconds,
+    const sulci::Diagnostics d = sulci::measure_state(sim);
+    std::printf("%-10s %10.1f %12.6f %10lld %6d %6d %9d\n", sulci::mode_name(integrator).c_str(), seconds,
                 d.energy / d.energy_ref, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y,
                 d.sulci.networks);
   }
@@ -211,7 +212,7 @@ int main(int argc, char** argv) {
   s.mesh.nz = nz;
   sulci::Simulation sim(s);
   sulci::Scenario sf = s;
-  sf.dynamics.kernel = "fast";
+  sf.dynamics.kernel = sulci::ForceKernel::kFast;
   sulci::Simulation fast(sf);
   sulci::CubeKernel kernel(fast.mesh());
   kernel.set_shapes(fast.grown_shapes(), fast.material());

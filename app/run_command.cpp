@@ -13,6 +13,7 @@
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/io/checkpoint.h"
 #include "sim/io/energy_log.h"
 #include "sim/protocol/protocol_runner.h"
@@ -91,11 +92,11 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   };
   if (frames) write_frame();
 
-  const bool staged = scenario.protocol.kind != "steps";
+  const bool staged = scenario.protocol.kind != ProtocolKind::kSteps;
   const std::string protocol_path = c.out_dir + "/protocol.csv";
   const std::string csv_path = c.out_dir + "/energy.csv";
   const std::string ckpt_path = c.out_dir + "/state.ckpt";
-  Diagnostics last = sim.diagnostics();
+  Diagnostics last = measure_state(sim);
   const std::int64_t first_step = sim.step_count();
   ProgressBar bar(scenario.run.steps, c.quiet);
   const auto start = std::chrono::steady_clock::now();
@@ -137,8 +138,8 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       stages.add_row(ProtocolRunner::format_point(p));
       if (!c.quiet)
         std::fprintf(stderr, "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n", c.who,
-                     static_cast<long long>(p.stage + 1), protocol.stages().size(), p.phase.c_str(), p.lambda_x,
-                     p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps), p.energy / p.energy_ref);
+                     static_cast<long long>(p.stage + 1), protocol.stages().size(), p.phase.c_str(), p.state.lambda_x,
+                     p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref);
     }
     const bool converged = protocol.done(sim);
     const bool interrupted = g_signal.load() != 0;
@@ -147,7 +148,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     // An interruption adds no row: a resumed run then writes the same file
     // as an uninterrupted one.
     if (at_output || converged) {
-      last = sim.diagnostics();
+      last = measure_state(sim);
       log.add(last);
       bar.update(sim.step_count(), status_text(last));
       const auto now = std::chrono::steady_clock::now();
@@ -163,7 +164,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       break;
     }
     if (converged) {
-      stop_reason = staged ? "protocol \"" + scenario.protocol.kind + "\" finished"
+      stop_reason = staged ? "protocol \"" + mode_name(scenario.protocol.kind) + "\" finished"
                            : std::string("converged: residual below run.tolerance");
       break;
     }
@@ -228,7 +229,7 @@ int run_command(const RunOptions& o) {
   }
   EnergyLog log;
   StepTable stages(ProtocolRunner::csv_header());
-  log.add(sim->diagnostics());
+  log.add(measure_state(*sim));
   return execute_run(*sim, *protocol, log, stages, {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
 }
 
@@ -250,7 +251,7 @@ int resume_command(const ResumeOptions& o) {
     return 2;
   }
   StepTable stages(ProtocolRunner::csv_header());
-  if (c.scenario.protocol.kind != "steps") {
+  if (c.scenario.protocol.kind != ProtocolKind::kSteps) {
     std::string text;
     error = "cannot be read";
     if (!read_whole_file(o.dir + "/protocol.csv", &text) || !stages.parse(text, c.state.step, &error)) {

@@ -1,6 +1,7 @@
 # The physics library: Eigen and OpenMP only, never GL, GLFW or ImGui.
 add_library(sim STATIC
   scenario/scenario.cpp
+  scenario/physical_units.cpp
   core/homogeneous_state.cpp
   mesh/tet_mesh.cpp
   mesh/layer_mesh.cpp

@@ -36,7 +36,7 @@ Scenario interactive_scenario() {
   s.mesh.nx = s.mesh.ny = 64;
   s.mesh.nz = 9;
   s.perturbation.amplitude = 1e-2;
-  s.dynamics.kernel = "auto";  // the fast force pass wherever it applies
+  s.dynamics.kernel = ForceKernel::kAuto;  // the fast force pass wherever it applies
   return s;
 }
 
@@ -131,8 +131,15 @@ int run_gui(const GuiOptions& o) {
     Scenario edit = scenario;
     std::int64_t seed = scenario.perturbation.seed, first_step = -1;
     float strain_ratio = 1.0f;
-    ProtocolPanel protocols;
-    if (!o.scenario_path.empty()) protocols.take_settings(scenario);
+    // The protocol and mold controls edit `edit` itself; without a file they
+    // start from the window's own settings.
+    if (o.scenario_path.empty()) set_window_protocol_defaults(edit);
+    if (edit.protocol.hold_steps == 0) edit.protocol.hold_steps = 4000;
+    if (edit.mold.pattern == MoldPattern::kNone) edit.mold.pattern = MoldPattern::kHex;
+    std::int64_t scenario_replaced = 0;
+    // The stretch last asked for, shown until a snapshot carries it.
+    double asked_lx = -1.0;
+    std::int64_t asked_serial = 0;
     std::int64_t wait_protocols_ended = -1;
     char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
          record_dir[256] = "sulci_frames";
@@ -148,15 +155,21 @@ int run_gui(const GuiOptions& o) {
     double fps = 0;
 
     auto push_scenario = [&] { worker->commands().push(ApplyScenario{edit}); };
+    auto push_stretch = [&](double lx, double ly) {
+      worker->commands().push(SetStretch{lx, ly});
+      asked_lx = lx;
+      asked_serial = worker->snapshots().front().serial;
+    };
     auto load_preset = [&](const Preset& p) {
       edit = p.scenario;
-      if (edit.dynamics.kernel == "reference") edit.dynamics.kernel = "auto";
+      if (edit.dynamics.kernel == ForceKernel::kReference) edit.dynamics.kernel = ForceKernel::kAuto;
       worker->commands().push(ApplyScenario{edit});
+      push_stretch(edit.load.lambda_x, edit.load.lambda_y);
       worker->commands().push(ResetSimulation{});
       isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
       if (!isotropic) strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
       // The paper's experiments run their protocol from the fresh layer.
-      if (p.scenario.protocol.kind != "steps") {
+      if (p.scenario.protocol.kind != ProtocolKind::kSteps) {
         worker->commands().push(StartProtocol{edit});
         wait_protocols_ended = worker->snapshots().front().protocols_ended + 1;
       }
@@ -203,6 +216,9 @@ int run_gui(const GuiOptions& o) {
       }
       bool take_screenshot = false;
       const Diagnostics& d = snap.diagnostics;
+      // The state owns the stretch: show it, or what was just asked for.
+      if (asked_lx >= 0.0 && snap.serial > asked_serial + 1) asked_lx = -1.0;
+      const double shown_lx = asked_lx >= 0.0 ? asked_lx : d.lambda_x;
       // Keyboard: space pause, S screenshot, R reset, arrows lambda.
       if (!io.WantCaptureKeyboard) {
         if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) worker->paused = !worker->paused;
@@ -210,9 +226,8 @@ int run_gui(const GuiOptions& o) {
         if (ImGui::IsKeyPressed(GLFW_KEY_R)) worker->commands().push(ResetSimulation{});
         const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) ? 1 : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1 : 0;
         if (dir) {
-          edit.load.lambda_x = std::clamp(edit.load.lambda_x + 0.005 * dir, 0.3, 1.0);
-          edit.load.lambda_y = isotropic ? edit.load.lambda_x : 1.0 + strain_ratio * (edit.load.lambda_x - 1.0);
-          push_scenario();
+          const double lx = std::clamp(shown_lx + 0.005 * dir, 0.3, 1.0);
+          push_stretch(lx, isotropic ? lx : 1.0 + strain_ratio * (lx - 1.0));
         }
       }
 
@@ -258,38 +273,35 @@ int run_gui(const GuiOptions& o) {
       if (ImGui::CollapsingHeader("Load and material", ImGuiTreeNodeFlags_DefaultOpen)) {
         bool changed = ImGui::Checkbox("isotropic", &isotropic);
         tip("lambda_x = lambda_y; otherwise lambda_y follows from the strain ratio eps_y/eps_x");
-        float lx = float(edit.load.lambda_x);
+        float lx = float(shown_lx);
         changed |= ImGui::SliderFloat(isotropic ? "lambda" : "lambda_x", &lx, 0.3f, 1.0f, "%.3f");
         tip("Lateral stretch imposed by growth (arrows: -/+ 0.005). The Biot point is lambda = 0.666");
         if (!isotropic) {
           changed |= ImGui::SliderFloat("eps_y/eps_x", &strain_ratio, 0.0f, 1.0f, "%.2f");
           tip("Strain ratio: 0 plane strain (stripes), 1 isotropic");
         }
-        if (changed) {
-          edit.load.lambda_x = lx;
-          edit.load.lambda_y = isotropic ? lx : 1.0 + double(strain_ratio) * (lx - 1.0);
-          push_scenario();
-        }
+        if (changed) push_stretch(lx, isotropic ? lx : 1.0 + double(strain_ratio) * (lx - 1.0));
         // One slider per live parameter; a change is sent to the simulation at once.
         auto parameter = [&](const char* label, double& value, float lo, float hi, const char* format,
                              ImGuiSliderFlags flags, const char* help) {
           float v = float(value);
-          if (ImGui::SliderFloat(label, &v, lo, hi, format, flags)) {
-            value = v;
-            push_scenario();
-          }
+          const bool moved = ImGui::SliderFloat(label, &v, lo, hi, format, flags);
+          if (moved) value = v;
           tip(help);
+          return moved;
         };
-        parameter("K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
-                  "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
-        parameter("damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
-                  "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
-        parameter("viscosity eta", edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
-                  "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
-        parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
-                  "Time step in units of the supplement's 0.1 a / sqrt(K)");
+        bool material = parameter("K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
+                                  "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
+        bool dynamics = parameter("damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
+                                  "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
+        material |= parameter("viscosity eta", edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
+                              "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
+        dynamics |= parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
+                              "Time step in units of the supplement's 0.1 a / sqrt(K)");
+        if (material) worker->commands().push(SetMaterial{edit.material});
+        if (dynamics) worker->commands().push(SetDynamics{edit.dynamics});
       }
-      protocols.draw(snap, edit, isotropic ? 1.0 : double(strain_ratio), *worker, ui_scale);
+      draw_protocol_panel(snap, edit, isotropic ? 1.0 : double(strain_ratio), *worker, ui_scale);
       if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};
         int field = int(settings.field);
@@ -389,11 +401,11 @@ int run_gui(const GuiOptions& o) {
       }
       ImGui::End();
 
-      // Keep the panel's copy in step with the worker when nothing is being edited.
-      if (fresh && !ImGui::IsAnyItemActive() && !confirm_restart) {
-        const MeshSpec keep = edit.mesh;
+      // The window's scenario is its own; it takes the worker's only when the
+      // worker replaced it (a loaded checkpoint).
+      if (snap.scenario_replaced != scenario_replaced) {
         edit = snap.scenario;
-        if (ImGui::IsAnyItemFocused()) edit.mesh = keep;
+        scenario_replaced = snap.scenario_replaced;
       }
 
       if (!framed && snap.serial > 0) {
@@ -427,9 +439,12 @@ int run_gui(const GuiOptions& o) {
           if (wait_frames == 0) wait_frames = std::stoll(s.args[0]) + 1;
           if (--wait_frames > 0) break;
         } else if (s.verb == "lambda" || s.verb == "lambdas") {
-          edit.load.lambda_x = std::stod(s.args[0]);
-          edit.load.lambda_y = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
-          push_scenario();
+          // The script may ask for what the slider allows.
+          const double lx = std::stod(s.args[0]), ly = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
+          if (lx >= 0.3 && lx <= 1.0 && ly >= 0.3 && ly <= 1.0)
+            push_stretch(lx, ly);
+          else
+            log.add("error: " + s.verb + " " + s.args[0] + " is out of range: allowed 0.3 to 1.0");
         } else if (s.verb == "preset") {
           const std::size_t k = std::size_t(std::max(0, std::stoi(s.args[0])));
           if (k < presets.size())
@@ -447,18 +462,24 @@ int run_gui(const GuiOptions& o) {
         } else if (s.verb == "ramp" || s.verb == "cycle") {
           // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
           if (s.verb == "ramp") {
-            protocols.target = std::stof(s.args[0]);
-            if (s.args.size() > 1) protocols.increment = std::stof(s.args[1]);
+            edit.protocol.target = std::stod(s.args[0]);
+            if (s.args.size() > 1) edit.protocol.increment = std::stod(s.args[1]);
           } else {
-            protocols.turn = std::stof(s.args[0]);
-            protocols.target = std::stof(s.args[1]);
+            edit.protocol.turn = std::stod(s.args[0]);
+            edit.protocol.target = std::stod(s.args[1]);
           }
-          worker->commands().push(
-              StartProtocol{protocols.protocol_scenario(edit, s.verb, isotropic ? 1.0 : double(strain_ratio))});
+          const ProtocolKind kind = s.verb == "ramp" ? ProtocolKind::kRamp : ProtocolKind::kCycle;
+          worker->commands().push(StartProtocol{protocol_scenario(edit, kind, isotropic ? 1.0 : double(strain_ratio))});
           wait_protocols_ended = snap.protocols_ended + 1;
         } else if (s.verb == "mold") {
-          if (s.args.size() > 1) protocols.spacing = std::stof(s.args[1]);
-          worker->commands().push(PressMold{protocols.mold_spec(s.args[0])});
+          if (s.args.size() > 1) edit.mold.spacing = std::stod(s.args[1]);
+          const auto pattern = parse_mode<MoldPattern>(s.args[0]);
+          if (pattern && *pattern != MoldPattern::kNone) {
+            edit.mold.pattern = *pattern;
+            worker->commands().push(PressMold{edit.mold});
+          } else {
+            log.add("error: mold " + s.args[0] + " is unknown: allowed square or hex");
+          }
         } else if (s.verb == "release") {
           worker->commands().push(ReleaseMold{});
         } else if (s.verb == "wait") {

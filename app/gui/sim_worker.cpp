@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "common/atomic_file.h"
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/analysis/surface_snapshot_builder.h"
 #include "sim/io/checkpoint.h"
 
@@ -26,10 +27,12 @@ SimulationWorker::~SimulationWorker() {
 void SimulationWorker::apply(SimCommand& command) {
   try {
     if (auto* a = std::get_if<ApplyScenario>(&command)) {
-      const MeshSpec &m = a->scenario.mesh, &o = scenario_.mesh;
-      if (m.nx != o.nx || m.ny != o.ny || m.nz != o.nz || m.a != o.a || m.kind != o.kind ||
-          m.side_x != o.side_x || m.side_y != o.side_y) {
-        sim_ = std::make_unique<Simulation>(a->scenario);  // a new mesh starts afresh
+      const MeshSpec& m = a->scenario.mesh;
+      if (!(m == scenario_.mesh)) {
+        // A new mesh starts afresh, at the stretch the layer had.
+        Scenario next = a->scenario;
+        next.load = scenario_at_current_stretch().load;
+        sim_ = std::make_unique<Simulation>(next);
         protocol_.reset();
         history_.clear();
         messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " + std::to_string(m.ny) + " x " +
@@ -38,9 +41,17 @@ void SimulationWorker::apply(SimCommand& command) {
         sim_->update_parameters(a->scenario);
       }
       scenario_ = a->scenario;
+    } else if (auto* st = std::get_if<SetStretch>(&command)) {
+      sim_->set_stretch(st->lambda_x, st->lambda_y);
+    } else if (auto* mat = std::get_if<SetMaterial>(&command)) {
+      sim_->set_material(mat->material);
+      scenario_.material = mat->material;
+    } else if (auto* dyn = std::get_if<SetDynamics>(&command)) {
+      sim_->set_dynamics(dyn->dynamics);
+      scenario_.dynamics = dyn->dynamics;
     } else if (auto* r = std::get_if<ResetSimulation>(&command)) {
       if (r->seed >= 0) scenario_.perturbation.seed = r->seed;
-      sim_ = std::make_unique<Simulation>(scenario_);
+      sim_ = std::make_unique<Simulation>(scenario_at_current_stretch());
       protocol_.reset();
       history_.clear();
     } else if (auto* s = std::get_if<SaveCheckpoint>(&command)) {
@@ -53,8 +64,7 @@ void SimulationWorker::apply(SimCommand& command) {
       sim_ = std::move(loaded);
       protocol_.reset();
       scenario_ = c.scenario;
-      scenario_.load.lambda_x = c.state.lambda_x;
-      scenario_.load.lambda_y = c.state.lambda_y;
+      ++scenario_replaced_;
       history_.clear();
       messages_.push_back("loaded " + l->path);
     } else if (auto* p = std::get_if<StartProtocol>(&command)) {
@@ -64,29 +74,31 @@ void SimulationWorker::apply(SimCommand& command) {
       protocol_kind_ = scenario_.protocol.kind;
       mold_lowering_ = -1;
       paused = false;
-      messages_.push_back(protocol_kind_ + " started: " + std::to_string(protocol_->stages().size()) + " stages");
+      messages_.push_back(mode_name(protocol_kind_) + " started: " + std::to_string(protocol_->stages().size()) + " stages");
     } else if (std::holds_alternative<StopProtocol>(command)) {
       if (protocol_) {
-        messages_.push_back(protocol_kind_ + " stopped");
+        messages_.push_back(mode_name(protocol_kind_) + " stopped");
         last_points_ = protocol_->points();
         ++protocols_ended_;
       }
       protocol_.reset();
     } else if (auto* m = std::get_if<PressMold>(&command)) {
-      scenario_.mold = m->mold;
-      sim_->update_parameters(scenario_);
+      Scenario next = scenario_;
+      next.mold = m->mold;
+      sim_->update_parameters(next);
+      scenario_ = next;
       sim_->release_mold();
       sim_->set_mold_depth(0.0);
       sim_->press_mold();
       mold_lowering_ = 0;
-      messages_.push_back("mold (" + m->mold.pattern + ") pressed: " + std::to_string(sim_->mold()->cells_x()) +
+      messages_.push_back("mold (" + mode_name(m->mold.pattern) + ") pressed: " + std::to_string(sim_->mold()->cells_x()) +
                           " x " + std::to_string(sim_->mold()->cells_y()) + " unit cells");
     } else if (std::holds_alternative<ReleaseMold>(command)) {
       if (sim_->mold()) messages_.push_back("mold released");
       sim_->release_mold();
       mold_lowering_ = -1;
     } else if (auto* j = std::get_if<SaveScenario>(&command)) {
-      write_file_atomically(j->path, to_json(scenario_));
+      write_file_atomically(j->path, to_json(scenario_at_current_stretch()));
       messages_.push_back("saved " + j->path);
     }
   } catch (const std::exception& e) {
@@ -95,11 +107,19 @@ void SimulationWorker::apply(SimCommand& command) {
   }
 }
 
+Scenario SimulationWorker::scenario_at_current_stretch() const {
+  Scenario s = scenario_;
+  s.load.lambda_x = sim_->state().lambda_x;
+  s.load.lambda_y = sim_->state().lambda_y;
+  return s;
+}
+
 void SimulationWorker::publish(double steps_per_second) {
   GuiSnapshot& g = snapshots_.back();
-  g.diagnostics = sim_->diagnostics();
+  g.diagnostics = measure_state(*sim_);
   g.surface = make_surface_snapshot(*sim_, g.diagnostics);
   g.scenario = scenario_;
+  g.scenario_replaced = scenario_replaced_;
   g.steps_per_second = steps_per_second;
   const Diagnostics& d = g.diagnostics;
   if (history_.empty() || history_.back().time != d.time)
@@ -146,16 +166,14 @@ void SimulationWorker::loop() {
         }
         if (protocol_ && protocol_->after_step(*sim_, residual)) {
           const ProtocolPoint& p = protocol_->points().back();
-          scenario_.load.lambda_x = sim_->state().lambda_x;
-          scenario_.load.lambda_y = sim_->state().lambda_y;
           char text[200];
           std::snprintf(text, sizeof text, "%s: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %d I, %d Y",
-                        p.phase.c_str(), p.lambda_x, p.relaxed ? "relaxed" : "capped",
-                        static_cast<long long>(p.steps), p.energy / p.energy_ref, p.sulci.I, p.sulci.Y);
+                        p.phase.c_str(), p.state.lambda_x, p.relaxed ? "relaxed" : "capped",
+                        static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref, p.state.sulci.I, p.state.sulci.Y);
           messages_.push_back(text);
         }
         if (protocol_ && protocol_->done(*sim_)) {
-          messages_.push_back(protocol_kind_ + " finished");
+          messages_.push_back(mode_name(protocol_kind_) + " finished");
           last_points_ = protocol_->points();
           ++protocols_ended_;
           protocol_.reset();

@@ -19,12 +19,27 @@
 #include "sim/scenario/scenario.h"
 #include "sim/dynamics/simulation.h"
 #include "common/surface_snapshot.h"
+#include "sim/dynamics/diagnostics.h"
 
 namespace sulci {
 
-/// New parameters; a changed mesh restarts the simulation.
+/// New parameters; a changed mesh restarts the simulation at the current
+/// stretch. The state keeps its stretch (the scenario's load is where a run
+/// starts).
 struct ApplyScenario {
   Scenario scenario;
+};
+/// Impose new stretches (only the growth is re-derived).
+struct SetStretch {
+  double lambda_x = 1.0, lambda_y = 1.0;
+};
+/// New material constants (re-derives what depends on them only).
+struct SetMaterial {
+  MaterialSpec material;
+};
+/// New dynamics settings.
+struct SetDynamics {
+  DynamicsSpec dynamics;
 };
 /// Start again from the homogeneous state (with the scenario's perturbation).
 struct ResetSimulation {
@@ -52,7 +67,7 @@ struct PressMold {
   MoldSpec mold;
 };
 struct ReleaseMold {};
-using SimCommand = std::variant<ApplyScenario, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario,
+using SimCommand = std::variant<ApplyScenario, SetStretch, SetMaterial, SetDynamics, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario,
                                 StartProtocol, StopProtocol, PressMold, ReleaseMold>;
 
 /// Steps over which a mold pressed from the window lowers its ridges.
@@ -67,12 +82,15 @@ struct HistoryPoint {
 struct GuiSnapshot {
   SurfaceSnapshot surface;
   Diagnostics diagnostics;
-  Scenario scenario;          ///< the parameters in force
+  Scenario scenario;          ///< the parameters in force (its load: where the run started)
+  /// Counts the times the worker replaced its scenario by one the window did
+  /// not send (a loaded checkpoint): the window then takes it as its own.
+  std::int64_t scenario_replaced = 0;
   double steps_per_second = 0;
   std::vector<HistoryPoint> history;
   std::vector<std::string> messages;  ///< errors and notices since the previous snapshot
   bool protocol_running = false;
-  std::string protocol_kind;          ///< of the current or last protocol
+  ProtocolKind protocol_kind = ProtocolKind::kSteps;  ///< of the current or last protocol
   std::int64_t protocol_stage = 0, protocol_stages = 0;
   std::vector<ProtocolPoint> protocol_points;  ///< of the current or last protocol
   bool mold_pressed = false;
@@ -103,7 +121,11 @@ class SimulationWorker {
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<ProtocolRunner> protocol_;
   std::vector<ProtocolPoint> last_points_;
-  std::string protocol_kind_;
+  ProtocolKind protocol_kind_ = ProtocolKind::kSteps;
+  std::int64_t scenario_replaced_ = 0;
+  /// The scenario with its load at the current stretch: where a restart
+  /// begins and what a saved scenario repeats.
+  Scenario scenario_at_current_stretch() const;
   std::int64_t protocols_ended_ = 0;
   int mold_lowering_ = -1;  ///< steps since a window press, while lowering
   Scenario scenario_;

@@ -190,4 +190,10 @@ SulcusCounts count_sulci(Simulation& sim) {
   return analyse_sulci(sulcus_mask(sim), sim.mesh().nx, sim.mesh().ny).counts;
 }
 
+Diagnostics measure_state(Simulation& sim) {
+  Diagnostics d = sim.diagnostics();
+  if (sim.contact()) d.sulci = analyse_sulci(sulcus_mask(sim), sim.mesh().nx, sim.mesh().ny).counts;
+  return d;
+}
+
 }  // namespace sulci

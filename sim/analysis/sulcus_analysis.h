@@ -18,16 +18,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/dynamics/diagnostics.h"
+
 namespace sulci {
 
 class Simulation;
-
-struct SulcusCounts {
-  int I = 0;          ///< lines without junction
-  int Y = 0;          ///< triple junctions on trees
-  int networks = 0;   ///< connected components with cycles
-  int junctions = 0;  ///< all junctions, networks included
-};
 
 struct SulcusAnalysis {
   SulcusCounts counts;
@@ -54,5 +49,9 @@ std::vector<std::uint8_t> sulcus_mask(const Simulation& sim);
 
 /// analyse_sulci(sulcus_mask(sim)) after a force evaluation that refreshes the contact flags.
 SulcusCounts count_sulci(Simulation& sim);
+
+/// The state's diagnostics with its sulci counted (when contact is on: the
+/// counts rest on the contact flags).
+Diagnostics measure_state(Simulation& sim);
 
 }  // namespace sulci

@@ -17,22 +17,25 @@ int cells_along(double box, double cell) { return std::max(1, int(std::lround(bo
 
 }  // namespace
 
-MoldStamp::MoldStamp(const MoldSpec& spec, const TetMesh& mesh, double top, double bulk_modulus)
-    : mesh_(mesh) {
-  const double h = (mesh.nz - 1) * mesh.a;
-  const bool hex = spec.pattern == "hex";
-  if (!hex && spec.pattern != "square")
-    throw std::invalid_argument("mold.pattern = \"" + spec.pattern + "\" has no stamp: choose \"square\" or \"hex\"");
+MoldGeometry mold_geometry(const Scenario& s) {
+  const PhysicalUnits u = physical_units(s);
+  return {s.mold.pattern, u.mold_cell, u.mold_depth, u.mold_width, s.mold.arm, u.mold_stiffness};
+}
+
+MoldStamp::MoldStamp(const MoldGeometry& spec, const TetMesh& mesh, double top) : mesh_(mesh) {
+  const bool hex = spec.pattern == MoldPattern::kHex;
+  if (!hex && spec.pattern != MoldPattern::kSquare)
+    throw std::invalid_argument("mold.pattern = \"" + mode_name(spec.pattern) + "\" has no stamp: choose \"square\" or \"hex\"");
   top_ = top;
-  depth_ = spec.depth * h;
-  width_ = spec.width * mesh.a;
-  stiffness_ = spec.stiffness * bulk_modulus * mesh.a;
+  depth_ = spec.depth;
+  width_ = spec.width;
+  stiffness_ = spec.stiffness;
   // The unit cell: the whole box unless a spacing is given, then as many
   // whole cells as fit, stretched to close across the seam.
   const double aspect = hex ? std::sqrt(3.0) : 1.0;
-  if (spec.spacing > 0.0) {
-    cells_x_ = cells_along(mesh.box_x, spec.spacing * h);
-    cells_y_ = cells_along(mesh.box_y, aspect * spec.spacing * h);
+  if (spec.cell > 0.0) {
+    cells_x_ = cells_along(mesh.box_x, spec.cell);
+    cells_y_ = cells_along(mesh.box_y, aspect * spec.cell);
   }
   const double px = mesh.box_x / cells_x_, py = mesh.box_y / cells_y_;
   if (std::min(px, py / aspect) < 4.0 * width_)

@@ -20,10 +20,22 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/scenario/physical_units.h"
 #include "sim/scenario/scenario.h"
 #include "sim/mesh/tet_mesh.h"
 
 namespace sulci {
+
+/// The stamp's shape in the simulation's units (sim/scenario/physical_units.h
+/// converts mold.*): the pattern, the unit-cell side (0: the whole box), the
+/// ridges' depth and half-width, the arm fraction and the penalty stiffness.
+struct MoldGeometry {
+  MoldPattern pattern = MoldPattern::kHex;
+  double cell = 0.0, depth = 0.0, width = 1.0, arm = 0.5, stiffness = 1.0;
+};
+
+/// The scenario's mold in the simulation's units.
+MoldGeometry mold_geometry(const Scenario& s);
 
 /// A straight ridge line in the plane of the box.
 struct MoldSegment {
@@ -32,10 +44,10 @@ struct MoldSegment {
 
 class MoldStamp {
  public:
-  /// The stamp for `spec` over `mesh`'s box, its flat underside at height
+  /// The stamp of `geometry` over `mesh`'s box, its flat underside at height
   /// `top` (the compressed layer's top). Throws std::invalid_argument for
-  /// pattern "none" or a spacing the box cannot hold.
-  MoldStamp(const MoldSpec& spec, const TetMesh& mesh, double top, double bulk_modulus);
+  /// pattern none or a cell the box cannot hold.
+  MoldStamp(const MoldGeometry& geometry, const TetMesh& mesh, double top);
 
   /// Height of the stamp's underside at (x, y); its gradient into `grad`.
   double underside(double x, double y, Eigen::Vector2d* grad) const;

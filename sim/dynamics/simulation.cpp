@@ -6,6 +6,7 @@
 
 #include "sim/core/homogeneous_state.h"
 #include "sim/mesh/layer_mesh.h"
+#include "sim/scenario/physical_units.h"
 #include "sim/core/random.h"
 
 namespace sulci {
@@ -30,27 +31,21 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
 Simulation::~Simulation() = default;
 
 void Simulation::apply_parameters() {
+  units_ = physical_units(scenario_);
   params_.material = {scenario_.material.mu, scenario_.material.K};
   params_.eta = scenario_.material.eta;
-  const bool fast_applies = scenario_.mesh.kind == "rect" && scenario_.material.eta == 0.0;
-  if (scenario_.dynamics.kernel == "fast" || (scenario_.dynamics.kernel == "auto" && fast_applies)) {
+  const bool fast_applies = scenario_.mesh.kind == MeshKind::kRect && scenario_.material.eta == 0.0;
+  const ForceKernel kernel = scenario_.dynamics.kernel;
+  if (kernel == ForceKernel::kFast || (kernel == ForceKernel::kAuto && fast_applies)) {
     if (!fast_) fast_ = std::make_unique<CubeKernel>(mesh_);
     if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material);
   } else {
     fast_.reset();
   }
-  const double a = scenario_.mesh.a;
-  mass_ = a * a * a;
-  gamma_ = scenario_.dynamics.gamma * mass_;
-  dt_ = scenario_.dynamics.dt_factor * 0.1 * a / std::sqrt(scenario_.material.K);
   if (scenario_.contact.enabled) {
     // The supplement's penalty: stiffness K a^2, range a/3 by default.
-    ContactParams cp;
-    cp.stiffness = scenario_.material.K * a * a;
-    cp.range = scenario_.contact.range * a;
-    // Skins measured fastest on sulcified states here (0.3 to 0.5 a tried).
-    cp.skin = 0.4 * a;
-    cp.near_skin = 0.08 * a;
+    const ContactParams cp{units_.contact_stiffness, units_.contact_range, units_.contact_skin,
+                           units_.contact_near_skin};
     if (contact_)
       contact_->set_params(cp);
     else
@@ -58,17 +53,29 @@ void Simulation::apply_parameters() {
   } else {
     contact_.reset();
   }
+  // A pressed stamp takes the new stiffness at once.
+  if (mold_) press_mold();
 }
 
-void Simulation::update_parameters(const Scenario& scenario) {
-  validate(scenario);
-  const MeshSpec &a = scenario.mesh, &b = scenario_.mesh;
-  if (a.kind != b.kind || a.nx != b.nx || a.ny != b.ny || a.nz != b.nz || a.a != b.a ||
-      a.side_x != b.side_x || a.side_y != b.side_y)
-    throw ScenarioError("the mesh cannot change without a restart");
-  scenario_ = scenario;
+void Simulation::take_scenario(const Scenario& next) {
+  validate(next);
+  if (!(next.mesh == scenario_.mesh)) throw ScenarioError("the mesh cannot change without a restart");
+  scenario_ = next;
   apply_parameters();
-  set_stretch(scenario.load.lambda_x, scenario.load.lambda_y);
+}
+
+void Simulation::update_parameters(const Scenario& scenario) { take_scenario(scenario); }
+
+void Simulation::set_material(const MaterialSpec& material) {
+  Scenario next = scenario_;
+  next.material = material;
+  take_scenario(next);
+}
+
+void Simulation::set_dynamics(const DynamicsSpec& dynamics) {
+  Scenario next = scenario_;
+  next.dynamics = dynamics;
+  take_scenario(next);
 }
 
 const std::vector<std::uint8_t>& Simulation::contact_flags() const {
@@ -76,6 +83,9 @@ const std::vector<std::uint8_t>& Simulation::contact_flags() const {
 }
 
 void Simulation::set_stretch(double lambda_x, double lambda_y) {
+  for (const double l : {lambda_x, lambda_y})
+    if (!(l > 0.0 && l <= 4.0))
+      throw ScenarioError("lambda = " + std::to_string(l) + " is invalid: allowed: a number in (0, 4]");
   state_.lambda_x = lambda_x;
   state_.lambda_y = lambda_y;
   shapes_ = grow_shapes(mesh_, Eigen::Vector3d(1.0 / lambda_x, 1.0 / lambda_y, 1.0));
@@ -94,7 +104,7 @@ void Simulation::add_perturbation() {
   if (!(scenario_.perturbation.amplitude > 0.0)) return;
   // Surface nodes in index order, so the same seed gives the same field.
   SplitMix64 rng(std::uint64_t(scenario_.perturbation.seed));
-  const double amp = scenario_.perturbation.amplitude * scenario_.mesh.a;
+  const double amp = units_.perturbation;
   for (int n = mesh_.first_surface_node(); n < mesh_.num_nodes(); ++n)
     state_.x[3 * std::size_t(n) + 2] += amp * rng.symmetric();
   if (contact_) contact_->invalidate();
@@ -121,7 +131,7 @@ void Simulation::press_mold() {
   const double lz = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
   const double top = (mesh_.nz - 1) * mesh_.a * lz;
   try {
-    mold_ = std::make_unique<MoldStamp>(scenario_.mold, mesh_, top, scenario_.material.K);
+    mold_ = std::make_unique<MoldStamp>(mold_geometry(scenario_), mesh_, top);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(e.what());
   }
@@ -212,7 +222,7 @@ double Simulation::integrate_fire() {
   // Semi-implicit Euler, then mix the velocity towards the force direction,
   // in one pass: the kicked velocity v + c f has |v + c f|^2 = vv + 2 c fv +
   // c^2 ff, so its mixing weight needs no pass of its own.
-  const double c = dt / mass_;
+  const double c = dt / units_.node_mass;
   const double kicked2 = std::max(0.0, now.vv + 2.0 * c * now.fv + c * c * now.ff);
   const double mix = now.ff > 0.0 ? s.fire_alpha * std::sqrt(kicked2 / now.ff) : 0.0;
   const double keep = 1.0 - s.fire_alpha;
@@ -220,10 +230,10 @@ double Simulation::integrate_fire() {
 }
 
 double Simulation::integrate() {
-  if (scenario_.dynamics.integrator == "fire") return integrate_fire();
+  if (scenario_.dynamics.integrator == Integrator::kFire) return integrate_fire();
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
-  const double dt = this->dt(), c = dt / mass_;
-  return move_nodes(dt, [&](double vi, double fi) { return vi + (fi - gamma_ * vi) * c; });
+  const double dt = this->dt(), c = dt / units_.node_mass;
+  return move_nodes(dt, [&](double vi, double fi) { return vi + (fi - units_.damping * vi) * c; });
 }
 
 template <class VelocityUpdate>
@@ -319,7 +329,6 @@ Diagnostics Simulation::diagnostics() {
   d.dt = dt();
   d.recoveries = state_.recoveries;
   d.mold_energy = mold_energy_;
-  if (contact_) d.sulci = analyse_sulci(sulcus_mask(*this), mesh_.nx, mesh_.ny).counts;
   // Serial sums in node order: the same bits with any thread count.
   double v2 = 0.0, r2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < state_.x.size(); n += 3) {
@@ -330,7 +339,7 @@ Diagnostics Simulation::diagnostics() {
     }
     r2 = std::max(r2, f2);
   }
-  d.kinetic = 0.5 * mass_ * v2;
+  d.kinetic = 0.5 * units_.node_mass * v2;
   d.residual = std::sqrt(r2);
   return d;
 }

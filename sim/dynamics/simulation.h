@@ -14,29 +14,12 @@
 #include "sim/elastic/cube_kernel.h"
 #include "sim/elastic/elastic_forces.h"
 #include "sim/contact/mold_stamp.h"
-#include "sim/analysis/sulcus_analysis.h"
+#include "sim/dynamics/diagnostics.h"
+#include "sim/scenario/physical_units.h"
 #include "sim/scenario/scenario.h"
 #include "sim/mesh/tet_mesh.h"
 
 namespace sulci {
-
-/// Figures of the current state, computed on demand.
-struct Diagnostics {
-  std::int64_t step = 0;
-  double time = 0.0;
-  double lambda_x = 1.0, lambda_y = 1.0;
-  double energy = 0.0;      ///< elastic energy U
-  double energy_ref = 0.0;  ///< U_ref of the homogeneous state at the same stretches
-  double kinetic = 0.0;
-  double residual = 0.0;    ///< largest nodal force magnitude on a free node
-  std::int64_t inverted = 0;  ///< elements with J <= 0
-  double contact_energy = 0.0;
-  std::int64_t contacts = 0;  ///< surface pairs closer than the contact range
-  double dt = 0.0;            ///< current time step
-  std::int64_t recoveries = 0;  ///< faults recovered from by rollback in the whole run
-  double mold_energy = 0.0;     ///< stamp penalty energy while the mold is pressed
-  SulcusCounts sulci;           ///< I's, Y's, networks and junctions (sim/analysis/sulcus_analysis.h)
-};
 
 /// A numerical fault the simulation recovered from (or gave up on).
 struct FaultEvent {
@@ -59,7 +42,7 @@ struct DynamicState {
   double lambda_x = 1.0, lambda_y = 1.0;
   double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
   std::int64_t recoveries = 0;  ///< faults recovered from by rollback so far
-  // FIRE's own state (dynamics.integrator = "fire"): its time step in units
+  // FIRE's own state (dynamics.integrator = Integrator::kFire): its time step in units
   // of dt(), the mixing factor, and the steps since the power was last negative.
   double fire_dt_ratio = 1.0;
   double fire_alpha = 0.25;
@@ -106,15 +89,27 @@ class Simulation {
   /// stepping; base nodes carry their reaction forces.
   const std::vector<double>& evaluate_forces();
 
-  /// Energy, kinetic energy, residual and inverted count of the current state.
+  /// Energy, kinetic energy, residual and inverted count of the current
+  /// state (the sulcus counts are measure_state()'s, sim/analysis).
   Diagnostics diagnostics();
 
-  /// Take new material, load, dynamics and contact parameters from a
-  /// scenario with the same mesh, keeping the state (positions, velocities,
-  /// step). Throws ScenarioError if it is invalid or its mesh differs.
+  /// Take every parameter but the mesh and the stretch from a scenario with
+  /// the same mesh, keeping the state (positions, velocities, step and the
+  /// stretch, which the state owns: the scenario's load is only where a run
+  /// starts). Throws ScenarioError if it is invalid or its mesh differs.
   void update_parameters(const Scenario& scenario);
 
-  /// Change the imposed stretches (through the growth G); positions are kept.
+  /// New material constants: re-derives the time step, the contact and
+  /// mold stiffnesses and the fast kernel's constants, nothing else.
+  /// Throws ScenarioError if they are out of range.
+  void set_material(const MaterialSpec& material);
+
+  /// New dynamics settings (integrator, kernel, time-step factor, damping).
+  /// Throws ScenarioError if they are out of range.
+  void set_dynamics(const DynamicsSpec& dynamics);
+
+  /// Change the imposed stretches (through the growth G); positions are
+  /// kept. Throws ScenarioError unless both are finite and in (0, 4].
   void set_stretch(double lambda_x, double lambda_y);
 
   /// Put the layer in the homogeneous state at the current stretches,
@@ -124,8 +119,8 @@ class Simulation {
   /// Add the scenario's seeded random vertical displacements to the surface.
   void add_perturbation();
 
-  double dt() const { return dt_ * state_.dt_scale; }
-  double node_mass() const { return mass_; }
+  double dt() const { return units_.time_step * state_.dt_scale; }
+  double node_mass() const { return units_.node_mass; }
   std::int64_t step_count() const { return state_.step; }
   const DynamicState& state() const { return state_; }
 
@@ -160,10 +155,10 @@ class Simulation {
   /// The pressed stamp, or null.
   const MoldStamp* mold() const { return mold_.get(); }
 
-  /// The contact model, or null when contact is disabled.
   /// Whether the steps use the fast cube kernel (dynamics.kernel "fast",
   /// or "auto" on a rect mesh without viscosity).
   bool uses_fast_kernel() const { return fast_ != nullptr; }
+  /// The contact model, or null when contact is disabled.
   const ContactModel* contact() const { return contact_.get(); }
 
  private:
@@ -172,6 +167,8 @@ class Simulation {
   void compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step = false);
   /// Material, time step, damping and contact from scenario_.
   void apply_parameters();
+  /// Take `next` (same mesh) as the scenario: validated, then re-derived.
+  void take_scenario(const Scenario& next);
   double integrate();
   /// FIRE 2.0 (Guenole et al. 2020) with semi-implicit Euler steps.
   double integrate_fire();
@@ -188,13 +185,13 @@ class Simulation {
   TetMesh mesh_;
   GrownShapes shapes_;
   ElasticParams params_;
-  double dt_ = 0.0, mass_ = 1.0, gamma_ = 1.0;
+  PhysicalUnits units_;  ///< scenario_ in the simulation's units
   DynamicState state_;
   std::vector<double> force_;
   std::vector<double> batch_energy_;
   std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
   std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
-  std::unique_ptr<CubeKernel> fast_;       ///< dynamics.kernel = "fast"; refers to mesh_
+  std::unique_ptr<CubeKernel> fast_;       ///< dynamics.kernel = ForceKernel::kFast; refers to mesh_
   double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;
   DynamicState last_good_;

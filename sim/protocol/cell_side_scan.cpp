@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/protocol/protocol_runner.h"
 
 namespace sulci {
 
 double scan_aspect(const Scenario& base) {
   if (base.mesh.side_x > 0.0 && base.mesh.side_y > 0.0) return base.mesh.side_y / base.mesh.side_x;
-  return base.mold.pattern == "hex" ? std::sqrt(3.0) : 1.0;
+  return base.mold.pattern == MoldPattern::kHex ? std::sqrt(3.0) : 1.0;
 }
 
 double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2, double* y_min) {
@@ -46,7 +47,7 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
     SideScanPoint p;
     p.side_x = s.mesh.side_x;
     p.side_y = s.mesh.side_y;
-    p.final = sim.diagnostics();
+    p.final = measure_state(sim);
     r.points.push_back(p);
     if (on_point) on_point(p);
   }

@@ -5,11 +5,12 @@
 #include <cstdio>
 #include <limits>
 
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/dynamics/simulation.h"
 
 namespace sulci {
 
-double ProtocolPoint::measure() const { return lambda_x * std::sqrt(lambda_y); }
+double ProtocolPoint::measure() const { return state.lambda_x * std::sqrt(state.lambda_y); }
 
 double lambda_y_for_ratio(double lambda_x, double ratio) { return 1.0 + ratio * (lambda_x - 1.0); }
 
@@ -32,17 +33,17 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   const ProtocolSpec& p = s.protocol;
   const double l0 = s.load.lambda_x;
   std::vector<ProtocolStage> st;
-  if (p.kind == "steps") {
+  if (p.kind == ProtocolKind::kSteps) {
     st.push_back({"hold", l0, s.load.lambda_y, false, false, std::numeric_limits<std::int64_t>::max(), 0,
                   s.run.tolerance});
-  } else if (p.kind == "relax") {
+  } else if (p.kind == ProtocolKind::kRelax) {
     st.push_back({"relax", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
-  } else if (p.kind == "ramp" || p.kind == "cycle") {
+  } else if (p.kind == ProtocolKind::kRamp || p.kind == ProtocolKind::kCycle) {
     const double ly0 = lambda_y_for_ratio(l0, p.strain_ratio);
     if (!(ly0 > 0.0))
       throw ScenarioError("protocol.strain_ratio = " + std::to_string(p.strain_ratio) +
                           " makes lambda_y <= 0 at load.lambda_x; allowed: lambda_y = 1 + ratio (lambda_x - 1) > 0");
-    const bool cycle = p.kind == "cycle";
+    const bool cycle = p.kind == ProtocolKind::kCycle;
     if (!cycle && std::abs(p.target - l0) < 1e-12)
       throw ScenarioError("protocol.target = load.lambda_x: the ramp goes nowhere; allowed: any other lambda_x");
     if (cycle && !(p.turn < l0 && p.target > p.turn))
@@ -67,14 +68,28 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
     } else {
       add_ramp(st, l0, p.target, p);
     }
-  } else if (p.kind == "mold") {
+  } else if (p.kind == ProtocolKind::kMold) {
     st.push_back({"mold", l0, s.load.lambda_y, true, true, p.mold_steps, 0, 0.0});
     st.push_back({"release", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
   }
   return st;
 }
 
-ProtocolRunner::ProtocolRunner(Simulation& sim, Start start) : stages_(protocol_stages(sim.scenario())) {
+namespace {
+
+// The scenario of a protocol begun now: it starts from the state's stretch
+// (the scenario's load is where the run began).
+Scenario starting_here(const Simulation& sim) {
+  Scenario s = sim.scenario();
+  s.load.lambda_x = sim.state().lambda_x;
+  s.load.lambda_y = sim.state().lambda_y;
+  return s;
+}
+
+}  // namespace
+
+ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
+    : stages_(protocol_stages(start == Start::kNow ? starting_here(sim) : sim.scenario())) {
   if (start == Start::kNow) {
     begin_stage(sim, 0);
     return;
@@ -120,18 +135,10 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   if (s.mold) sim.set_mold_depth(std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
   const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
   if (!relaxed && steps < s.cap) return false;
-  const Diagnostics d = sim.diagnostics();
   ProtocolPoint p;
   p.stage = stage;
-  p.step = d.step;
   p.phase = s.phase;
-  p.lambda_x = d.lambda_x;
-  p.lambda_y = d.lambda_y;
-  p.energy = d.energy;
-  p.energy_ref = d.energy_ref;
-  p.residual = d.residual;
-  p.contacts = d.contacts;
-  p.sulci = d.sulci;
+  p.state = measure_state(sim);
   p.steps = steps;
   p.relaxed = relaxed;
   points_.push_back(p);
@@ -145,11 +152,12 @@ std::string ProtocolRunner::csv_header() {
 }
 
 std::string ProtocolRunner::format_point(const ProtocolPoint& p) {
+  const Diagnostics& d = p.state;
   char buf[512];
   std::snprintf(buf, sizeof buf, "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%d",
-                static_cast<long long>(p.step), static_cast<long long>(p.stage), p.phase.c_str(), p.lambda_x,
-                p.lambda_y, p.measure(), p.energy / p.energy_ref, p.energy, p.energy_ref, p.residual,
-                static_cast<long long>(p.contacts), p.sulci.I, p.sulci.Y, p.sulci.networks, p.sulci.junctions,
+                static_cast<long long>(d.step), static_cast<long long>(p.stage), p.phase.c_str(), d.lambda_x,
+                d.lambda_y, p.measure(), d.energy / d.energy_ref, d.energy, d.energy_ref, d.residual,
+                static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions,
                 static_cast<long long>(p.steps), p.relaxed ? 1 : 0);
   return buf;
 }

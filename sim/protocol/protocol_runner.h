@@ -11,12 +11,11 @@
 #include <vector>
 
 #include "sim/scenario/scenario.h"
-#include "sim/analysis/sulcus_analysis.h"
+#include "sim/dynamics/diagnostics.h"
 
 namespace sulci {
 
 class Simulation;
-struct Diagnostics;
 
 /// One stage of a protocol.
 struct ProtocolStage {
@@ -32,12 +31,9 @@ struct ProtocolStage {
 
 /// The state at the end of a stage.
 struct ProtocolPoint {
-  std::int64_t stage = 0, step = 0;
+  std::int64_t stage = 0;
   std::string phase;
-  double lambda_x = 1.0, lambda_y = 1.0;
-  double energy = 0.0, energy_ref = 0.0, residual = 0.0;
-  std::int64_t contacts = 0;
-  SulcusCounts sulci;
+  Diagnostics state;       ///< measured as the stage ended, sulci counted
   std::int64_t steps = 0;  ///< steps the stage took
   bool relaxed = false;    ///< false when the cap ended it
   /// The paper's threshold measure lambda_x sqrt(lambda_y).

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -65,14 +66,25 @@ void assign(ScenarioField& f, const json& j) {
     if (!j.is_boolean()) fail(f, shown, "not a boolean");
     **b = j.get<bool>();
   } else {
-    auto* s = std::get<std::string*>(f.value);
+    const ModeRef& m = std::get<ModeRef>(f.value);
     if (!j.is_string()) fail(f, shown, "not a string");
     const std::string v = j.get<std::string>();
-    bool ok = false;
-    for (const auto& c : f.choices) ok = ok || c == v;
-    if (!ok) fail(f, shown);
-    *s = v;
+    const auto at = std::find(f.choices.begin(), f.choices.end(), v);
+    if (at == f.choices.end()) fail(f, shown);
+    m.set(m.member, int(at - f.choices.begin()));
   }
+}
+
+// A field's value as JSON: numbers and flags as they are, modes by their word.
+json value_json(const ScenarioField& f) {
+  if (const auto* m = std::get_if<ModeRef>(&f.value)) return f.choices[std::size_t(m->get(m->member))];
+  json j;
+  std::visit(
+      [&](auto p) {
+        if constexpr (!std::is_same_v<decltype(p), ModeRef>) j = *p;
+      },
+      f.value);
+  return j;
 }
 
 ScenarioField* find_field(std::vector<ScenarioField>& fields, const std::string& key) {
@@ -113,12 +125,15 @@ ScenarioField flag(const char* key, const char* doc, bool* value) {
   return f;
 }
 
-ScenarioField choice(const char* key, const char* doc, std::string* value, std::vector<std::string> choices) {
+// A mode key: its words come from the mode's own table (sim/scenario/modes.h).
+template <class Mode>
+ScenarioField choice(const char* key, const char* doc, Mode* value) {
   ScenarioField f;
   f.key = key;
   f.doc = doc;
-  f.value = value;
-  f.choices = std::move(choices);
+  f.value = ModeRef{value, [](const void* m) { return int(*static_cast<const Mode*>(m)); },
+                    [](void* m, int index) { *static_cast<Mode*>(m) = Mode(index); }};
+  for (std::string_view name : ModeNames<Mode>::names) f.choices.emplace_back(name);
   return f;
 }
 
@@ -128,7 +143,7 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
   // Limits keep meshes addressable with 32-bit node indices and numbers physical.
   return {
       choice("mesh.kind", "element layout: boxes of five tetrahedra, or triangular prisms of three",
-             &s.mesh.kind, {"rect", "hex"}),
+             &s.mesh.kind),
       number("mesh.nx", "nodes along x (periodic; even, a multiple of 3 for hex)", &s.mesh.nx, 4, 4096),
       number("mesh.ny", "nodes (rows for hex) along y (periodic, even)", &s.mesh.ny, 4, 4096),
       number("mesh.nz", "node layers through the thickness; h = (nz-1) a", &s.mesh.nz, 2, 1024),
@@ -143,11 +158,11 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("load.lambda_y", "lateral stretch along y", &s.load.lambda_y, 0, 4, true),
       choice("dynamics.integrator",
              "energy minimiser: the supplement's damped dynamics, or FIRE 2.0 (ignores gamma)",
-             &s.dynamics.integrator, {"damped", "fire"}),
+             &s.dynamics.integrator),
       choice("dynamics.kernel",
              "force pass of the steps: double-precision reference, the single-precision cube kernel "
              "(rect mesh, no viscosity; energies stay double), or auto (fast where it applies)",
-             &s.dynamics.kernel, {"reference", "fast", "auto"}),
+             &s.dynamics.kernel),
       number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor, 0, 10, true),
       number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0, 1e6),
       number("perturbation.amplitude", "largest random vertical surface displacement, in units of a",
@@ -159,7 +174,7 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       choice("protocol.kind",
              "what the run does: fixed steps, relax to tolerance, a quasistatic ramp, a load/unload cycle, "
              "or press and release the mold",
-             &s.protocol.kind, {"steps", "relax", "ramp", "cycle", "mold"}),
+             &s.protocol.kind),
       number("protocol.tolerance", "a stage is relaxed once the largest nodal force is below this",
              &s.protocol.tolerance, 0, 1e9, true),
       number("protocol.max_steps", "step cap of each relaxation stage", &s.protocol.max_steps, 1, 1e12),
@@ -175,7 +190,7 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("protocol.mold_steps", "steps with the mold pressed before release", &s.protocol.mold_steps, 0,
              1e12),
       choice("mold.pattern", "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
-             &s.mold.pattern, {"none", "square", "hex"}),
+             &s.mold.pattern),
       number("mold.spacing", "unit-cell side in units of h (0: the box is one unit cell)", &s.mold.spacing, 0,
              1e4),
       number("mold.depth", "ridge depth in units of h", &s.mold.depth, 0, 0.8),
@@ -197,9 +212,12 @@ void validate(const Scenario& s_in) {
   for (auto& f : scenario_fields(s)) {
     if (auto* p = std::get_if<std::int64_t*>(&f.value)) check_range(f, double(**p), std::to_string(**p));
     if (auto* d = std::get_if<double*>(&f.value)) check_range(f, **d, format_number(**d));
-    if (auto* t = std::get_if<std::string*>(&f.value)) assign(f, json(**t));
+    if (auto* m = std::get_if<ModeRef>(&f.value)) {
+      const int index = m->get(m->member);
+      if (index < 0 || std::size_t(index) >= f.choices.size()) fail(f, std::to_string(index));
+    }
   }
-  const bool hex = s.mesh.kind == "hex";
+  const bool hex = s.mesh.kind == MeshKind::kHex;
   for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
     if (n % 2 && !(hex && std::string(key) == "mesh.nx"))
       throw ScenarioError(std::string(key) + " = " + std::to_string(n) + " is invalid: must be even (" +
@@ -210,11 +228,11 @@ void validate(const Scenario& s_in) {
     throw ScenarioError("mesh.nx = " + std::to_string(s.mesh.nx) +
                         " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
                         "across the seam; allowed: a multiple of 3 in [6, 4095]");
-  if (s.dynamics.kernel == "fast" && (hex || s.material.eta > 0.0))
+  if (s.dynamics.kernel == ForceKernel::kFast && (hex || s.material.eta > 0.0))
     throw ScenarioError("dynamics.kernel = \"fast\" is invalid with " +
                         std::string(hex ? "mesh.kind = \"hex\"" : "material.eta > 0") +
                         "; allowed: the rect mesh without viscosity, or \"reference\"");
-  if (s.protocol.kind == "mold" && s.mold.pattern == "none")
+  if (s.protocol.kind == ProtocolKind::kMold && s.mold.pattern == MoldPattern::kNone)
     throw ScenarioError("protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
   if (nodes > 2.0e8)
@@ -273,7 +291,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
   ScenarioField* f = find_field(fields, key);
   if (!f) throw ScenarioError("--set: unknown key \"" + key + "\"; known keys: " + known_keys(fields, ""));
   json value;
-  if (std::holds_alternative<std::string*>(f->value)) {
+  if (std::holds_alternative<ModeRef>(f->value)) {
     value = text;
   } else {
     // Numbers are parsed as JSON so "7.5" for an integer key is refused, and
@@ -294,7 +312,7 @@ std::string to_json(const Scenario& s_in) {
   for (auto& f : scenario_fields(s)) {
     const auto dot = f.key.find('.');
     json& slot = root[f.key.substr(0, dot)][f.key.substr(dot + 1)];
-    std::visit([&](auto* p) { slot = *p; }, f.value);
+    slot = value_json(f);
   }
   return root.dump(2) + "\n";
 }
@@ -303,17 +321,8 @@ std::string scenario_key_help() {
   Scenario s;
   std::ostringstream out;
   for (auto& f : scenario_fields(s)) {
-    std::string def;
-    std::visit(
-        [&](auto* p) {
-          if constexpr (std::is_same_v<decltype(p), std::string*>)
-            def = "\"" + *p + "\"";
-          else if constexpr (std::is_same_v<decltype(p), bool*>)
-            def = *p ? "true" : "false";
-          else
-            def = format_number(double(*p));
-        },
-        f.value);
+    const json v = value_json(f);
+    const std::string def = v.is_number() ? format_number(v.get<double>()) : v.dump();
     out << "  " << f.key << " (default " << def << "): " << f.doc << "; " << range_text(f) << "\n";
   }
   return out.str();
@@ -324,7 +333,7 @@ double estimated_memory_bytes(const Scenario& s) {
   // tetrahedron: its 20-byte record plus per-batch energy; 10% slack.
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
   const double tets =
-      (s.mesh.kind == "hex" ? 6.0 : 5.0) * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
+      (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
   return 1.1 * (nodes * 96.0 + tets * 22.0);
 }
 

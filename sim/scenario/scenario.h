@@ -12,6 +12,8 @@
 #include <variant>
 #include <vector>
 
+#include "sim/scenario/modes.h"
+
 namespace sulci {
 
 /// An invalid scenario: the message names the key, the value and the allowed range.
@@ -21,11 +23,12 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct MeshSpec {
-  std::string kind = "rect";  ///< "rect": boxes split into five tetrahedra; "hex": triangular prisms into three
+  MeshKind kind = MeshKind::kRect;  ///< rect: boxes of five tetrahedra; hex: triangular prisms of three
   std::int64_t nx = 96, ny = 96, nz = 13;
   double a = 1.0;       ///< vertical lattice spacing; h = (nz - 1) a
   double side_x = 0.0;  ///< periodic box along x in units of h (0: nx a)
   double side_y = 0.0;  ///< along y in units of h (0: ny a, or ny a sqrt(3)/2 for "hex")
+  bool operator==(const MeshSpec&) const = default;
 };
 
 struct MaterialSpec {
@@ -34,17 +37,19 @@ struct MaterialSpec {
   double eta = 0.0;  ///< elemental viscosity of sigma_eta = eta D
 };
 
+/// Where a run starts: the stretch of its first state. The simulation's
+/// state owns the stretch from then on (DynamicState).
 struct LoadSpec {
   double lambda_x = 0.54;
   double lambda_y = 0.54;
 };
 
 struct DynamicsSpec {
-  std::string integrator = "damped";  ///< "damped" (the supplement's) or "fire" (FIRE 2.0)
+  Integrator integrator = Integrator::kDamped;  ///< the supplement's damped dynamics, or FIRE 2.0
   /// "reference": the double-precision element loop; "fast": the
   /// single-precision cube kernel for the steps (rect mesh, eta = 0);
   /// "auto": "fast" where it applies, else "reference" (the window's choice).
-  std::string kernel = "reference";
+  ForceKernel kernel = ForceKernel::kReference;
   double dt_factor = 1.0;  ///< dt = dt_factor * 0.1 a / sqrt(K)
   double gamma = 1.0;      ///< damping gamma in units of the node mass m = a^3 (per unit time)
 };
@@ -70,7 +75,7 @@ struct ProtocolSpec {
   /// is below tolerance; "ramp": quasistatic increments of lambda_x to
   /// target; "cycle": load to turn, then unload to target; "mold": press the
   /// mold, release it, relax.
-  std::string kind = "steps";
+  ProtocolKind kind = ProtocolKind::kSteps;
   double tolerance = 1e-3;          ///< a stage is relaxed once the largest nodal force is below this
   std::int64_t max_steps = 2000;    ///< step cap of each relaxation stage
   double target = 0.75;             ///< final lambda_x of a ramp or cycle
@@ -86,7 +91,7 @@ struct ProtocolSpec {
 /// The mold: a rigid stamp whose ridges, along the lines of an ordered
 /// sulcus pattern, press into the surface (sim/contact/mold_stamp.h).
 struct MoldSpec {
-  std::string pattern = "none";  ///< "none", "square" (I's of alternating orientation), "hex" (Y's)
+  MoldPattern pattern = MoldPattern::kNone;  ///< none, square (I's of alternating orientation), hex (Y's)
   double spacing = 0.0;    ///< unit-cell side in units of h (0: the box is one unit cell)
   double depth = 0.6;      ///< ridge depth in units of h
   double width = 2.0;      ///< ridge half-width at the surface in units of a
@@ -114,14 +119,21 @@ struct Scenario {
   OutputSpec output;
 };
 
+/// A mode member of a scenario (an enum), read and written as its index.
+struct ModeRef {
+  void* member = nullptr;
+  int (*get)(const void* member) = nullptr;
+  void (*set)(void* member, int index) = nullptr;
+};
+
 /// One scenario key: its dotted name, what it means, and where its value lives.
 struct ScenarioField {
   std::string key;  ///< "section.name"
   std::string doc;
-  std::variant<std::int64_t*, double*, std::string*, bool*> value;
+  std::variant<std::int64_t*, double*, ModeRef, bool*> value;
   double min = 0.0, max = 0.0;  ///< allowed closed range for numbers
   bool min_exclusive = false;   ///< the lower bound itself is not allowed
-  std::vector<std::string> choices;  ///< allowed values for text keys
+  std::vector<std::string> choices;  ///< the words of a mode key, indexed by its value
 };
 
 /// The keys of s, bound to its members.

@@ -31,7 +31,9 @@ size=$(od -An -tu1 -j16 -N8 shot.png 2>/dev/null | tr -s ' ')
 check "the screenshot is 1280 x 720 (got $size)" "[ \"$size\" = ' 0 0 5 0 0 0 2 208' ]"
 check "the screenshot is not blank" "[ \$(stat -c %s shot.png) -gt 40000 ]"
 check "the saved scenario has the new lambda" "grep -q '\"lambda_x\": 0.6' saved.json"
-check "the checkpoint holds the new lambda" "grep -aq '\"lambda_x\": 0.6' state.ckpt"
+# The state owns the stretch: analyse reads it from the checkpoint's state.
+"$sulci" analyse state.ckpt --out analysed > /dev/null 2>&1
+check "the checkpoint's state holds the new lambda" "grep -Eq '\"lambda_x\": 0\.(6\b|59999)' analysed/analysis.json"
 check "the mold pressed from the script is in the scenario" "grep -q '\"pattern\": \"hex\"' molded.json"
 check "the scripted ramp ended at its target" "grep -q '\"lambda_x\": 0.62' ramped.json"
 check "the plane-strain preset loads (lambda_y = 1)" "grep -q '\"lambda_y\": 1.0' preset.json"

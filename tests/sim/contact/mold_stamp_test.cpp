@@ -15,12 +15,23 @@
 namespace sulci {
 namespace {
 
+// The stamp of `spec` on mesh m of bulk modulus K, through the scenario's
+// own unit conversion.
+MoldGeometry geometry(const MoldSpec& spec, const TetMesh& m, double K) {
+  Scenario s;
+  s.mold = spec;
+  s.mesh.nz = m.nz;
+  s.mesh.a = m.a;
+  s.material.K = K;
+  return mold_geometry(s);
+}
+
 TEST(MoldStamp, SquarePatternHasTwoHorizontalAndTwoVerticalIsPerCell) {
   const TetMesh m = build_rect_lattice(48, 48, 9, 1.0);
   MoldSpec spec;
-  spec.pattern = "square";
+  spec.pattern = MoldPattern::kSquare;
   spec.spacing = 3.0;  // 24 a: a 48 a box holds 2 x 2 cells
-  const MoldStamp stamp(spec, m, 8.0, 30.0);
+  const MoldStamp stamp(geometry(spec, m, 30.0), m, 8.0);
   ASSERT_EQ(stamp.cells_x(), 2);
   ASSERT_EQ(stamp.cells_y(), 2);
   ASSERT_EQ(stamp.segments().size(), 16u);
@@ -43,8 +54,8 @@ TEST(MoldStamp, SquarePatternHasTwoHorizontalAndTwoVerticalIsPerCell) {
 TEST(MoldStamp, HexPatternHasYsWithArmsAt120Degrees) {
   const TetMesh m = build_rect_lattice(16, 28, 9, 1.0, 16.0, 16.0 * std::sqrt(3.0));
   MoldSpec spec;
-  spec.pattern = "hex";
-  const MoldStamp stamp(spec, m, 8.0, 30.0);
+  spec.pattern = MoldPattern::kHex;
+  const MoldStamp stamp(geometry(spec, m, 30.0), m, 8.0);
   ASSERT_EQ(stamp.segments().size(), 6u);  // two Y's
   for (int y = 0; y < 2; ++y)
     for (int k = 0; k < 3; ++k) {
@@ -59,9 +70,9 @@ TEST(MoldStamp, HexPatternHasYsWithArmsAt120Degrees) {
 TEST(MoldStamp, ForcesAreMinusGradientOfTheStampEnergy) {
   const TetMesh m = build_rect_lattice(16, 28, 5, 1.0, 16.0, 16.0 * std::sqrt(3.0));
   MoldSpec spec;
-  spec.pattern = "hex";
+  spec.pattern = MoldPattern::kHex;
   spec.width = 3.0;
-  const MoldStamp stamp(spec, m, 3.0, 30.0);
+  const MoldStamp stamp(geometry(spec, m, 30.0), m, 3.0);
   std::vector<double> x = m.rest;
   // Surface nodes lifted and moved off the pattern's symmetry lines (where
   // the distance to the nearest ridge has kinks).
@@ -95,12 +106,12 @@ TEST(MoldStamp, PatternsThatCannotFitAreRefused) {
   Scenario s;
   s.mesh.nx = s.mesh.ny = 16;
   s.mesh.nz = 5;
-  s.mold.pattern = "square";
+  s.mold.pattern = MoldPattern::kSquare;
   s.mold.spacing = 0.5;  // 2 a cells against a 2 a ridge half-width
   Simulation sim(s);
   EXPECT_THROW(sim.press_mold(), ScenarioError);
-  s.mold.pattern = "none";
-  s.protocol.kind = "mold";
+  s.mold.pattern = MoldPattern::kNone;
+  s.protocol.kind = ProtocolKind::kMold;
   EXPECT_THROW(validate(s), ScenarioError);
 }
 
@@ -120,12 +131,12 @@ Scenario molded(const char* pattern) {
   s.mesh.side_y = hex ? 2.5 * std::sqrt(3.0) : 3.0;
   s.load.lambda_x = s.load.lambda_y = 0.54;
   s.perturbation.amplitude = 0.0;
-  s.dynamics.integrator = "fire";
-  s.dynamics.kernel = "auto";
-  s.protocol.kind = "mold";
+  s.dynamics.integrator = Integrator::kFire;
+  s.dynamics.kernel = ForceKernel::kAuto;
+  s.protocol.kind = ProtocolKind::kMold;
   s.protocol.mold_steps = 1200;
   s.protocol.max_steps = 4000;
-  s.mold.pattern = pattern;
+  s.mold.pattern = hex ? MoldPattern::kHex : MoldPattern::kSquare;
   s.run.steps = 100000;
   return s;
 }

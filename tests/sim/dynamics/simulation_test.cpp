@@ -283,7 +283,7 @@ namespace {
 
 // Steps until the residual falls below tol (or the cap), from the relaxation
 // test's non-equilibrium start.
-std::pair<std::int64_t, double> steps_to_relax(const std::string& integrator, double tol) {
+std::pair<std::int64_t, double> steps_to_relax(Integrator integrator, double tol) {
   Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
   s.dynamics.integrator = integrator;
   Simulation sim(s);
@@ -297,8 +297,8 @@ std::pair<std::int64_t, double> steps_to_relax(const std::string& integrator, do
 }
 
 TEST(Fire, RelaxesToTheSameEnergyInFarFewerSteps) {
-  const auto [damped_steps, damped_energy] = steps_to_relax("damped", 1e-7);
-  const auto [fire_steps, fire_energy] = steps_to_relax("fire", 1e-7);
+  const auto [damped_steps, damped_energy] = steps_to_relax(Integrator::kDamped, 1e-7);
+  const auto [fire_steps, fire_energy] = steps_to_relax(Integrator::kFire, 1e-7);
   EXPECT_LT(damped_steps, 40000);
   EXPECT_LT(fire_steps * 3, damped_steps) << "FIRE " << fire_steps << " vs damped " << damped_steps;
   EXPECT_NEAR(fire_energy, 1.0, 1e-8);
@@ -307,7 +307,7 @@ TEST(Fire, RelaxesToTheSameEnergyInFarFewerSteps) {
 
 TEST(Fire, OneAndTwoThreadsGiveBitIdenticalResultsAndResumeExactly) {
   Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
-  s.dynamics.integrator = "fire";
+  s.dynamics.integrator = Integrator::kFire;
   const DynamicState a = testing::run_with_threads(s, 1, 300).state,
                      b = testing::run_with_threads(s, 2, 300).state;
   EXPECT_EQ(a.x, b.x);

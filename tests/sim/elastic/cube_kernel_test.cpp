@@ -84,7 +84,7 @@ TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
 
 TEST(CubeKernel, OneAndTwoThreadsGiveBitIdenticalRuns) {
   Scenario s = testing::small_layer(16, 12, 5, 0.54, 1e-2);
-  s.dynamics.kernel = "fast";
+  s.dynamics.kernel = ForceKernel::kFast;
   const auto a = testing::run_with_threads(s, 1, 200).state.x,
              b = testing::run_with_threads(s, 2, 200).state.x;
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
@@ -93,7 +93,7 @@ TEST(CubeKernel, OneAndTwoThreadsGiveBitIdenticalRuns) {
 TEST(CubeKernel, FastRunsFollowTheReferenceAndRelaxToTheSameEnergy) {
   Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
   Scenario f = s;
-  f.dynamics.kernel = "fast";
+  f.dynamics.kernel = ForceKernel::kFast;
   Simulation a(s), b(f);
   a.advance(2000);
   b.advance(2000);
@@ -104,11 +104,11 @@ TEST(CubeKernel, FastRunsFollowTheReferenceAndRelaxToTheSameEnergy) {
 
 TEST(CubeKernel, RefusedWhereItDoesNotApply) {
   Scenario s = testing::small_layer(9, 6, 4, 0.8, 0.0);
-  s.mesh.kind = "hex";
-  s.dynamics.kernel = "fast";
+  s.mesh.kind = MeshKind::kHex;
+  s.dynamics.kernel = ForceKernel::kFast;
   EXPECT_THROW(validate(s), ScenarioError);
   Scenario v = testing::small_layer(8, 8, 4, 0.8, 0.0);
-  v.dynamics.kernel = "fast";
+  v.dynamics.kernel = ForceKernel::kFast;
   v.material.eta = 0.1;
   EXPECT_THROW(validate(v), ScenarioError);
   EXPECT_THROW(CubeKernel(build_hex_prism_lattice(9, 6, 3, 1.0)), std::invalid_argument);
@@ -116,17 +116,17 @@ TEST(CubeKernel, RefusedWhereItDoesNotApply) {
 
 TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
   Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.0);
-  s.dynamics.kernel = "auto";
+  s.dynamics.kernel = ForceKernel::kAuto;
   Simulation rect(s);
   EXPECT_TRUE(rect.uses_fast_kernel());
   s.material.eta = 0.1;
   rect.update_parameters(s);  // viscosity on: the reference pass
   EXPECT_FALSE(rect.uses_fast_kernel());
   Scenario h = testing::small_layer(9, 6, 4, 0.8, 0.0);
-  h.mesh.kind = "hex";
-  h.dynamics.kernel = "auto";
+  h.mesh.kind = MeshKind::kHex;
+  h.dynamics.kernel = ForceKernel::kAuto;
   EXPECT_FALSE(Simulation(h).uses_fast_kernel());
-  s.dynamics.kernel = "reference";
+  s.dynamics.kernel = ForceKernel::kReference;
   s.material.eta = 0.0;
   EXPECT_FALSE(Simulation(s).uses_fast_kernel());
 }

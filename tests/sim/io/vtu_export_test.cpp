@@ -24,7 +24,7 @@ std::vector<double> array_numbers(const std::string& text, const std::string& ta
 }
 
 TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueShape) {
-  for (const char* kind : {"rect", "hex"}) {
+  for (const MeshKind kind : {MeshKind::kRect, MeshKind::kHex}) {
     Scenario s = testing::small_layer(6, 6, 4, 0.7, 0.0);
     s.mesh.kind = kind;
     s.load.lambda_y = 0.9;
@@ -36,7 +36,7 @@ TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueSha
     const auto points = array_numbers(text, "Name=\"positions\"");
     const auto conn = array_numbers(text, "Name=\"connectivity\"");
     const auto contact = array_numbers(text, "Name=\"contact\"");
-    ASSERT_EQ(J.size(), sim.mesh().tets.size()) << kind;
+    ASSERT_EQ(J.size(), sim.mesh().tets.size()) << mode_name(kind);
     ASSERT_EQ(stress.size(), 9 * J.size());
     ASSERT_EQ(conn.size(), 4 * J.size());
     ASSERT_EQ(contact.size(), points.size() / 3);
@@ -54,7 +54,7 @@ TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueSha
             const double d = points[3 * std::size_t(conn[4 * t + a]) + k] - points[3 * std::size_t(conn[4 * t + b]) + k];
             d2 += d * d;
           }
-          EXPECT_LT(d2, 4.0) << kind << " cell " << t << ": no edge spans the box";
+          EXPECT_LT(d2, 4.0) << mode_name(kind) << " cell " << t << ": no edge spans the box";
         }
     }
   }

@@ -36,7 +36,7 @@ std::set<NodeSet> tet_node_sets(const TetMesh& m, int (*map)(const TetMesh&, int
 
 Scenario hex_layer(int nx, int ny, int nz, double lambda, double amplitude) {
   Scenario s = testing::small_layer(nx, ny, nz, lambda, amplitude);
-  s.mesh.kind = "hex";
+  s.mesh.kind = MeshKind::kHex;
   return s;
 }
 
@@ -193,18 +193,18 @@ TEST(HexPrismMesh, OneAndTwoThreadsGiveBitIdenticalResults) {
 // A unit cell's side is set apart from its node count: the box follows
 // mesh.side_x/side_y (in h) and the homogeneous state stays exact.
 TEST(UnitCell, BoxSidesInUnitsOfThicknessScaleTheLatticeAndKeepTheHomogeneousState) {
-  for (const char* kind : {"rect", "hex"}) {
+  for (const MeshKind kind : {MeshKind::kRect, MeshKind::kHex}) {
     Scenario s = testing::small_layer(12, 12, 5, 0.6, 0.0);
     s.mesh.kind = kind;
     s.mesh.side_x = 2.5;
     s.mesh.side_y = 2.5 * std::sqrt(3.0);
     Simulation sim(s);
     const TetMesh& m = sim.mesh();
-    EXPECT_NEAR(m.box_x, 2.5 * 4.0, 1e-12) << kind;
-    EXPECT_NEAR(m.box_y, 2.5 * std::sqrt(3.0) * 4.0, 1e-12) << kind;
+    EXPECT_NEAR(m.box_x, 2.5 * 4.0, 1e-12) << mode_name(kind);
+    EXPECT_NEAR(m.box_y, 2.5 * std::sqrt(3.0) * 4.0, 1e-12) << mode_name(kind);
     EXPECT_NEAR(m.dx, m.box_x / 12, 1e-12);
     const Diagnostics d = sim.diagnostics();
-    EXPECT_NEAR(d.energy / d.energy_ref, 1.0, 1e-9) << kind;
+    EXPECT_NEAR(d.energy / d.energy_ref, 1.0, 1e-9) << mode_name(kind);
     EXPECT_NEAR(d.energy_ref,
                 homogeneous_energy_density(NeoHookean{1.0, 30.0}, 0.6, 0.6) * m.volume / 0.36,
                 1e-9);

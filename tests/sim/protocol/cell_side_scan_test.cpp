@@ -20,10 +20,10 @@ TEST(SideScan, ParabolaVertexIsExactForAParabola) {
 
 TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
   Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.01);
-  s.protocol.kind = "relax";
+  s.protocol.kind = ProtocolKind::kRelax;
   s.protocol.max_steps = 5;
   s.protocol.tolerance = 1e-14;  // every run goes to its cap
-  s.mold.pattern = "hex";  // aspect sqrt(3) unless side_y is given
+  s.mold.pattern = MoldPattern::kHex;  // aspect sqrt(3) unless side_y is given
   std::vector<double> seen;
   const SideScanResult r =
       run_side_scan(s, {3.0, 2.0, 2.5}, [&](const SideScanPoint& p) { seen.push_back(p.side_x); });

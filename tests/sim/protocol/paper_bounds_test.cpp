@@ -3,6 +3,7 @@
 // full-size runs and their numbers are in docs/reproduction.md.
 #include <gtest/gtest.h>
 
+#include "sim/analysis/sulcus_analysis.h"
 #include "sim/protocol/protocol_runner.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/analysis/surface_analysis.h"
@@ -17,8 +18,8 @@ std::vector<ProtocolPoint> unload_from_054(int nx, int ny, int nz, double amplit
                                            double target) {
   Scenario s = testing::small_layer(nx, ny, nz, 0.54, amplitude);
   s.perturbation.seed = 1;
-  s.dynamics.kernel = "fast";
-  s.protocol.kind = "ramp";
+  s.dynamics.kernel = ForceKernel::kFast;
+  s.protocol.kind = ProtocolKind::kRamp;
   s.protocol.hold_steps = hold_steps;
   s.protocol.target = target;
   s.protocol.increment = 0.02;
@@ -38,20 +39,20 @@ TEST(PaperBounds, SmallLayerUnloadedFrom054UnfoldsBetween068And078) {
   const std::vector<ProtocolPoint> points = unload_from_054(24, 24, 9, 0.1, 4000, 0.80);
   ASSERT_EQ(points.size(), 14u);
   const ProtocolPoint& first = points.front();
-  EXPECT_GT(first.contacts, 0);
-  EXPECT_GT(first.sulci.I + first.sulci.Y + first.sulci.networks, 0);
-  EXPECT_LT(first.energy / first.energy_ref, 0.98);
+  EXPECT_GT(first.state.contacts, 0);
+  EXPECT_GT(first.state.sulci.I + first.state.sulci.Y + first.state.sulci.networks, 0);
+  EXPECT_LT(first.state.energy / first.state.energy_ref, 0.98);
   double unfolded = 0.0;
   for (const ProtocolPoint& p : points)
-    if (p.contacts == 0 && p.sulci.I + p.sulci.Y + p.sulci.networks == 0) {
-      unfolded = p.lambda_x;
+    if (p.state.contacts == 0 && p.state.sulci.I + p.state.sulci.Y + p.state.sulci.networks == 0) {
+      unfolded = p.state.lambda_x;
       break;
     }
   EXPECT_GE(unfolded, 0.68);
   EXPECT_LE(unfolded, 0.78);
   for (const ProtocolPoint& p : points)
-    if (p.lambda_x > unfolded + 0.03) {
-      EXPECT_NEAR(p.energy / p.energy_ref, 1.0, 1e-4) << p.lambda_x;
+    if (p.state.lambda_x > unfolded + 0.03) {
+      EXPECT_NEAR(p.state.energy / p.state.energy_ref, 1.0, 1e-4) << p.state.lambda_x;
     }
 }
 
@@ -63,13 +64,13 @@ TEST(PaperBounds, YJunctionsAtStrongCompressionBecomeIsOnUnloading) {
   const std::vector<ProtocolPoint> points = unload_from_054(48, 48, 9, 0.05, 12000, 0.66);
   ASSERT_EQ(points.size(), 7u);
   const ProtocolPoint& first = points.front();
-  EXPECT_GE(first.sulci.Y, 3) << "I " << first.sulci.I << " networks " << first.sulci.networks;
-  EXPECT_GE(first.sulci.Y, first.sulci.I);
+  EXPECT_GE(first.state.sulci.Y, 3) << "I " << first.state.sulci.I << " networks " << first.state.sulci.networks;
+  EXPECT_GE(first.state.sulci.Y, first.state.sulci.I);
   for (const ProtocolPoint& p : points)
-    if (p.lambda_x > 0.63) {
-      EXPECT_EQ(p.sulci.Y, 0) << p.lambda_x;
-      EXPECT_EQ(p.sulci.networks, 0) << p.lambda_x;
-      EXPECT_GT(p.sulci.I, 3) << p.lambda_x;
+    if (p.state.lambda_x > 0.63) {
+      EXPECT_EQ(p.state.sulci.Y, 0) << p.state.lambda_x;
+      EXPECT_EQ(p.state.sulci.networks, 0) << p.state.lambda_x;
+      EXPECT_GT(p.state.sulci.I, 3) << p.state.lambda_x;
     }
 }
 
@@ -78,10 +79,10 @@ TEST(PaperBounds, YJunctionsAtStrongCompressionBecomeIsOnUnloading) {
 TEST(PaperBounds, PlaneStrainSulciRunPerpendicularToX) {
   Scenario s = testing::small_layer(24, 24, 7, 0.4, 0.1);
   s.load.lambda_y = 1.0;
-  s.dynamics.kernel = "fast";
+  s.dynamics.kernel = ForceKernel::kFast;
   Simulation sim(s);
   sim.advance(14000);
-  const Diagnostics d = sim.diagnostics();
+  const Diagnostics d = measure_state(sim);
   EXPECT_GT(d.contacts, 0);
   EXPECT_LT(d.energy / d.energy_ref, 0.995);
   EXPECT_GE(d.sulci.I, 1);

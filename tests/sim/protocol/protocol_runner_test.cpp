@@ -17,7 +17,7 @@ namespace {
 
 Scenario ramp_scenario(double from, double to, double increment, double ratio) {
   Scenario s = testing::small_layer(8, 8, 4, from, 0.0);
-  s.protocol.kind = "ramp";
+  s.protocol.kind = ProtocolKind::kRamp;
   s.protocol.target = to;
   s.protocol.increment = increment;
   s.protocol.strain_ratio = ratio;
@@ -46,7 +46,7 @@ TEST(ProtocolStages, RampHasMonotoneLambdaInTheRequestedIncrementsOnTheStrainRat
 
 TEST(ProtocolStages, CycleLoadsToTheTurnThenUnloads) {
   Scenario s = ramp_scenario(0.8, 0.8, 0.05, 1.0);
-  s.protocol.kind = "cycle";
+  s.protocol.kind = ProtocolKind::kCycle;
   s.protocol.turn = 0.6;
   const auto st = protocol_stages(s);
   const double expect[] = {0.8, 0.75, 0.7, 0.65, 0.6, 0.65, 0.7, 0.75, 0.8};
@@ -59,8 +59,8 @@ TEST(ProtocolStages, CycleLoadsToTheTurnThenUnloads) {
 
 TEST(ProtocolStages, MoldPressesForItsStepsThenReleases) {
   Scenario s = testing::small_layer(8, 8, 4, 0.54, 0.0);
-  s.protocol.kind = "mold";
-  s.mold.pattern = "hex";
+  s.protocol.kind = ProtocolKind::kMold;
+  s.mold.pattern = MoldPattern::kHex;
   s.protocol.mold_steps = 77;
   const auto st = protocol_stages(s);
   ASSERT_EQ(st.size(), 2u);
@@ -73,7 +73,7 @@ TEST(ProtocolStages, MoldPressesForItsStepsThenReleases) {
 TEST(ProtocolStages, RampsThatGoNowhereAreRefusedWithTheReason) {
   Scenario s = ramp_scenario(0.7, 0.7, 0.01, 1.0);
   EXPECT_THROW(protocol_stages(s), ScenarioError);
-  s.protocol.kind = "cycle";
+  s.protocol.kind = ProtocolKind::kCycle;
   s.protocol.turn = 0.8;  // above the start: nothing to load
   try {
     protocol_stages(s);
@@ -89,19 +89,19 @@ TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
   const auto pts = run_to_end(sim, p);
   ASSERT_EQ(pts.size(), 6u);  // 0.80, 0.78, ..., 0.70
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    EXPECT_NEAR(pts[i].lambda_x, 0.8 - 0.02 * double(i), 1e-12);
-    EXPECT_NEAR(pts[i].lambda_y, 1.0 + 0.5 * (pts[i].lambda_x - 1.0), 1e-12);
-    EXPECT_NEAR(pts[i].measure(), pts[i].lambda_x * std::sqrt(pts[i].lambda_y), 1e-15);
+    EXPECT_NEAR(pts[i].state.lambda_x, 0.8 - 0.02 * double(i), 1e-12);
+    EXPECT_NEAR(pts[i].state.lambda_y, 1.0 + 0.5 * (pts[i].state.lambda_x - 1.0), 1e-12);
+    EXPECT_NEAR(pts[i].measure(), pts[i].state.lambda_x * std::sqrt(pts[i].state.lambda_y), 1e-15);
     EXPECT_TRUE(pts[i].relaxed);
-    EXPECT_LT(pts[i].residual, 2e-6);
-    EXPECT_NEAR(pts[i].energy / pts[i].energy_ref, 1.0, 1e-6) << "a flat layer stays homogeneous";
+    EXPECT_LT(pts[i].state.residual, 2e-6);
+    EXPECT_NEAR(pts[i].state.energy / pts[i].state.energy_ref, 1.0, 1e-6) << "a flat layer stays homogeneous";
     if (i > 0) {
-      EXPECT_GT(pts[i].step, pts[i - 1].step);
+      EXPECT_GT(pts[i].state.step, pts[i - 1].state.step);
     }
   }
   // The CSV row carries the same numbers.
   const std::string row = ProtocolRunner::format_point(pts[2]);
-  EXPECT_EQ(row.substr(0, row.find(',')), std::to_string(pts[2].step));
+  EXPECT_EQ(row.substr(0, row.find(',')), std::to_string(pts[2].state.step));
   EXPECT_NE(row.find(",load,0.76"), std::string::npos) << row;
 }
 
@@ -113,8 +113,8 @@ TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
 // above U_ref, so the comparison stops at lambda = 0.6.)
 TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
   Scenario s = testing::small_layer(24, 24, 7, 0.8, 2e-2);
-  s.dynamics.integrator = "fire";
-  s.protocol.kind = "cycle";
+  s.dynamics.integrator = Integrator::kFire;
+  s.protocol.kind = ProtocolKind::kCycle;
   s.protocol.turn = 0.5;
   s.protocol.target = 0.8;
   s.protocol.increment = 0.03;
@@ -126,22 +126,22 @@ TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
   ProtocolRunner p(sim);
   const auto pts = run_to_end(sim, p);
   std::map<long, ProtocolPoint> load, unload;
-  for (const auto& q : pts) (q.phase == "load" ? load : unload)[std::lround(q.lambda_x * 1000)] = q;
+  for (const auto& q : pts) (q.phase == "load" ? load : unload)[std::lround(q.state.lambda_x * 1000)] = q;
   ASSERT_EQ(load.size(), 11u);
   ASSERT_EQ(unload.size(), 10u);
-  EXPECT_GT(load[500].contacts, 0) << "sulci at the turn";
+  EXPECT_GT(load[500].state.contacts, 0) << "sulci at the turn";
   int kept = 0;
   for (const auto& [l, u] : unload) {
     const ProtocolPoint& d = load.at(l);
     if (l <= 600) {
-      EXPECT_EQ(d.contacts, 0) << "loading stays flat at lambda " << double(l) / 1000.0;
-      EXPECT_GT(u.contacts, 0) << "unloading keeps its sulci at lambda " << double(l) / 1000.0;
-      EXPECT_LT(u.energy / u.energy_ref, d.energy / d.energy_ref - 0.005) << double(l) / 1000.0;
+      EXPECT_EQ(d.state.contacts, 0) << "loading stays flat at lambda " << double(l) / 1000.0;
+      EXPECT_GT(u.state.contacts, 0) << "unloading keeps its sulci at lambda " << double(l) / 1000.0;
+      EXPECT_LT(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref - 0.005) << double(l) / 1000.0;
       ++kept;
     }
     if (l >= 710) {
-      EXPECT_EQ(u.contacts, 0) << "unfolded by lambda " << double(l) / 1000.0;
-      EXPECT_NEAR(u.energy / u.energy_ref, d.energy / d.energy_ref, 1e-5) << double(l) / 1000.0;
+      EXPECT_EQ(u.state.contacts, 0) << "unfolded by lambda " << double(l) / 1000.0;
+      EXPECT_NEAR(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref, 1e-5) << double(l) / 1000.0;
     }
   }
   EXPECT_EQ(kept, 3);  // 0.53, 0.56, 0.59
@@ -169,15 +169,15 @@ TEST(ProtocolRunner, CheckpointTakenMidProtocolResumesBitExactly) {
   ProtocolRunner pr(r);
   const auto rest = run_to_end(r, pr);
   ASSERT_EQ(rest.size(), 2u);
-  EXPECT_EQ(rest.back().step, straight.back().step);
-  EXPECT_EQ(rest.back().energy, straight.back().energy);
+  EXPECT_EQ(rest.back().state.step, straight.back().state.step);
+  EXPECT_EQ(rest.back().state.energy, straight.back().state.energy);
   EXPECT_EQ(std::memcmp(r.state().x.data(), a.state().x.data(), a.state().x.size() * sizeof(double)), 0);
 }
 
 TEST(ProtocolRunner, MoldIsPressedDuringItsStageAndLiftedAfter) {
   Scenario s = testing::small_layer(16, 16, 5, 0.54, 0.0);
-  s.protocol.kind = "mold";
-  s.mold.pattern = "square";
+  s.protocol.kind = ProtocolKind::kMold;
+  s.mold.pattern = MoldPattern::kSquare;
   s.protocol.mold_steps = 30;
   s.protocol.max_steps = 20;
   Simulation sim(s);
