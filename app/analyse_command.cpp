@@ -5,13 +5,13 @@
 #include <string>
 
 #include "app/output_folder.h"
-#include "render/colormap.h"
-#include "common/png_image.h"
 #include "common/atomic_file.h"
+#include "common/png_image.h"
+#include "render/colormap.h"
 #include "sim/analysis/sulcus_analysis.h"
-#include "sim/io/checkpoint.h"
-#include "sim/core/homogeneous_state.h"
 #include "sim/analysis/surface_analysis.h"
+#include "sim/core/homogeneous_state.h"
+#include "sim/io/checkpoint.h"
 
 namespace sulci {
 
@@ -32,13 +32,15 @@ int analyse_command(const AnalyseOptions& o) {
     char buf[512];
 
     const double spacing = dominant_spacing(sim), anisotropy = surface_anisotropy(sim);
-    std::snprintf(buf, sizeof buf,
-                  "{\n  \"step\": %lld,\n  \"lambda_x\": %.17g,\n  \"lambda_y\": %.17g,\n  \"energy_ratio\": %.17g,\n"
-                  "  \"contacts\": %lld,\n  \"sulci_I\": %d,\n  \"sulci_Y\": %d,\n  \"networks\": %d,\n"
-                  "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g,\n  \"anisotropy\": %.6g\n}\n",
-                  static_cast<long long>(d.step), d.lambda_x, d.lambda_y, d.energy / d.energy_ref,
-                  static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions,
-                  spacing, anisotropy);
+    std::snprintf(
+        buf, sizeof buf,
+        "{\n  \"step\": %lld,\n  \"lambda_x\": %.17g,\n  \"lambda_y\": %.17g,\n  \"energy_ratio\": "
+        "%.17g,\n"
+        "  \"contacts\": %lld,\n  \"sulci_I\": %d,\n  \"sulci_Y\": %d,\n  \"networks\": %d,\n"
+        "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g,\n  \"anisotropy\": %.6g\n}\n",
+        static_cast<long long>(d.step), d.lambda_x, d.lambda_y, d.energy / d.energy_ref,
+        static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks,
+        d.sulci.junctions, spacing, anisotropy);
     write_file_atomically(o.out_dir + "/analysis.json", buf);
 
     const double y = o.profile_y < 0 ? 0.5 * m.box_y : o.profile_y * h;
@@ -57,8 +59,8 @@ int analyse_command(const AnalyseOptions& o) {
     for (int j = 0; j < m.ny; ++j)
       for (int i = 0; i < m.nx; ++i) {
         const double w = map[std::size_t(j) * m.nx + i];
-        std::snprintf(buf, sizeof buf, "%d,%d,%.6g,%.6g,%.9g,%.9g\n", i, j, (i + 0.5) * m.dx / h, (j + 0.5) * m.dy / h,
-                      w, w / w_hom);
+        std::snprintf(buf, sizeof buf, "%d,%d,%.6g,%.6g,%.9g,%.9g\n", i, j, (i + 0.5) * m.dx / h,
+                      (j + 0.5) * m.dy / h, w, w / w_hom);
         csv += buf;
       }
     write_file_atomically(o.out_dir + "/energy_map.csv", csv);
@@ -83,16 +85,17 @@ int analyse_command(const AnalyseOptions& o) {
     std::string depth = "layer,depth_over_h,energy_density,over_homogeneous\n";
     const auto layers = layer_energy_profile(sim);
     for (std::size_t k = 0; k < layers.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%zu,%.6g,%.9g,%.9g\n", k, (m.nz - 1.5 - double(k)) * m.a / h, layers[k],
-                    layers[k] / w_hom);
+      std::snprintf(buf, sizeof buf, "%zu,%.6g,%.9g,%.9g\n", k, (m.nz - 1.5 - double(k)) * m.a / h,
+                    layers[k], layers[k] / w_hom);
       depth += buf;
     }
     write_file_atomically(o.out_dir + "/energy_depth.csv", depth);
     std::fprintf(stderr,
-                 "%s: step %lld, U/U_ref %.6f, %d I, %d Y, %d networks, %d junctions, spacing %.3g h, anisotropy %.2f; "
+                 "%s: step %lld, U/U_ref %.6f, %d I, %d Y, %d networks, %d junctions, spacing %.3g "
+                 "h, anisotropy %.2f; "
                  "files in %s/\n",
-                 who, static_cast<long long>(d.step), d.energy / d.energy_ref, d.sulci.I, d.sulci.Y, d.sulci.networks,
-                 d.sulci.junctions, spacing, anisotropy, o.out_dir.c_str());
+                 who, static_cast<long long>(d.step), d.energy / d.energy_ref, d.sulci.I, d.sulci.Y,
+                 d.sulci.networks, d.sulci.junctions, spacing, anisotropy, o.out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "sim/analysis/sulcus_analysis.h"
-#include "sim/io/checkpoint.h"
-#include "sim/elastic/cube_kernel.h"
 #include "sim/dynamics/simulation.h"
+#include "sim/elastic/cube_kernel.h"
+#include "sim/io/checkpoint.h"
 
 namespace {
 
@@ -71,7 +71,8 @@ int bench_contact(const std::string& path, int repeats, int steps) {
     row("force pass (elastic + contact)", elastic);
     // Whole steps from the state under each integrator, with how often the
     // contact lists were made again.
-    for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
+    for (const sulci::Integrator integrator :
+         {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
       sulci::Scenario run = c.scenario;
       run.dynamics.integrator = integrator;
       sulci::Simulation stepper(run);
@@ -103,7 +104,8 @@ int bench_relax(int nx, int ny, int nz) {
       nx, ny, nz);
   std::printf("%-10s %10s %10s %14s\n", "minimiser", "steps", "seconds", "U/U_ref - 1");
   omp_set_num_threads(2);
-  for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
+  for (const sulci::Integrator integrator :
+       {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
     sulci::Scenario s;
     s.mesh.nx = nx;
     s.mesh.ny = ny;
@@ -139,7 +141,8 @@ int bench_patterns(std::int64_t steps) {
   std::printf("%-10s %10s %12s %10s %6s %6s %9s\n", "minimiser", "seconds", "U/U_ref", "contacts",
               "I", "Y", "networks");
   omp_set_num_threads(2);
-  for (const sulci::Integrator integrator : {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
+  for (const sulci::Integrator integrator :
+       {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
     sulci::Scenario s;
     s.dynamics.integrator = integrator;
     s.dynamics.kernel = sulci::ForceKernel::kFast;
@@ -149,9 +152,9 @@ int bench_patterns(std::int64_t steps) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const sulci::Diagnostics d = sulci::measure_state(sim);
-    std::printf("%-10s %10.1f %12.6f %10lld %6d %6d %9d\n", sulci::mode_name(integrator).c_str(), seconds,
-                d.energy / d.energy_ref, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y,
-                d.sulci.networks);
+    std::printf("%-10s %10.1f %12.6f %10lld %6d %6d %9d\n", sulci::mode_name(integrator).c_str(),
+                seconds, d.energy / d.energy_ref, static_cast<long long>(d.contacts), d.sulci.I,
+                d.sulci.Y, d.sulci.networks);
   }
   return 0;
 }

@@ -20,7 +20,8 @@ class CommandQueue {
   /// Everything pushed so far, oldest first; the queue is left empty.
   std::vector<Command> drain() {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<Command> out(std::make_move_iterator(pending_.begin()), std::make_move_iterator(pending_.end()));
+    std::vector<Command> out(std::make_move_iterator(pending_.begin()),
+                             std::make_move_iterator(pending_.end()));
     pending_.clear();
     return out;
   }

@@ -15,7 +15,8 @@ int export_command(const std::string& checkpoint, const std::string& vtu_path) {
     sim.restore(c.state);
     sim.evaluate_forces();  // fills the self-contact flags
     write_vtu(vtu_path, sim);
-    std::fprintf(stderr, "sulci export: wrote %s (%zu tetrahedra)\n", vtu_path.c_str(), sim.mesh().tets.size());
+    std::fprintf(stderr, "sulci export: wrote %s (%zu tetrahedra)\n", vtu_path.c_str(),
+                 sim.mesh().tets.size());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sulci export: %s\n", e.what());

@@ -6,8 +6,10 @@ void FrameOptionsCli::add_to(CLI::App* app) {
   app->add_option("--width", width, "Image width in pixels (1 to 16384; default 1280)");
   app->add_option("--height", height, "Image height in pixels (1 to 16384; default 720)");
   app->add_option("--view", view, "Camera preset: oblique (as the paper's Fig. 1) or top");
-  app->add_option("--field", field, "Colour field: stress (largest compressive stress), height, energy, contact");
-  app->add_option("--range", range, "Fixed colour range lo:hi (default: the data's 2nd to 98th percentile)");
+  app->add_option("--field", field,
+                  "Colour field: stress (largest compressive stress), height, energy, contact");
+  app->add_option("--range", range,
+                  "Fixed colour range lo:hi (default: the data's 2nd to 98th percentile)");
   app->add_flag("--tile", tile, "Draw the periodic cell 2 x 2");
   app->add_flag("--no-colorbar", no_color_bar, "Leave out the colour bar");
   app->add_flag("--no-caption", no_caption, "Leave out the step / lambda / energy caption");

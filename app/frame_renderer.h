@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "render/offscreen_context.h"
 #include "common/png_image.h"
+#include "render/offscreen_context.h"
 #include "render/surface_renderer.h"
 
 namespace sulci {

@@ -20,13 +20,17 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   // No subcommand: the interactive window.
   sulci::GuiOptions gui;
-  app.add_option("--scenario", gui.scenario_path, "Scenario for the window (default: a 64 x 64 x 9 layer at lambda 0.54)");
+  app.add_option("--scenario", gui.scenario_path,
+                 "Scenario for the window (default: a 64 x 64 x 9 layer at lambda 0.54)");
   app.add_option("--script", gui.script,
-                 "Scripted window actions, e.g. \"steps 200; lambda 0.6; screenshot a.png; save s.ckpt; quit\"");
-  app.add_option("--benchmark-fps", gui.benchmark_seconds, "Measure frames per second for this many seconds, then exit");
+                 "Scripted window actions, e.g. \"steps 200; lambda 0.6; screenshot a.png; save "
+                 "s.ckpt; quit\"");
+  app.add_option("--benchmark-fps", gui.benchmark_seconds,
+                 "Measure frames per second for this many seconds, then exit");
   app.add_option("--window-width", gui.width, "Window width (default 1280)");
   app.add_option("--window-height", gui.height, "Window height (default 720)");
-  app.add_option("--sim-threads", gui.threads, "Simulation threads in the window (default: all cores but one)");
+  app.add_option("--sim-threads", gui.threads,
+                 "Simulation threads in the window (default: all cores but one)");
 
   sulci::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand(
@@ -34,18 +38,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scenario", run.scenario_path, "Scenario file (JSON)")->required();
   run_cmd->add_option("--out", run.out_dir, "Output folder (must be new or empty unless --force)")
       ->required();
-  run_cmd->add_option("--set", run.overrides, "Override a scenario key: section.key=value (repeatable)");
+  run_cmd->add_option("--set", run.overrides,
+                      "Override a scenario key: section.key=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
   run_cmd->add_flag("--force", run.force, "Write into an output folder that already holds files");
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   sulci::FrameOptionsCli run_frames;
-  run_cmd->add_option("--frames", run.frames_every, "Also write DIR/frames/frame_NNNNNN.png every N steps");
+  run_cmd->add_option("--frames", run.frames_every,
+                      "Also write DIR/frames/frame_NNNNNN.png every N steps");
   run_frames.add_to(run_cmd);
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
 
   sulci::ResumeOptions resume;
-  CLI::App* resume_cmd =
-      app.add_subcommand("resume", "Continue an interrupted run from DIR/state.ckpt, appending to DIR/energy.csv");
+  CLI::App* resume_cmd = app.add_subcommand(
+      "resume", "Continue an interrupted run from DIR/state.ckpt, appending to DIR/energy.csv");
   resume_cmd->add_option("dir", resume.dir, "Output folder of an earlier sulci run")->required();
   resume_cmd->add_option("--steps", resume.steps, "New total run.steps (default: the scenario's)");
   resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)");
@@ -53,38 +59,50 @@ int main(int argc, char** argv) {
 
   std::string ckpt, png;
   sulci::FrameOptionsCli render_frames;
-  CLI::App* render_cmd = app.add_subcommand("render", "Render a saved state (state.ckpt) offscreen to a PNG");
+  CLI::App* render_cmd =
+      app.add_subcommand("render", "Render a saved state (state.ckpt) offscreen to a PNG");
   render_cmd->add_option("state", ckpt, "Checkpoint written by sulci run")->required();
   render_cmd->add_option("--out", png, "PNG file to write")->required();
   render_frames.add_to(render_cmd);
 
   std::string movie_dir, movie_out;
   int fps = 30;
-  CLI::App* movie_cmd = app.add_subcommand("movie", "Encode a run's frames (DIR/frames) into a video with ffmpeg");
+  CLI::App* movie_cmd =
+      app.add_subcommand("movie", "Encode a run's frames (DIR/frames) into a video with ffmpeg");
   movie_cmd->add_option("dir", movie_dir, "Output folder of sulci run --frames")->required();
   movie_cmd->add_option("--out", movie_out, "Video file to write, e.g. movie.mp4")->required();
   movie_cmd->add_option("--fps", fps, "Frames per second (default 30)");
 
   std::string export_ckpt, export_vtu;
-  CLI::App* export_cmd = app.add_subcommand("export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
   export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
   export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
 
   sulci::AnalyseOptions analyse;
   CLI::App* analyse_cmd = app.add_subcommand(
-      "analyse", "Sulcus counts, spacing, a surface profile and energy maps of a saved state (state.ckpt)");
-  analyse_cmd->add_option("state", analyse.checkpoint, "Checkpoint written by sulci run")->required();
+      "analyse",
+      "Sulcus counts, spacing, a surface profile and energy maps of a saved state (state.ckpt)");
+  analyse_cmd->add_option("state", analyse.checkpoint, "Checkpoint written by sulci run")
+      ->required();
   analyse_cmd->add_option("--out", analyse.out_dir, "Output folder")->required();
-  analyse_cmd->add_option("--profile-y", analyse.profile_y, "Reference y of the profile line in units of h (default: mid-box)");
-  analyse_cmd->add_option("--map-scale", analyse.map_scale, "Pixels per column cell in energy_map.png (1 to 64; default 4)");
-  analyse_cmd->add_flag("--force", analyse.force, "Write into an output folder that already holds files");
+  analyse_cmd->add_option("--profile-y", analyse.profile_y,
+                          "Reference y of the profile line in units of h (default: mid-box)");
+  analyse_cmd->add_option("--map-scale", analyse.map_scale,
+                          "Pixels per column cell in energy_map.png (1 to 64; default 4)");
+  analyse_cmd->add_flag("--force", analyse.force,
+                        "Write into an output folder that already holds files");
 
   sulci::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
-      "sweep", "Expand a sweep spec into scenario files and a job list for GNU parallel or a Slurm array");
+      "sweep",
+      "Expand a sweep spec into scenario files and a job list for GNU parallel or a Slurm array");
   sweep_cmd->add_option("spec", sweep.spec_path, "Sweep spec (JSON: base, set, vary)")->required();
-  sweep_cmd->add_option("--out", sweep.out_dir, "Folder for jobs/, jobs.txt, slurm.sbatch, sweep.csv")->required();
-  sweep_cmd->add_option("--threads-per-job", sweep.threads_per_job, "Threads each job's run uses (default 1)");
+  sweep_cmd
+      ->add_option("--out", sweep.out_dir, "Folder for jobs/, jobs.txt, slurm.sbatch, sweep.csv")
+      ->required();
+  sweep_cmd->add_option("--threads-per-job", sweep.threads_per_job,
+                        "Threads each job's run uses (default 1)");
   sweep_cmd->add_flag("--force", sweep.force, "Write into a folder that already holds files");
   sweep_cmd->footer(
       "Spec: {\"base\": \"scenario.json\", \"set\": {\"run.steps\": 3000},\n"
@@ -93,11 +111,16 @@ int main(int argc, char** argv) {
 
   sulci::ScanOptions scan;
   CLI::App* scan_cmd = app.add_subcommand(
-      "scan", "Run a scenario's protocol on unit cells of several sides; finds the side of lowest energy");
-  scan_cmd->add_option("scenario", scan.scenario_path, "Scenario file (JSON), e.g. a mold protocol")->required();
-  scan_cmd->add_option("--sides", scan.sides, "Cell sides in units of h: 2,2.5,3 or from:to:step")->required();
-  scan_cmd->add_option("--out", scan.out_dir, "Output folder for scan.csv and scenario.json")->required();
-  scan_cmd->add_option("--set", scan.overrides, "Override a scenario key: section.key=value (repeatable)");
+      "scan",
+      "Run a scenario's protocol on unit cells of several sides; finds the side of lowest energy");
+  scan_cmd->add_option("scenario", scan.scenario_path, "Scenario file (JSON), e.g. a mold protocol")
+      ->required();
+  scan_cmd->add_option("--sides", scan.sides, "Cell sides in units of h: 2,2.5,3 or from:to:step")
+      ->required();
+  scan_cmd->add_option("--out", scan.out_dir, "Output folder for scan.csv and scenario.json")
+      ->required();
+  scan_cmd->add_option("--set", scan.overrides,
+                       "Override a scenario key: section.key=value (repeatable)");
   scan_cmd->add_option("--threads", scan.threads, "Worker threads (default: all cores)");
   scan_cmd->add_flag("--force", scan.force, "Write into an output folder that already holds files");
 
@@ -106,7 +129,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("collect", "Merge the results of a sweep's jobs into one CSV table");
   collect_cmd->add_option("dir", collect.dir, "Folder written by sulci sweep")->required();
   collect_cmd->add_option("--out", collect.out, "CSV table to write")->required();
-  collect_cmd->add_flag("--stages", collect.stages, "Every protocol.csv row instead of the final energy.csv row");
+  collect_cmd->add_flag("--stages", collect.stages,
+                        "Every protocol.csv row instead of the final energy.csv row");
 
   try {
     app.parse(argc, argv);
@@ -116,7 +140,8 @@ int main(int argc, char** argv) {
   std::string error;
   if (run_cmd->parsed()) {
     if (run.frames_every < 0 || !run_frames.resolve(&run.frame, &error)) {
-      std::fprintf(stderr, "sulci run: %s\n", error.empty() ? "--frames must be >= 0" : error.c_str());
+      std::fprintf(stderr, "sulci run: %s\n",
+                   error.empty() ? "--frames must be >= 0" : error.c_str());
       return 2;
     }
     return sulci::run_command(run);

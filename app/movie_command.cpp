@@ -17,7 +17,8 @@ bool on_path(const std::string& program) {
   std::size_t start = 0;
   while (start <= p.size()) {
     const std::size_t end = p.find(':', start);
-    const std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string dir =
+        p.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
     if (end == std::string::npos) break;
     start = end + 1;
@@ -30,7 +31,8 @@ bool on_path(const std::string& program) {
 int movie_command(const std::string& run_dir, const std::string& out, int fps) {
   const std::string first = run_dir + "/frames/frame_000000.png";
   if (!std::filesystem::exists(first)) {
-    std::fprintf(stderr, "sulci movie: %s not found; make frames with sulci run ... --frames N\n", first.c_str());
+    std::fprintf(stderr, "sulci movie: %s not found; make frames with sulci run ... --frames N\n",
+                 first.c_str());
     return 2;
   }
   if (fps < 1 || fps > 240) {
@@ -46,9 +48,10 @@ int movie_command(const std::string& run_dir, const std::string& out, int fps) {
     return 2;
   }
   const std::string pattern = run_dir + "/frames/frame_%06d.png", rate = std::to_string(fps);
-  std::vector<std::string> args = {"ffmpeg", "-loglevel", "error", "-y", "-framerate", rate, "-i", pattern,
-                                   "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p",
-                                   "-c:v", "libx264", out};
+  std::vector<std::string> args = {
+      "ffmpeg",   "-loglevel", "error", "-y",      "-framerate",
+      rate,       "-i",        pattern, "-vf",     "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+      "-pix_fmt", "yuv420p",   "-c:v",  "libx264", out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

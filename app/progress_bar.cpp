@@ -22,16 +22,17 @@ void ProgressBar::update(std::int64_t done, const std::string& status) {
     if (now - last_draw_ < std::chrono::milliseconds(100) && done < total_) return;
     last_draw_ = now;
     const int width = 30, filled = int(frac * width);
-    std::fprintf(stderr, "\r[%.*s%.*s] %3d%% step %lld/%lld  %.0f steps/s  ETA %.0fs  %s   ", filled,
-                 "##############################", width - filled, "..............................",
-                 int(frac * 100), static_cast<long long>(done), static_cast<long long>(total_), rate, eta,
-                 status.c_str());
+    std::fprintf(stderr, "\r[%.*s%.*s] %3d%% step %lld/%lld  %.0f steps/s  ETA %.0fs  %s   ",
+                 filled, "##############################", width - filled,
+                 "..............................", int(frac * 100), static_cast<long long>(done),
+                 static_cast<long long>(total_), rate, eta, status.c_str());
   } else {
     const int decile = int(frac * 10);
     if (decile == last_decile_) return;
     last_decile_ = decile;
     std::fprintf(stderr, "%3d%% step %lld/%lld  %.0f steps/s  %s\n", decile * 10,
-                 static_cast<long long>(done), static_cast<long long>(total_), rate, status.c_str());
+                 static_cast<long long>(done), static_cast<long long>(total_), rate,
+                 status.c_str());
   }
   std::fflush(stderr);
 }

@@ -3,12 +3,13 @@
 #include <cstdio>
 
 #include "common/atomic_file.h"
-#include "sim/io/checkpoint.h"
 #include "sim/analysis/surface_snapshot_builder.h"
+#include "sim/io/checkpoint.h"
 
 namespace sulci {
 
-int render_command(const std::string& checkpoint, const std::string& out_png, const FrameOptions& options) {
+int render_command(const std::string& checkpoint, const std::string& out_png,
+                   const FrameOptions& options) {
   Checkpoint c;
   try {
     c = load_checkpoint(checkpoint);
@@ -28,7 +29,8 @@ int render_command(const std::string& checkpoint, const std::string& out_png, co
     std::fprintf(stderr, "sulci render: %s\n", e.what());
     return 2;
   }
-  std::fprintf(stderr, "sulci render: wrote %s (%d x %d)\n", out_png.c_str(), options.width, options.height);
+  std::fprintf(stderr, "sulci render: wrote %s (%d x %d)\n", out_png.c_str(), options.width,
+               options.height);
   return 0;
 }
 

@@ -9,6 +9,7 @@
 namespace sulci {
 
 /// Returns the exit code: 0 written, 2 bad input, 4 not written.
-int render_command(const std::string& checkpoint, const std::string& out_png, const FrameOptions& options);
+int render_command(const std::string& checkpoint, const std::string& out_png,
+                   const FrameOptions& options);
 
 }  // namespace sulci

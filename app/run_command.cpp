@@ -14,23 +14,25 @@
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
 #include "sim/analysis/sulcus_analysis.h"
+#include "sim/analysis/surface_snapshot_builder.h"
+#include "sim/dynamics/simulation.h"
 #include "sim/io/checkpoint.h"
 #include "sim/io/energy_log.h"
 #include "sim/protocol/protocol_runner.h"
-#include "sim/dynamics/simulation.h"
-#include "sim/analysis/surface_snapshot_builder.h"
 
 namespace sulci {
 
 namespace {
 
 std::atomic<int> g_signal{0};
-void on_signal(int sig) { g_signal.store(sig); }
+void on_signal(int sig) {
+  g_signal.store(sig);
+}
 
 std::string status_text(const Diagnostics& d) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "U/Uref=%.6f residual=%.3g contacts=%lld", d.energy / d.energy_ref, d.residual,
-                static_cast<long long>(d.contacts));
+  std::snprintf(buf, sizeof buf, "U/Uref=%.6f residual=%.3g contacts=%lld", d.energy / d.energy_ref,
+                d.residual, static_cast<long long>(d.contacts));
   return buf;
 }
 
@@ -56,7 +58,8 @@ struct RunContext {
 // every output.every steps and at the end of each stage, and writes
 // energy.csv, protocol.csv and state.ckpt at the end (and the tables every
 // few seconds).
-int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages, const RunContext& c) {
+int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
+                const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
   g_signal.store(0);
   std::signal(SIGINT, on_signal);
@@ -64,9 +67,10 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   const Scenario& scenario = sim.scenario();
   const auto& m = sim.mesh();
   if (!c.quiet)
-    std::fprintf(stderr, "%s: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads\n", c.who,
-                 m.nx, m.ny, m.nz, m.tets.size(), sim.state().lambda_x, sim.state().lambda_y, scenario.material.K,
-                 omp_get_max_threads());
+    std::fprintf(stderr,
+                 "%s: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads\n",
+                 c.who, m.nx, m.ny, m.nz, m.tets.size(), sim.state().lambda_x, sim.state().lambda_y,
+                 scenario.material.K, omp_get_max_threads());
 
   // Frames: one renderer and camera for the whole run, frames numbered in order.
   std::unique_ptr<FrameRenderer> frames;
@@ -82,7 +86,8 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   }
   auto write_frame = [&] {
     char name[64];
-    std::snprintf(name, sizeof name, "/frames/frame_%06lld.png", static_cast<long long>(frame_index));
+    std::snprintf(name, sizeof name, "/frames/frame_%06lld.png",
+                  static_cast<long long>(frame_index));
     try {
       write_png(c.out_dir + name, frames->render(make_surface_snapshot(sim)));
       ++frame_index;
@@ -126,9 +131,11 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     }
     for (; faults_reported < sim.faults().size(); ++faults_reported) {
       const FaultEvent& f = sim.faults()[faults_reported];
-      std::fprintf(stderr, "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
-                   c.who, static_cast<long long>(f.step), f.reason.c_str(), static_cast<long long>(f.rolled_back_to),
-                   f.new_dt_scale);
+      std::fprintf(
+          stderr,
+          "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
+          c.who, static_cast<long long>(f.step), f.reason.c_str(),
+          static_cast<long long>(f.rolled_back_to), f.new_dt_scale);
       log.truncate_after(sim.step_count());
       stages.truncate_after(sim.step_count());
     }
@@ -137,9 +144,11 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       const ProtocolPoint& p = protocol.points().back();
       stages.add_row(ProtocolRunner::format_point(p));
       if (!c.quiet)
-        std::fprintf(stderr, "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n", c.who,
-                     static_cast<long long>(p.stage + 1), protocol.stages().size(), p.phase.c_str(), p.state.lambda_x,
-                     p.relaxed ? "relaxed" : "capped", static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref);
+        std::fprintf(stderr,
+                     "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n",
+                     c.who, static_cast<long long>(p.stage + 1), protocol.stages().size(),
+                     p.phase.c_str(), p.state.lambda_x, p.relaxed ? "relaxed" : "capped",
+                     static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref);
     }
     const bool converged = protocol.done(sim);
     const bool interrupted = g_signal.load() != 0;
@@ -177,7 +186,8 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   bar.finish();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   write_csv(true);
   try {
@@ -190,8 +200,8 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   if (!c.quiet) {
     const double done = double(sim.step_count() - first_step);
     std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who,
-                 stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds, done / std::max(seconds, 1e-9),
-                 last.energy / last.energy_ref);
+                 stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds,
+                 done / std::max(seconds, 1e-9), last.energy / last.energy_ref);
     std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s)\n", c.who,
                  c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
   }
@@ -230,7 +240,8 @@ int run_command(const RunOptions& o) {
   EnergyLog log;
   StepTable stages(ProtocolRunner::csv_header());
   log.add(measure_state(*sim));
-  return execute_run(*sim, *protocol, log, stages, {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
+  return execute_run(*sim, *protocol, log, stages,
+                     {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
 }
 
 int resume_command(const ResumeOptions& o) {
@@ -254,7 +265,8 @@ int resume_command(const ResumeOptions& o) {
   if (c.scenario.protocol.kind != ProtocolKind::kSteps) {
     std::string text;
     error = "cannot be read";
-    if (!read_whole_file(o.dir + "/protocol.csv", &text) || !stages.parse(text, c.state.step, &error)) {
+    if (!read_whole_file(o.dir + "/protocol.csv", &text) ||
+        !stages.parse(text, c.state.step, &error)) {
       std::fprintf(stderr, "%s: %s/protocol.csv: %s\n", who, o.dir.c_str(), error.c_str());
       return 2;
     }
@@ -272,7 +284,8 @@ int resume_command(const ResumeOptions& o) {
   }
   if (!o.quiet)
     std::fprintf(stderr, "%s: continuing %s from step %lld to %lld\n", who, o.dir.c_str(),
-                 static_cast<long long>(c.state.step), static_cast<long long>(c.scenario.run.steps));
+                 static_cast<long long>(c.state.step),
+                 static_cast<long long>(c.scenario.run.steps));
   return execute_run(*sim, *protocol, log, stages, {who, o.dir, o.quiet, 0, {}});
 }
 

@@ -19,7 +19,8 @@ struct RunOptions {
   int threads = 0;                     ///< 0: OpenMP's default
   bool force = false;
   bool quiet = false;
-  std::int64_t frames_every = 0;  ///< write DIR/frames/frame_NNNNNN.png every this many steps (0: none)
+  std::int64_t frames_every =
+      0;  ///< write DIR/frames/frame_NNNNNN.png every this many steps (0: none)
   FrameOptions frame;
 };
 
@@ -29,8 +30,8 @@ struct RunOptions {
 int run_command(const RunOptions& options);
 
 struct ResumeOptions {
-  std::string dir;            ///< output folder of an earlier sulci run
-  std::int64_t steps = -1;    ///< new run.steps (-1: keep the scenario's)
+  std::string dir;          ///< output folder of an earlier sulci run
+  std::int64_t steps = -1;  ///< new run.steps (-1: keep the scenario's)
   int threads = 0;
   bool quiet = false;
 };

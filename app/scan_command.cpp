@@ -30,9 +30,12 @@ bool parse_side_list(const std::string& text, std::vector<double>* sides, std::s
     const auto second = text.find(':', colon + 1);
     double from, to, step;
     if (second == std::string::npos || !parse_number(text.substr(0, colon), &from) ||
-        !parse_number(text.substr(colon + 1, second - colon - 1), &to) || !parse_number(text.substr(second + 1), &step) ||
-        !(step > 0.0) || !(to >= from) || (to - from) / step > 1000) {
-      *error = "--sides \"" + text + "\" is invalid: expected from:to:step with 0 < from <= to and step > 0 (at most 1000 sides)";
+        !parse_number(text.substr(colon + 1, second - colon - 1), &to) ||
+        !parse_number(text.substr(second + 1), &step) || !(step > 0.0) || !(to >= from) ||
+        (to - from) / step > 1000) {
+      *error = "--sides \"" + text +
+               "\" is invalid: expected from:to:step with 0 < from <= to and step > 0 (at most "
+               "1000 sides)";
       return false;
     }
     for (int k = 0; from + k * step <= to + 1e-9 * step; ++k) sides->push_back(from + k * step);
@@ -77,7 +80,9 @@ int scan_command(const ScanOptions& o) {
     return 2;
   }
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  std::string csv = "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,networks,junctions\n";
+  std::string csv =
+      "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,"
+      "networks,junctions\n";
   const std::string path = o.out_dir + "/scan.csv";
   try {
     prepare_output_folder(o.out_dir, o.force);
@@ -85,18 +90,21 @@ int scan_command(const ScanOptions& o) {
     const SideScanResult r = run_side_scan(base, sides, [&](const SideScanPoint& p) {
       const Diagnostics& d = p.final;
       char row[512];
-      std::snprintf(row, sizeof row, "%.17g,%.17g,%lld,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d\n", p.side_x,
-                    p.side_y, static_cast<long long>(d.step), d.energy / d.energy_ref, d.energy, d.energy_ref,
-                    d.residual, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks,
-                    d.sulci.junctions);
+      std::snprintf(row, sizeof row, "%.17g,%.17g,%lld,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d\n",
+                    p.side_x, p.side_y, static_cast<long long>(d.step), d.energy / d.energy_ref,
+                    d.energy, d.energy_ref, d.residual, static_cast<long long>(d.contacts),
+                    d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions);
       csv += row;
       write_file_atomically(path, csv);
-      std::fprintf(stderr, "%s: side %.4g h: U/U_ref %.6f after %lld steps, %d I, %d Y\n", who, p.side_x,
-                   d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y);
+      std::fprintf(stderr, "%s: side %.4g h: U/U_ref %.6f after %lld steps, %d I, %d Y\n", who,
+                   p.side_x, d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I,
+                   d.sulci.Y);
     });
-    std::fprintf(stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who, r.best_energy_ratio,
-                 r.best_side, r.interior ? " (parabola through the lowest three)" : " (an end of the scan: widen it)",
-                 path.c_str());
+    std::fprintf(
+        stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who,
+        r.best_energy_ratio, r.best_side,
+        r.interior ? " (parabola through the lowest three)" : " (an end of the scan: widen it)",
+        path.c_str());
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;

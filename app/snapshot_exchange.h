@@ -18,7 +18,8 @@ class SnapshotExchange {
 
   /// Make the back slot the newest one; the writer gets a free slot back.
   void publish() {
-    const std::uint8_t old = middle_.exchange(std::uint8_t(back_ | kFresh), std::memory_order_acq_rel);
+    const std::uint8_t old =
+        middle_.exchange(std::uint8_t(back_ | kFresh), std::memory_order_acq_rel);
     back_ = old & kIndex;
   }
 

@@ -42,13 +42,15 @@ std::string cell(std::string v) {
 int sweep_command(const SweepOptions& o) {
   const char* who = "sulci sweep";
   if (o.threads_per_job < 1 || o.threads_per_job > 1024) {
-    std::fprintf(stderr, "%s: --threads-per-job = %d is invalid: allowed 1 to 1024\n", who, o.threads_per_job);
+    std::fprintf(stderr, "%s: --threads-per-job = %d is invalid: allowed 1 to 1024\n", who,
+                 o.threads_per_job);
     return 2;
   }
   SweepPlan plan;
   try {
     std::string text;
-    if (!read_whole_file(o.spec_path, &text)) throw ScenarioError("cannot open sweep spec \"" + o.spec_path + "\"");
+    if (!read_whole_file(o.spec_path, &text))
+      throw ScenarioError("cannot open sweep spec \"" + o.spec_path + "\"");
     const std::string base_dir = fs::path(o.spec_path).parent_path().string();
     plan = expand_sweep(text, o.spec_path, base_dir.empty() ? "." : base_dir);
   } catch (const ScenarioError& e) {
@@ -74,7 +76,8 @@ int sweep_command(const SweepOptions& o) {
       // $SULCI overrides the executable, e.g. on other machines of a cluster.
       std::ostringstream line;
       line << "\"${SULCI:-" << exe << "}\" run \"" << jd << "/scenario.json\" --out \"" << jd
-           << "/out\" --force --quiet --threads " << o.threads_per_job << " > \"" << jd << "/log.txt\" 2>&1\n";
+           << "/out\" --force --quiet --threads " << o.threads_per_job << " > \"" << jd
+           << "/log.txt\" 2>&1\n";
       jobs += line.str();
       table += j.name;
       for (const auto& v : j.values) {
@@ -87,13 +90,16 @@ int sweep_command(const SweepOptions& o) {
     write_file_atomically(dir + "/sweep.csv", table);
     std::ostringstream slurm;
     slurm << "#!/bin/bash\n#SBATCH --job-name=sulci-sweep\n#SBATCH --array=1-" << plan.jobs.size()
-          << "\n#SBATCH --cpus-per-task=" << o.threads_per_job << "\n# One line of jobs.txt per array task.\n"
+          << "\n#SBATCH --cpus-per-task=" << o.threads_per_job
+          << "\n# One line of jobs.txt per array task.\n"
           << "sed -n \"${SLURM_ARRAY_TASK_ID}p\" \"" << dir << "/jobs.txt\" | bash\n";
     write_file_atomically(dir + "/slurm.sbatch", slurm.str());
     std::fprintf(stderr,
-                 "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s/jobs.txt   (or sbatch %s/slurm.sbatch)\n"
+                 "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s/jobs.txt   (or "
+                 "sbatch %s/slurm.sbatch)\n"
                  "  then:       sulci collect %s --out %s/results.csv\n",
-                 who, plan.jobs.size(), dir.c_str(), 2, dir.c_str(), dir.c_str(), dir.c_str(), dir.c_str());
+                 who, plan.jobs.size(), dir.c_str(), 2, dir.c_str(), dir.c_str(), dir.c_str(),
+                 dir.c_str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
@@ -105,7 +111,8 @@ int collect_command(const CollectOptions& o) {
   const char* who = "sulci collect";
   std::string text;
   if (!read_whole_file(o.dir + "/sweep.csv", &text)) {
-    std::fprintf(stderr, "%s: %s/sweep.csv cannot be read: is %s a folder written by sulci sweep?\n", who,
+    std::fprintf(stderr,
+                 "%s: %s/sweep.csv cannot be read: is %s a folder written by sulci sweep?\n", who,
                  o.dir.c_str(), o.dir.c_str());
     return 2;
   }
@@ -140,8 +147,8 @@ int collect_command(const CollectOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  std::fprintf(stderr, "%s: %zu jobs, %d without %s; table in %s\n", who, plan.size() - 1, missing, file.c_str(),
-               o.out.c_str());
+  std::fprintf(stderr, "%s: %zu jobs, %d without %s; table in %s\n", who, plan.size() - 1, missing,
+               file.c_str(), o.out.c_str());
   return missing ? 1 : 0;
 }
 

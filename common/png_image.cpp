@@ -13,7 +13,8 @@ std::string encode_png(const RgbaImage& image) {
   std::string out;
   stbi_write_png_to_func(
       [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                   std::size_t(size));
       },
       &out, image.width, image.height, 4, image.pixels.data(), image.width * 4);
   return out;
@@ -31,6 +32,8 @@ bool decode_png(const std::string& bytes, RgbaImage* image) {
   return true;
 }
 
-void write_png(const std::string& path, const RgbaImage& image) { write_file_atomically(path, encode_png(image)); }
+void write_png(const std::string& path, const RgbaImage& image) {
+  write_file_atomically(path, encode_png(image));
+}
 
 }  // namespace sulci

@@ -17,7 +17,11 @@ bool parse_surface_field(const std::string& name, SurfaceField* field) {
   return false;
 }
 
-const char* surface_field_name(SurfaceField f) { return kNames[int(f)]; }
-const char* surface_field_label(SurfaceField f) { return kLabels[int(f)]; }
+const char* surface_field_name(SurfaceField f) {
+  return kNames[int(f)];
+}
+const char* surface_field_label(SurfaceField f) {
+  return kLabels[int(f)];
+}
 
 }  // namespace sulci

@@ -29,8 +29,9 @@ const char* surface_field_label(SurfaceField field);
 struct SurfaceSnapshot {
   int nx = 0, ny = 0;  ///< lattice nodes; the grid has (nx+1) x (ny+1) vertices
   float box_x = 0, box_y = 0;
-  std::vector<float> position;         ///< xyz per grid vertex
-  std::vector<std::uint32_t> triangles;  ///< three grid-vertex indices each, counter-clockwise from above
+  std::vector<float> position;  ///< xyz per grid vertex
+  std::vector<std::uint32_t>
+      triangles;  ///< three grid-vertex indices each, counter-clockwise from above
   /// Per grid vertex, one array per SurfaceField (indexed by its value).
   std::vector<float> field[4];
   float mean_height = 0;  ///< also the deformed thickness: the base sits at z = 0

@@ -14,11 +14,15 @@ double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
-double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double srgb_decode(double v) {
+  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
 
 // CIELAB (D65) to linear sRGB.
 void lab_to_linear_rgb(double L, double a, double b, double rgb[3]) {
-  auto finv = [](double t) { return t > 6.0 / 29.0 ? t * t * t : 3.0 * (6.0 / 29.0) * (6.0 / 29.0) * (t - 4.0 / 29.0); };
+  auto finv = [](double t) {
+    return t > 6.0 / 29.0 ? t * t * t : 3.0 * (6.0 / 29.0) * (6.0 / 29.0) * (t - 4.0 / 29.0);
+  };
   const double fy = (L + 16.0) / 116.0, fx = fy + a / 500.0, fz = fy - b / 200.0;
   const double X = 0.95047 * finv(fx), Y = finv(fy), Z = 1.08883 * finv(fz);
   rgb[0] = 3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z;
@@ -65,7 +69,8 @@ Rgb8 colormap_color(double t) {
 }
 
 double lightness_of(Rgb8 c) {
-  const double r = srgb_decode(c.r / 255.0), g = srgb_decode(c.g / 255.0), b = srgb_decode(c.b / 255.0);
+  const double r = srgb_decode(c.r / 255.0), g = srgb_decode(c.g / 255.0),
+               b = srgb_decode(c.b / 255.0);
   const double Y = 0.2126729 * r + 0.7151522 * g + 0.0721750 * b;
   const double f = Y > 216.0 / 24389.0 ? std::cbrt(Y) : (24389.0 / 27.0 * Y + 16.0) / 116.0;
   return 116.0 * f - 16.0;

@@ -11,9 +11,12 @@ constexpr float kDeg = 3.14159265358979f / 180.0f;
 }
 
 bool parse_camera_preset(const std::string& name, CameraPreset* preset) {
-  if (name == "oblique") *preset = CameraPreset::kOblique;
-  else if (name == "top") *preset = CameraPreset::kTop;
-  else return false;
+  if (name == "oblique")
+    *preset = CameraPreset::kOblique;
+  else if (name == "top")
+    *preset = CameraPreset::kTop;
+  else
+    return false;
   return true;
 }
 
@@ -42,7 +45,8 @@ Eigen::Matrix4f OrbitCamera::view() const {
   const Eigen::Vector3f f = (target - e).normalized();
   // Straight down, "up" on screen is the direction the camera faces in yaw.
   Eigen::Vector3f up(0, 0, 1);
-  if (std::abs(f.z()) > 0.999f) up = -Eigen::Vector3f(std::cos(yaw_deg * kDeg), std::sin(yaw_deg * kDeg), 0);
+  if (std::abs(f.z()) > 0.999f)
+    up = -Eigen::Vector3f(std::cos(yaw_deg * kDeg), std::sin(yaw_deg * kDeg), 0);
   const Eigen::Vector3f s = f.cross(up).normalized();
   const Eigen::Vector3f u = s.cross(f);
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -73,6 +77,8 @@ void OrbitCamera::orbit(float dyaw, float dpitch) {
   pitch_deg = std::clamp(pitch_deg + dpitch, -89.0f, 90.0f);
 }
 
-void OrbitCamera::zoom(float factor) { distance = std::max(1e-3f, distance * factor); }
+void OrbitCamera::zoom(float factor) {
+  distance = std::max(1e-3f, distance * factor);
+}
 
 }  // namespace sulci

@@ -16,7 +16,8 @@ namespace {
 
 // Throws with the GL info log when a shader or program reports failure.
 template <class GetStatus, class GetLog>
-void require_ok(GLuint object, GLenum status, GetStatus get_status, GetLog get_log, const std::string& what) {
+void require_ok(GLuint object, GLenum status, GetStatus get_status, GetLog get_log,
+                const std::string& what) {
   GLint ok = 0;
   get_status(object, status, &ok);
   if (ok) return;
@@ -29,19 +30,22 @@ GLuint compile(const GlApi& gl, GLenum type, const char* source, const char* nam
   const GLuint s = gl.CreateShader(type);
   gl.ShaderSource(s, 1, &source, nullptr);
   gl.CompileShader(s);
-  require_ok(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, std::string("shader ") + name + " does not compile");
+  require_ok(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog,
+             std::string("shader ") + name + " does not compile");
   return s;
 }
 
 GLuint link(const GlApi& gl, const char* vs, const char* fs, const char* name) {
-  const GLuint v = compile(gl, GL_VERTEX_SHADER, vs, name), f = compile(gl, GL_FRAGMENT_SHADER, fs, name);
+  const GLuint v = compile(gl, GL_VERTEX_SHADER, vs, name),
+               f = compile(gl, GL_FRAGMENT_SHADER, fs, name);
   const GLuint p = gl.CreateProgram();
   gl.AttachShader(p, v);
   gl.AttachShader(p, f);
   gl.LinkProgram(p);
   gl.DeleteShader(v);
   gl.DeleteShader(f);
-  require_ok(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, std::string("program ") + name + " does not link");
+  require_ok(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog,
+             std::string("program ") + name + " does not link");
   return p;
 }
 
@@ -52,8 +56,8 @@ struct OverlayVertex {
   float u, v;
 };
 
-void add_quad(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1, const float rgba[4],
-              float u_top = 0, float u_bottom = 0, bool mapped = false) {
+void add_quad(std::vector<OverlayVertex>& out, float x0, float y0, float x1, float y1,
+              const float rgba[4], float u_top = 0, float u_bottom = 0, bool mapped = false) {
   const float v = mapped ? 0.5f : -1.0f;
   const OverlayVertex a{x0, y0, rgba[0], rgba[1], rgba[2], rgba[3], u_top, v};
   const OverlayVertex b{x1, y0, rgba[0], rgba[1], rgba[2], rgba[3], u_top, v};
@@ -64,7 +68,8 @@ void add_quad(std::vector<OverlayVertex>& out, float x0, float y0, float x1, flo
 
 // Enough significant digits that ticks `span` apart read differently.
 std::string format_value(float v, float span) {
-  const double mag = std::max(std::abs(double(v)), 1e-30), step = std::max(double(span) / 4.0, 1e-30);
+  const double mag = std::max(std::abs(double(v)), 1e-30),
+               step = std::max(double(span) / 4.0, 1e-30);
   const int digits = std::clamp(int(std::ceil(std::log10(mag / step))) + 1, 3, 7);
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
@@ -161,7 +166,8 @@ void SurfaceRenderer::set_surface(const SurfaceSnapshot& s) {
     n = n.norm() > 0 ? Eigen::Vector3f(n.normalized()) : Eigen::Vector3f(0, 0, 1);
     for (int k = 0; k < 3; ++k) normal_[3 * g + k] = n[k];
     // Darken by depth below the mean surface: sulci read as dark lines.
-    const float depth = std::clamp((s.mean_height - s.position[3 * g + 2]) / depth_scale, 0.0f, 1.0f);
+    const float depth =
+        std::clamp((s.mean_height - s.position[3 * g + 2]) / depth_scale, 0.0f, 1.0f);
     cavity_[g] = 1.0f - 0.55f * depth * depth * (3.0f - 2.0f * depth);
   }
   gl_.BindVertexArray(surface_vao_);
@@ -186,7 +192,8 @@ void SurfaceRenderer::upload_vertices(SurfaceField field) {
     d[7] = cavity_[g];
   }
   gl_.BindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
-  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_DYNAMIC_DRAW);
   uploaded_field_ = int(field);
 }
 
@@ -234,7 +241,8 @@ void SurfaceRenderer::ensure_msaa(int width, int height, int samples) {
   msaa_samples_ = samples;
 }
 
-void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& camera, int width, int height) {
+void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& camera, int width,
+                           int height) {
   const bool msaa = settings.samples > 1;
   if (msaa) ensure_msaa(width, height, settings.samples);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo_ : 0);
@@ -250,9 +258,11 @@ void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& ca
     const Eigen::Matrix4f vp = camera.projection(float(width) / float(height)) * camera.view();
     const Eigen::Vector3f light = Eigen::Vector3f(0.3f, -0.5f, 1.0f).normalized();
     gl_.UseProgram(surface_program_);
-    gl_.UniformMatrix4fv(gl_.GetUniformLocation(surface_program_, "u_view_projection"), 1, GL_FALSE, vp.data());
+    gl_.UniformMatrix4fv(gl_.GetUniformLocation(surface_program_, "u_view_projection"), 1, GL_FALSE,
+                         vp.data());
     gl_.Uniform2f(gl_.GetUniformLocation(surface_program_, "u_range"), lo, hi);
-    gl_.Uniform3f(gl_.GetUniformLocation(surface_program_, "u_light"), light.x(), light.y(), light.z());
+    gl_.Uniform3f(gl_.GetUniformLocation(surface_program_, "u_light"), light.x(), light.y(),
+                  light.z());
     gl_.Uniform1f(gl_.GetUniformLocation(surface_program_, "u_ambient"), 0.3f);
     gl_.Uniform1i(gl_.GetUniformLocation(surface_program_, "u_colormap"), 0);
     gl_.ActiveTexture(GL_TEXTURE0);
@@ -263,7 +273,8 @@ void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& ca
     for (int ty = 0; ty < tiles; ++ty)
       for (int tx = 0; tx < tiles; ++tx) {
         gl_.Uniform2f(offset, float(tx) * snapshot_.box_x, float(ty) * snapshot_.box_y);
-        gl_.DrawElements(GL_TRIANGLES, GLsizei(snapshot_.triangles.size()), GL_UNSIGNED_INT, nullptr);
+        gl_.DrawElements(GL_TRIANGLES, GLsizei(snapshot_.triangles.size()), GL_UNSIGNED_INT,
+                         nullptr);
       }
   }
   draw_overlay(settings, width, height);
@@ -280,7 +291,8 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
   std::vector<OverlayVertex> quads;
   const float white[4] = {0.92f, 0.92f, 0.92f, 1.0f};
   auto add_text = [&](const std::string& text, float x, float y, float size) {
-    for (const PixelRect& r : text_rects(text, x, y, size)) add_quad(quads, r.x0, r.y0, r.x1, r.y1, white);
+    for (const PixelRect& r : text_rects(text, x, y, size))
+      add_quad(quads, r.x0, r.y0, r.x1, r.y1, white);
   };
   const float scale = std::clamp(float(height) / 360.0f, 1.0f, 3.0f);
   if (settings.color_bar && !snapshot_.triangles.empty()) {
@@ -294,7 +306,7 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
       const float y = bottom - (bottom - top) * float(k) / 4.0f;
       add_quad(quads, x1, y - 0.5f * scale, x1 + 4.0f * scale, y + 0.5f * scale, white);
       add_text(format_value(lo + (hi - lo) * float(k) / 4.0f, hi - lo), x1 + 6.0f * scale,
-                        y - 3.5f * scale, scale);
+               y - 3.5f * scale, scale);
     }
     add_text(surface_field_label(settings.field), x0 - 60.0f * scale, top - 20.0f * scale, scale);
   }
@@ -308,13 +320,15 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
   if (quads.empty()) return;
   gl_.Disable(GL_DEPTH_TEST);
   gl_.UseProgram(overlay_program_);
-  gl_.Uniform2f(gl_.GetUniformLocation(overlay_program_, "u_viewport"), float(width), float(height));
+  gl_.Uniform2f(gl_.GetUniformLocation(overlay_program_, "u_viewport"), float(width),
+                float(height));
   gl_.Uniform1i(gl_.GetUniformLocation(overlay_program_, "u_colormap"), 0);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, colormap_texture_);
   gl_.BindVertexArray(overlay_vao_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, overlay_vbo_);
-  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads.size() * sizeof(OverlayVertex)), quads.data(), GL_STREAM_DRAW);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads.size() * sizeof(OverlayVertex)), quads.data(),
+                 GL_STREAM_DRAW);
   gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(quads.size()));
   gl_.Enable(GL_DEPTH_TEST);
 }

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "common/surface_snapshot.h"
 #include "render/gl_api.h"
 #include "render/orbit_camera.h"
-#include "common/surface_snapshot.h"
 
 namespace sulci {
 
@@ -25,12 +25,12 @@ class RenderError : public std::runtime_error {
 /// What to draw and how.
 struct RenderSettings {
   SurfaceField field = SurfaceField::kCompressiveStress;
-  bool auto_range = true;  ///< colour range from the data (2nd to 98th percentile)
+  bool auto_range = true;                  ///< colour range from the data (2nd to 98th percentile)
   float range_lo = 0.0f, range_hi = 1.0f;  ///< used when !auto_range
-  bool tile = false;       ///< draw the periodic cell 2 x 2
+  bool tile = false;                       ///< draw the periodic cell 2 x 2
   bool color_bar = true;
-  bool caption = true;     ///< step, stretch and U/U_ref in the top-left corner
-  int samples = 4;         ///< multisampling (0 or 1: none)
+  bool caption = true;  ///< step, stretch and U/U_ref in the top-left corner
+  int samples = 4;      ///< multisampling (0 or 1: none)
 };
 
 class SurfaceRenderer {

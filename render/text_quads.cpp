@@ -10,7 +10,8 @@ std::vector<PixelRect> text_rects(const std::string& text, float x, float y, flo
   // stb_easy_font emits quads of four vertices (x, y, z, rgba bytes), 16 bytes each.
   std::vector<char> buffer(text.size() * 300 + 64);
   std::string copy = text;
-  const int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, buffer.data(), int(buffer.size()));
+  const int quads =
+      stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, buffer.data(), int(buffer.size()));
   std::vector<PixelRect> rects;
   rects.reserve(std::size_t(quads));
   for (int q = 0; q < quads; ++q) {

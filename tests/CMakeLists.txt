@@ -40,3 +40,9 @@ gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)
+
+# The module map and the format, checked on the tree itself.
+add_test(NAME layering_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_check_refuses_forbidden_includes
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh --self-test)
+add_test(NAME clang_format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

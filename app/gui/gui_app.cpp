@@ -3,9 +3,9 @@
 // GL declarations come from glcorearb.h through the renderer, never from GLFW.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,15 +20,17 @@
 #include "app/gui/protocol_panel.h"
 #include "app/gui/sim_worker.h"
 #include "app/gui/widgets.h"
+#include "common/atomic_file.h"
 #include "common/png_image.h"
 #include "render/surface_renderer.h"
-#include "common/atomic_file.h"
 
 namespace sulci {
 
 namespace {
 
-void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* glfw_proc(const char* name) {
+  return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
 
 // The scenario the window opens with: small enough to sulcify within seconds.
 Scenario interactive_scenario() {
@@ -65,13 +67,16 @@ int run_gui(const GuiOptions& o) {
     return 2;
   }
   if (o.width < 320 || o.height < 240 || o.width > 8192 || o.height > 8192) {
-    std::fprintf(stderr, "sulci: --size %d x %d is invalid: allowed 320 x 240 to 8192 x 8192\n", o.width, o.height);
+    std::fprintf(stderr, "sulci: --size %d x %d is invalid: allowed 320 x 240 to 8192 x 8192\n",
+                 o.width, o.height);
     return 2;
   }
-  glfwSetErrorCallback([](int code, const char* text) { std::fprintf(stderr, "GLFW error %d: %s\n", code, text); });
+  glfwSetErrorCallback(
+      [](int code, const char* text) { std::fprintf(stderr, "GLFW error %d: %s\n", code, text); });
   if (!glfwInit()) {
     std::fprintf(stderr,
-                 "sulci: no display for the window (GLFW could not start). Headless use: sulci run, sulci render; "
+                 "sulci: no display for the window (GLFW could not start). Headless use: sulci "
+                 "run, sulci render; "
                  "see sulci --help\n");
     return 2;
   }
@@ -80,7 +85,8 @@ int run_gui(const GuiOptions& o) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Sulci: surface sulci in squeezed soft solids", nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(
+      o.width, o.height, "Sulci: surface sulci in squeezed soft solids", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "sulci: could not open an OpenGL 3.3 window\n");
     glfwTerminate();
@@ -113,7 +119,8 @@ int run_gui(const GuiOptions& o) {
     std::unique_ptr<SimulationWorker> worker;
     try {
       renderer = std::make_unique<SurfaceRenderer>(gl);
-      const int sim_threads = o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()) - 1);
+      const int sim_threads =
+          o.threads > 0 ? o.threads : std::max(1, int(std::thread::hardware_concurrency()) - 1);
       worker = std::make_unique<SimulationWorker>(scenario);
       worker->set_threads(sim_threads);
     } catch (const std::exception& e) {
@@ -162,12 +169,14 @@ int run_gui(const GuiOptions& o) {
     };
     auto load_preset = [&](const Preset& p) {
       edit = p.scenario;
-      if (edit.dynamics.kernel == ForceKernel::kReference) edit.dynamics.kernel = ForceKernel::kAuto;
+      if (edit.dynamics.kernel == ForceKernel::kReference)
+        edit.dynamics.kernel = ForceKernel::kAuto;
       worker->commands().push(ApplyScenario{edit});
       push_stretch(edit.load.lambda_x, edit.load.lambda_y);
       worker->commands().push(ResetSimulation{});
       isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
-      if (!isotropic) strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
+      if (!isotropic)
+        strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
       // The paper's experiments run their protocol from the fresh layer.
       if (p.scenario.protocol.kind != ProtocolKind::kSteps) {
         worker->commands().push(StartProtocol{edit});
@@ -195,7 +204,8 @@ int run_gui(const GuiOptions& o) {
         for (const auto& m : snap.messages) log.add(m);
         if (!framed) {
           camera = OrbitCamera::framing(preset, (settings.tile ? 2.0f : 1.0f) * snap.surface.box_x,
-                                        (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y, snap.surface.mean_height);
+                                        (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y,
+                                        snap.surface.mean_height);
           framed = true;
         }
         if (first_step < 0) first_step = snap.diagnostics.step;
@@ -224,7 +234,9 @@ int run_gui(const GuiOptions& o) {
         if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) worker->paused = !worker->paused;
         if (ImGui::IsKeyPressed(GLFW_KEY_S)) take_screenshot = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_R)) worker->commands().push(ResetSimulation{});
-        const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT) ? 1 : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1 : 0;
+        const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT)  ? 1
+                        : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1
+                                                             : 0;
         if (dir) {
           const double lx = std::clamp(shown_lx + 0.005 * dir, 0.3, 1.0);
           push_stretch(lx, isotropic ? lx : 1.0 + strain_ratio * (lx - 1.0));
@@ -234,14 +246,16 @@ int run_gui(const GuiOptions& o) {
       ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
       ImGui::SetNextWindowSize(ImVec2(370 * ui_scale, float(fbh) - 20), ImGuiCond_FirstUseEver);
       ImGui::Begin("Sulci");
-      ImGui::Text("step %lld   %.0f steps/s   %.0f fps", static_cast<long long>(d.step), snap.steps_per_second, fps);
+      ImGui::Text("step %lld   %.0f steps/s   %.0f fps", static_cast<long long>(d.step),
+                  snap.steps_per_second, fps);
       ImGui::Text("U/U_ref %.6f   kinetic %.3g", d.energy / d.energy_ref, d.kinetic);
-      ImGui::Text("residual %.3g   contacts %lld   inverted %lld", d.residual, static_cast<long long>(d.contacts),
-                  static_cast<long long>(d.inverted));
+      ImGui::Text("residual %.3g   contacts %lld   inverted %lld", d.residual,
+                  static_cast<long long>(d.contacts), static_cast<long long>(d.inverted));
       ImGui::Text("dt %.4g   recoveries %lld", d.dt, static_cast<long long>(d.recoveries));
-      ImGui::Text("sulci: %d I   %d Y   %d networks   %d junctions", d.sulci.I, d.sulci.Y, d.sulci.networks,
-                  d.sulci.junctions);
-      tip("Sulci found from self-contact: I = a line without junction, Y = a triple junction on a tree, network = "
+      ImGui::Text("sulci: %d I   %d Y   %d networks   %d junctions", d.sulci.I, d.sulci.Y,
+                  d.sulci.networks, d.sulci.junctions);
+      tip("Sulci found from self-contact: I = a line without junction, Y = a triple junction on a "
+          "tree, network = "
           "junctions joined into cycles");
 
       if (ImGui::CollapsingHeader("Presets")) {
@@ -275,25 +289,28 @@ int run_gui(const GuiOptions& o) {
         tip("lambda_x = lambda_y; otherwise lambda_y follows from the strain ratio eps_y/eps_x");
         float lx = float(shown_lx);
         changed |= ImGui::SliderFloat(isotropic ? "lambda" : "lambda_x", &lx, 0.3f, 1.0f, "%.3f");
-        tip("Lateral stretch imposed by growth (arrows: -/+ 0.005). The Biot point is lambda = 0.666");
+        tip("Lateral stretch imposed by growth (arrows: -/+ 0.005). The Biot point is lambda = "
+            "0.666");
         if (!isotropic) {
           changed |= ImGui::SliderFloat("eps_y/eps_x", &strain_ratio, 0.0f, 1.0f, "%.2f");
           tip("Strain ratio: 0 plane strain (stripes), 1 isotropic");
         }
         if (changed) push_stretch(lx, isotropic ? lx : 1.0 + double(strain_ratio) * (lx - 1.0));
         // One slider per live parameter; a change is sent to the simulation at once.
-        auto parameter = [&](const char* label, double& value, float lo, float hi, const char* format,
-                             ImGuiSliderFlags flags, const char* help) {
+        auto parameter = [&](const char* label, double& value, float lo, float hi,
+                             const char* format, ImGuiSliderFlags flags, const char* help) {
           float v = float(value);
           const bool moved = ImGui::SliderFloat(label, &v, lo, hi, format, flags);
           if (moved) value = v;
           tip(help);
           return moved;
         };
-        bool material = parameter("K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
-                                  "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
-        bool dynamics = parameter("damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
-                                  "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
+        bool material = parameter(
+            "K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
+            "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
+        bool dynamics = parameter(
+            "damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
+            "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
         material |= parameter("viscosity eta", edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
                               "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
         dynamics |= parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
@@ -306,7 +323,8 @@ int run_gui(const GuiOptions& o) {
         const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};
         int field = int(settings.field);
         if (ImGui::Combo("colour", &field, fields, 4)) settings.field = SurfaceField(field);
-        tip("Field that colours the surface (the paper's Fig. 1 uses the largest compressive stress)");
+        tip("Field that colours the surface (the paper's Fig. 1 uses the largest compressive "
+            "stress)");
         ImGui::Checkbox("automatic range", &settings.auto_range);
         tip("Colour range from the 2nd to the 98th percentile of the field");
         if (!settings.auto_range) {
@@ -314,7 +332,8 @@ int run_gui(const GuiOptions& o) {
           tip("Value at the bottom of the colour bar");
           ImGui::InputFloat("high", &settings.range_hi);
           tip("Value at the top of the colour bar");
-          if (!(settings.range_hi > settings.range_lo)) settings.range_hi = settings.range_lo + 1.0f;
+          if (!(settings.range_hi > settings.range_lo))
+            settings.range_hi = settings.range_lo + 1.0f;
         }
         bool smooth = settings.samples > 1;
         if (ImGui::Checkbox("smooth edges", &smooth)) settings.samples = smooth ? 4 : 0;
@@ -337,7 +356,8 @@ int run_gui(const GuiOptions& o) {
       if (ImGui::CollapsingHeader("Mesh")) {
         int n[3] = {int(edit.mesh.nx), int(edit.mesh.ny), int(edit.mesh.nz)};
         ImGui::InputInt3("nx ny nz", n);
-        tip("Nodes along x and y (even, periodic) and through the thickness; changing them restarts");
+        tip("Nodes along x and y (even, periodic) and through the thickness; changing them "
+            "restarts");
         edit.mesh.nx = n[0];
         edit.mesh.ny = n[1];
         edit.mesh.nz = n[2];
@@ -370,7 +390,8 @@ int run_gui(const GuiOptions& o) {
         tip("Write one frame of the surface (without the panel) per simulation update");
         ImGui::InputText("checkpoint", checkpoint_path, sizeof checkpoint_path);
         tip("Path of the checkpoint to save or load");
-        if (ImGui::Button("Save checkpoint")) worker->commands().push(SaveCheckpoint{checkpoint_path});
+        if (ImGui::Button("Save checkpoint"))
+          worker->commands().push(SaveCheckpoint{checkpoint_path});
         tip("Write the whole state; sulci render and sulci resume read it");
         ImGui::SameLine();
         if (ImGui::Button("Load checkpoint")) {
@@ -393,7 +414,8 @@ int run_gui(const GuiOptions& o) {
         xy_plot("U/U_ref against lambda", vs_lambda, 90 * ui_scale);
       }
       for (const auto& line : log.lines) {
-        const bool bad = line.rfind("error", 0) == 0 || line.rfind("paused", 0) == 0 || line.find("rolled back") != std::string::npos;
+        const bool bad = line.rfind("error", 0) == 0 || line.rfind("paused", 0) == 0 ||
+                         line.find("rolled back") != std::string::npos;
         if (bad)
           ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", line.c_str());
         else
@@ -410,20 +432,23 @@ int run_gui(const GuiOptions& o) {
 
       if (!framed && snap.serial > 0) {
         camera = OrbitCamera::framing(preset, (settings.tile ? 2.0f : 1.0f) * snap.surface.box_x,
-                                      (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y, snap.surface.mean_height);
+                                      (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y,
+                                      snap.surface.mean_height);
         framed = true;
       }
       renderer->draw(settings, camera, fbw, fbh);
       if (recording && fresh) {
         char name[64];
-        std::snprintf(name, sizeof name, "/frames/frame_%06lld.png", static_cast<long long>(record_index++));
+        std::snprintf(name, sizeof name, "/frames/frame_%06lld.png",
+                      static_cast<long long>(record_index++));
         save_frame(record_dir + std::string(name), fbw, fbh);
       }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       if (take_screenshot) {
         char name[64];
-        std::snprintf(name, sizeof name, "sulci_screenshot_%03lld.png", static_cast<long long>(screenshot_index++));
+        std::snprintf(name, sizeof name, "sulci_screenshot_%03lld.png",
+                      static_cast<long long>(screenshot_index++));
         save_frame(name, fbw, fbh);
       }
       if (fresh) last_serial = snap.serial;
@@ -440,7 +465,8 @@ int run_gui(const GuiOptions& o) {
           if (--wait_frames > 0) break;
         } else if (s.verb == "lambda" || s.verb == "lambdas") {
           // The script may ask for what the slider allows.
-          const double lx = std::stod(s.args[0]), ly = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
+          const double lx = std::stod(s.args[0]),
+                       ly = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
           if (lx >= 0.3 && lx <= 1.0 && ly >= 0.3 && ly <= 1.0)
             push_stretch(lx, ly);
           else
@@ -452,7 +478,8 @@ int run_gui(const GuiOptions& o) {
           else
             log.add("error: no preset " + s.args[0]);
         } else if (s.verb == "field") {
-          if (!parse_surface_field(s.args[0], &settings.field)) log.add("error: unknown field " + s.args[0]);
+          if (!parse_surface_field(s.args[0], &settings.field))
+            log.add("error: unknown field " + s.args[0]);
         } else if (s.verb == "view") {
           if (!parse_camera_preset(s.args[0], &preset)) log.add("error: unknown view " + s.args[0]);
           framed = false;
@@ -469,7 +496,8 @@ int run_gui(const GuiOptions& o) {
             edit.protocol.target = std::stod(s.args[1]);
           }
           const ProtocolKind kind = s.verb == "ramp" ? ProtocolKind::kRamp : ProtocolKind::kCycle;
-          worker->commands().push(StartProtocol{protocol_scenario(edit, kind, isotropic ? 1.0 : double(strain_ratio))});
+          worker->commands().push(
+              StartProtocol{protocol_scenario(edit, kind, isotropic ? 1.0 : double(strain_ratio))});
           wait_protocols_ended = snap.protocols_ended + 1;
         } else if (s.verb == "mold") {
           if (s.args.size() > 1) edit.mold.spacing = std::stod(s.args[1]);
@@ -511,13 +539,17 @@ int run_gui(const GuiOptions& o) {
         fps_frames = 0;
         fps_clock = now;
       }
-      if (o.benchmark_seconds > 0 && std::chrono::duration<double>(now - start).count() > o.benchmark_seconds) {
+      if (o.benchmark_seconds > 0 &&
+          std::chrono::duration<double>(now - start).count() > o.benchmark_seconds) {
         const double seconds = std::chrono::duration<double>(now - start).count();
-        std::printf("sulci benchmark: %d frames in %.1f s = %.1f frames/s at %d x %d; simulation %.1f steps/s "
-                    "(%lld steps, %d x %d x %d nodes)\n",
-                    frames, seconds, frames / seconds, fbw, fbh, double(d.step - std::max<std::int64_t>(first_step, 0)) / seconds,
-                    static_cast<long long>(d.step - std::max<std::int64_t>(first_step, 0)), snap.surface.nx, snap.surface.ny,
-                    int(snap.scenario.mesh.nz));
+        std::printf(
+            "sulci benchmark: %d frames in %.1f s = %.1f frames/s at %d x %d; simulation %.1f "
+            "steps/s "
+            "(%lld steps, %d x %d x %d nodes)\n",
+            frames, seconds, frames / seconds, fbw, fbh,
+            double(d.step - std::max<std::int64_t>(first_step, 0)) / seconds,
+            static_cast<long long>(d.step - std::max<std::int64_t>(first_step, 0)), snap.surface.nx,
+            snap.surface.ny, int(snap.scenario.mesh.nz));
         glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
     }

@@ -8,11 +8,11 @@
 namespace sulci {
 
 struct GuiOptions {
-  std::string scenario_path;  ///< empty: the built-in interactive scenario
-  std::string script;         ///< see gui_script.h
+  std::string scenario_path;     ///< empty: the built-in interactive scenario
+  std::string script;            ///< see gui_script.h
   double benchmark_seconds = 0;  ///< > 0: measure frames per second, print, exit
   int width = 1280, height = 720;
-  int threads = 0;            ///< simulation threads (0: all cores but one)
+  int threads = 0;  ///< simulation threads (0: all cores but one)
 };
 
 /// Open the window and run until it is closed. Returns the exit code.

@@ -24,11 +24,13 @@ bool is_number(const std::string& w) {
 
 bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, std::string* error) {
   static const std::map<std::string, Arity> arity = {
-      {"steps", {1, 1, 0}},   {"frames", {1, 1, 0}},   {"lambda", {1, 1, 0}},     {"lambdas", {2, 2, 0}},
-      {"field", {1, 1, 1}},   {"view", {1, 1, 1}},     {"tile", {1, 1, 1}},       {"preset", {1, 1, 0}},
-      {"ramp", {1, 2, 0}},    {"cycle", {2, 2, 0}},    {"wait", {0, 0, 0}},       {"mold", {1, 2, 1}},
-      {"release", {0, 0, 0}}, {"pause", {0, 0, 0}},    {"run", {0, 0, 0}},        {"screenshot", {1, 1, 1}},
-      {"save", {1, 1, 1}},    {"scenario", {1, 1, 1}}, {"quit", {0, 0, 0}}};
+      {"steps", {1, 1, 0}},      {"frames", {1, 1, 0}}, {"lambda", {1, 1, 0}},
+      {"lambdas", {2, 2, 0}},    {"field", {1, 1, 1}},  {"view", {1, 1, 1}},
+      {"tile", {1, 1, 1}},       {"preset", {1, 1, 0}}, {"ramp", {1, 2, 0}},
+      {"cycle", {2, 2, 0}},      {"wait", {0, 0, 0}},   {"mold", {1, 2, 1}},
+      {"release", {0, 0, 0}},    {"pause", {0, 0, 0}},  {"run", {0, 0, 0}},
+      {"screenshot", {1, 1, 1}}, {"save", {1, 1, 1}},   {"scenario", {1, 1, 1}},
+      {"quit", {0, 0, 0}}};
   std::stringstream all(text);
   std::string part;
   while (std::getline(all, part, ';')) {
@@ -50,7 +52,8 @@ bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, s
     }
     for (int k = a.first_number; k < n; ++k)
       if (!is_number(s.args[std::size_t(k)])) {
-        *error = "--script: \"" + s.verb + "\" needs a number, not \"" + s.args[std::size_t(k)] + "\"";
+        *error =
+            "--script: \"" + s.verb + "\" needs a number, not \"" + s.args[std::size_t(k)] + "\"";
         return false;
       }
     if (s.verb == "mold" && s.args[0] != "square" && s.args[0] != "hex") {

@@ -14,11 +14,13 @@ std::string asset_dir() {
 
 std::vector<Preset> teaching_presets(const Scenario& quick_start, std::string* error) {
   std::vector<Preset> out;
-  out.push_back({"Sulcify (lambda 0.54)", "Watch the flat surface fold into sulci within about a minute.", quick_start});
+  out.push_back({"Sulcify (lambda 0.54)",
+                 "Watch the flat surface fold into sulci within about a minute.", quick_start});
   const std::string dir = asset_dir() + "/scenarios/paper";
   std::string text;
   if (!read_whole_file(dir + "/index.json", &text)) {
-    *error = "no paper presets: cannot read " + dir + "/index.json (set SULCI_ASSETS to the assets folder)";
+    *error = "no paper presets: cannot read " + dir +
+             "/index.json (set SULCI_ASSETS to the assets folder)";
     return out;
   }
   try {
@@ -30,7 +32,8 @@ std::vector<Preset> teaching_presets(const Scenario& quick_start, std::string* e
       preset.scenario = load_scenario_file(dir + "/" + p.at("file").get<std::string>());
       if (p.contains("window"))
         for (const auto& [key, value] : p["window"].items())
-          apply_override(preset.scenario, key + "=" + (value.is_string() ? value.get<std::string>() : value.dump()));
+          apply_override(preset.scenario,
+                         key + "=" + (value.is_string() ? value.get<std::string>() : value.dump()));
       out.push_back(std::move(preset));
     }
   } catch (const std::exception& e) {

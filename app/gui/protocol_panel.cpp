@@ -32,17 +32,19 @@ Scenario protocol_scenario(const Scenario& edit, ProtocolKind kind, double ratio
 namespace {
 
 // Sliders straight on the scenario's doubles and integers.
-bool slider(const char* label, double& v, double lo, double hi, const char* format, ImGuiSliderFlags flags = 0) {
+bool slider(const char* label, double& v, double lo, double hi, const char* format,
+            ImGuiSliderFlags flags = 0) {
   return ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format, flags);
 }
-bool slider(const char* label, std::int64_t& v, std::int64_t lo, std::int64_t hi, ImGuiSliderFlags flags = 0) {
+bool slider(const char* label, std::int64_t& v, std::int64_t lo, std::int64_t hi,
+            ImGuiSliderFlags flags = 0) {
   return ImGui::SliderScalar(label, ImGuiDataType_S64, &v, &lo, &hi, "%lld", flags);
 }
 
 }  // namespace
 
-void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio, SimulationWorker& worker,
-                         float ui_scale) {
+void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
+                         SimulationWorker& worker, float ui_scale) {
   ProtocolSpec& p = edit.protocol;
   MoldSpec& mold = edit.mold;
   if (ImGui::CollapsingHeader("Protocols", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -55,22 +57,29 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio, 
     slider("max steps", p.max_steps, 50, 20000, ImGuiSliderFlags_Logarithmic);
     tip("Cap on the steps of one stage");
     slider("cycle turn", p.turn, 0.3, 1.0, "%.3f");
-    tip("A cycle loads from the current lambda down to here, holds until sulci form, then unloads to the target");
+    tip("A cycle loads from the current lambda down to here, holds until sulci form, then unloads "
+        "to the target");
     const bool running = snap.protocol_running;
     if (running) {
-      ImGui::Text("%s: stage %lld of %lld", mode_name(snap.protocol_kind).c_str(), static_cast<long long>(snap.protocol_stage + 1),
+      ImGui::Text("%s: stage %lld of %lld", mode_name(snap.protocol_kind).c_str(),
+                  static_cast<long long>(snap.protocol_stage + 1),
                   static_cast<long long>(snap.protocol_stages));
       if (ImGui::Button("Stop")) worker.commands().push(StopProtocol{});
       tip("Stop the protocol; the layer stays where it is");
     } else {
-      if (ImGui::Button("Ramp")) worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kRamp, ratio)});
-      tip("Load or unload quasistatically from the current lambda to the target, keeping eps_y/eps_x: watch Y's "
+      if (ImGui::Button("Ramp"))
+        worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kRamp, ratio)});
+      tip("Load or unload quasistatically from the current lambda to the target, keeping "
+          "eps_y/eps_x: watch Y's "
           "turn into I's near 0.61 and unfold near 0.73");
       ImGui::SameLine();
-      if (ImGui::Button("Cycle")) worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kCycle, ratio)});
-      tip("The supplement's loading/unloading cycle: flat until the Biot point on loading, sulci kept on unloading");
+      if (ImGui::Button("Cycle"))
+        worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kCycle, ratio)});
+      tip("The supplement's loading/unloading cycle: flat until the Biot point on loading, sulci "
+          "kept on unloading");
       ImGui::SameLine();
-      if (ImGui::Button("Relax")) worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kRelax, ratio)});
+      if (ImGui::Button("Relax"))
+        worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kRelax, ratio)});
       tip("Relax at the current lambda until the residual is below the tolerance");
     }
     const char* integrators[] = {"damped (paper)", "FIRE"};
@@ -79,22 +88,27 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio, 
       edit.dynamics.integrator = integrator ? Integrator::kFire : Integrator::kDamped;
       worker.commands().push(ApplyScenario{edit});
     }
-    tip("The supplement's damped dynamics, or FIRE 2.0, which relaxes each stage in far fewer steps");
+    tip("The supplement's damped dynamics, or FIRE 2.0, which relaxes each stage in far fewer "
+        "steps");
     if (!snap.protocol_points.empty()) {
       std::vector<std::pair<float, float>> pts;
       for (const ProtocolPoint& point : snap.protocol_points)
-        pts.push_back({float(point.state.lambda_x), float(point.state.energy / point.state.energy_ref)});
+        pts.push_back(
+            {float(point.state.lambda_x), float(point.state.energy / point.state.energy_ref)});
       xy_plot("protocol: U/U_ref at the end of each stage against lambda_x", pts, 80 * ui_scale);
     }
   }
   if (ImGui::CollapsingHeader("Mold", ImGuiTreeNodeFlags_DefaultOpen)) {
     const char* patterns[] = {"square lattice of I's", "hexagonal lattice of Y's"};
     int pattern = mold.pattern == MoldPattern::kSquare ? 0 : 1;
-    if (ImGui::Combo("pattern", &pattern, patterns, 2)) mold.pattern = pattern ? MoldPattern::kHex : MoldPattern::kSquare;
-    tip("Square: two horizontal and two vertical I's per cell (stable for lambda >~ 0.61). Hexagonal: Y's with "
+    if (ImGui::Combo("pattern", &pattern, patterns, 2))
+      mold.pattern = pattern ? MoldPattern::kHex : MoldPattern::kSquare;
+    tip("Square: two horizontal and two vertical I's per cell (stable for lambda >~ 0.61). "
+        "Hexagonal: Y's with "
         "arms at 120 degrees (stable for lambda <~ 0.63)");
     slider("spacing / h", mold.spacing, 0.0, 6.0, mold.spacing > 0 ? "%.2f" : "box");
-    tip("Unit-cell side in units of the thickness h; whole cells are fitted to the box (0: the box is one cell). "
+    tip("Unit-cell side in units of the thickness h; whole cells are fitted to the box (0: the box "
+        "is one cell). "
         "Paper optimum: a_s ~ 3 h, a_h ~ 2 h");
     slider("depth / h", mold.depth, 0.05, 0.8, "%.2f");
     tip("How deep the stamp's ridges press; shallow imprints may reorganise after release");
@@ -104,7 +118,8 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio, 
     } else if (ImGui::Button("Release mold")) {
       worker.commands().push(ReleaseMold{});
     }
-    if (snap.mold_pressed) tip("Lift the stamp: the imprinted sulci stay (the transition is hysteretic)");
+    if (snap.mold_pressed)
+      tip("Lift the stamp: the imprinted sulci stay (the transition is hysteretic)");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(90 * ui_scale);
     const std::int64_t step = 100, fast_step = 500;

@@ -21,7 +21,7 @@ Scenario protocol_scenario(const Scenario& edit, ProtocolKind kind, double ratio
 
 /// Draws the controls, editing `edit.protocol` and `edit.mold`, and queues
 /// what the user starts.
-void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio, SimulationWorker& worker,
-                         float ui_scale);
+void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
+                         SimulationWorker& worker, float ui_scale);
 
 }  // namespace sulci

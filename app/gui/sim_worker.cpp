@@ -35,8 +35,8 @@ void SimulationWorker::apply(SimCommand& command) {
         sim_ = std::make_unique<Simulation>(next);
         protocol_.reset();
         history_.clear();
-        messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " + std::to_string(m.ny) + " x " +
-                            std::to_string(m.nz) + " mesh");
+        messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " +
+                            std::to_string(m.ny) + " x " + std::to_string(m.nz) + " mesh");
       } else {
         sim_->update_parameters(a->scenario);
       }
@@ -74,7 +74,8 @@ void SimulationWorker::apply(SimCommand& command) {
       protocol_kind_ = scenario_.protocol.kind;
       mold_lowering_ = -1;
       paused = false;
-      messages_.push_back(mode_name(protocol_kind_) + " started: " + std::to_string(protocol_->stages().size()) + " stages");
+      messages_.push_back(mode_name(protocol_kind_) +
+                          " started: " + std::to_string(protocol_->stages().size()) + " stages");
     } else if (std::holds_alternative<StopProtocol>(command)) {
       if (protocol_) {
         messages_.push_back(mode_name(protocol_kind_) + " stopped");
@@ -91,8 +92,9 @@ void SimulationWorker::apply(SimCommand& command) {
       sim_->set_mold_depth(0.0);
       sim_->press_mold();
       mold_lowering_ = 0;
-      messages_.push_back("mold (" + mode_name(m->mold.pattern) + ") pressed: " + std::to_string(sim_->mold()->cells_x()) +
-                          " x " + std::to_string(sim_->mold()->cells_y()) + " unit cells");
+      messages_.push_back("mold (" + mode_name(m->mold.pattern) +
+                          ") pressed: " + std::to_string(sim_->mold()->cells_x()) + " x " +
+                          std::to_string(sim_->mold()->cells_y()) + " unit cells");
     } else if (std::holds_alternative<ReleaseMold>(command)) {
       if (sim_->mold()) messages_.push_back("mold released");
       sim_->release_mold();
@@ -167,9 +169,11 @@ void SimulationWorker::loop() {
         if (protocol_ && protocol_->after_step(*sim_, residual)) {
           const ProtocolPoint& p = protocol_->points().back();
           char text[200];
-          std::snprintf(text, sizeof text, "%s: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %d I, %d Y",
+          std::snprintf(text, sizeof text,
+                        "%s: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %d I, %d Y",
                         p.phase.c_str(), p.state.lambda_x, p.relaxed ? "relaxed" : "capped",
-                        static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref, p.state.sulci.I, p.state.sulci.Y);
+                        static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref,
+                        p.state.sulci.I, p.state.sulci.Y);
           messages_.push_back(text);
         }
         if (protocol_ && protocol_->done(*sim_)) {
@@ -187,8 +191,8 @@ void SimulationWorker::loop() {
       dirty = true;
       for (; faults_seen < sim_->faults().size(); ++faults_seen) {
         const FaultEvent& f = sim_->faults()[faults_seen];
-        messages_.push_back("step " + std::to_string(f.step) + ": " + f.reason + "; rolled back, dt x " +
-                            std::to_string(f.new_dt_scale));
+        messages_.push_back("step " + std::to_string(f.step) + ": " + f.reason +
+                            "; rolled back, dt x " + std::to_string(f.new_dt_scale));
       }
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -15,11 +15,11 @@
 
 #include "app/command_queue.h"
 #include "app/snapshot_exchange.h"
-#include "sim/protocol/protocol_runner.h"
-#include "sim/scenario/scenario.h"
-#include "sim/dynamics/simulation.h"
 #include "common/surface_snapshot.h"
 #include "sim/dynamics/diagnostics.h"
+#include "sim/dynamics/simulation.h"
+#include "sim/protocol/protocol_runner.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 
@@ -67,7 +67,8 @@ struct PressMold {
   MoldSpec mold;
 };
 struct ReleaseMold {};
-using SimCommand = std::variant<ApplyScenario, SetStretch, SetMaterial, SetDynamics, ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario,
+using SimCommand = std::variant<ApplyScenario, SetStretch, SetMaterial, SetDynamics,
+                                ResetSimulation, SaveCheckpoint, LoadCheckpoint, SaveScenario,
                                 StartProtocol, StopProtocol, PressMold, ReleaseMold>;
 
 /// Steps over which a mold pressed from the window lowers its ridges.
@@ -82,7 +83,7 @@ struct HistoryPoint {
 struct GuiSnapshot {
   SurfaceSnapshot surface;
   Diagnostics diagnostics;
-  Scenario scenario;          ///< the parameters in force (its load: where the run started)
+  Scenario scenario;  ///< the parameters in force (its load: where the run started)
   /// Counts the times the worker replaced its scenario by one the window did
   /// not send (a loaded checkpoint): the window then takes it as its own.
   std::int64_t scenario_replaced = 0;
@@ -95,7 +96,7 @@ struct GuiSnapshot {
   std::vector<ProtocolPoint> protocol_points;  ///< of the current or last protocol
   bool mold_pressed = false;
   std::int64_t protocols_ended = 0;  ///< protocols finished or stopped so far
-  std::int64_t serial = 0;    ///< counts published snapshots
+  std::int64_t serial = 0;           ///< counts published snapshots
 };
 
 class SimulationWorker {

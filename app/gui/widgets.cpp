@@ -35,7 +35,8 @@ void xy_plot(const char* label, const std::vector<std::pair<float, float>>& poin
   for (std::size_t i = 1; i < points.size(); ++i)
     draw->AddLine(at(points[i - 1]), at(points[i]), IM_COL32(240, 200, 90, 255), 1.5f);
   char text[96];
-  std::snprintf(text, sizeof text, "y %.4g .. %.4g   x %.4g .. %.4g", double(y0), double(y1), double(x0), double(x1));
+  std::snprintf(text, sizeof text, "y %.4g .. %.4g   x %.4g .. %.4g", double(y0), double(y1),
+                double(x0), double(x1));
   ImGui::TextDisabled("%s", text);
 }
 

@@ -118,9 +118,12 @@ SulcusAnalysis analyse_sulci(const std::vector<std::uint8_t>& mask, int nx, int 
   for (int c = 0; c < nx * ny; ++c) out.junction[c] = g.v[c] && g.crossings(c) >= 3;
 
   int ncomp = 0, nclust = 0, nbranch = 0;
-  const auto comp = components(g, [&](int c) { return g.v[c] != 0; }, &ncomp);
-  const auto clust = components(g, [&](int c) { return out.junction[c] != 0; }, &nclust);
-  const auto branch = components(g, [&](int c) { return g.v[c] && !out.junction[c]; }, &nbranch);
+  const auto comp = components(
+      g, [&](int c) { return g.v[c] != 0; }, &ncomp);
+  const auto clust = components(
+      g, [&](int c) { return out.junction[c] != 0; }, &nclust);
+  const auto branch = components(
+      g, [&](int c) { return g.v[c] && !out.junction[c]; }, &nbranch);
 
   // Per branch: the junction clusters it touches and its end nodes.
   std::vector<std::set<int>> touches(nbranch);
@@ -180,7 +183,8 @@ std::vector<std::uint8_t> sulcus_mask(const Simulation& sim) {
     if (!flags[k] && !(x[3 * (s0 + k) + 2] < deep)) continue;
     const double px = x[3 * (s0 + k)], py = x[3 * (s0 + k) + 1];
     const int i = int(std::floor(px / m.dx + 0.5)), j = int(std::floor(py / m.dy + 0.5));
-    mask[std::size_t(((j % m.ny) + m.ny) % m.ny) * m.nx + std::size_t(((i % m.nx) + m.nx) % m.nx)] = 1;
+    mask[std::size_t(((j % m.ny) + m.ny) % m.ny) * m.nx + std::size_t(((i % m.nx) + m.nx) % m.nx)] =
+        1;
   }
   return mask;
 }

@@ -70,7 +70,9 @@ SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& 
   for (auto& f : node_field) f.resize(ns);
   for (std::size_t k = 0; k < ns; ++k) {
     const Eigen::Matrix3d avg = sigma[k] / std::max(1, count[k]);
-    const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(avg, Eigen::EigenvaluesOnly).eigenvalues()[0];
+    const double lowest =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(avg, Eigen::EigenvaluesOnly)
+            .eigenvalues()[0];
     node_field[int(SurfaceField::kCompressiveStress)][k] = float(std::max(0.0, -lowest));
     node_field[int(SurfaceField::kHeight)][k] = float(x[3 * (s0 + k) + 2] - s.mean_height);
     node_field[int(SurfaceField::kEnergyDensity)][k] = float(energy[k] / std::max(1, count[k]));
@@ -79,7 +81,8 @@ SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& 
   for (int f = 0; f < 4; ++f) {
     s.field[f].resize(std::size_t(gx) * gy);
     for (int j = 0; j < gy; ++j)
-      for (int i = 0; i < gx; ++i) s.field[f][s.grid_index(i, j)] = node_field[f][(j % m.ny) * m.nx + i % m.nx];
+      for (int i = 0; i < gx; ++i)
+        s.field[f][s.grid_index(i, j)] = node_field[f][(j % m.ny) * m.nx + i % m.nx];
   }
   s.step = d.step;
   s.lambda_x = d.lambda_x;

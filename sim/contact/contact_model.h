@@ -106,7 +106,7 @@ class ContactModel {
     /// Within range + near skin at near_at_ (evaluated each step).
     std::uint8_t near;
   };
-  /// Surface nodes that departed from the reference `at` so far that a pair
+  /// Surface nodes that moved from the reference `at` so far that a pair
   /// may have come closer by more than `skin`: marks them in moved_, resets
   /// their references and returns their number (0: the lists stay valid;
   /// all nodes when many or non-finite ones moved).
@@ -136,13 +136,13 @@ class ContactModel {
   /// by (kx, ky) periods; or for edges e1 and e2, the second one moved so.
   Candidate vertex_triangle_candidate(std::int32_t vertex, std::int32_t t, int kx, int ky) const;
   Candidate edge_edge_candidate(std::int32_t e1, std::int32_t e2, int kx, int ky) const;
-  /// Evaluate pairs j = 0 .. n-1 at surface positions `surface` in batches
-  /// of one kind: get(j) gives the candidate, is_vt(j) its kind; with
-  /// `penalty` also energies and forces. sink(j, result, lane) takes each.
   /// Distances of the pairs of one kind in `list` at `surface`: f(j, d).
   template <class F>
   void distances(const double* surface, const std::vector<Candidate>& list, bool vertex_triangle,
                  F&& f) const;
+  /// Evaluate pairs j = 0 .. n-1 at surface positions `surface` in batches
+  /// of one kind: get(j) gives the candidate, is_vt(j) its kind; with
+  /// `penalty` also energies and forces. sink(j, result, lane) takes each.
   template <class Get, class IsVt, class Sink>
   void evaluate(const double* surface, std::int64_t n, Get&& get, IsVt&& is_vt, bool penalty,
                 Sink&& sink) const;
@@ -183,9 +183,9 @@ class ContactModel {
   std::vector<std::vector<Hit>> hits_;
   /// Per thread, what the list updates reuse from one update to the next.
   struct Scratch {
-    std::vector<Candidate> vt, ee;      ///< pairs found by this thread
+    std::vector<Candidate> vt, ee;                     ///< pairs found by this thread
     std::vector<FeatureCentreGrid::NearFeature> near;  ///< features met by one grid query
-    std::vector<std::int32_t> picked;   ///< candidates to re-pick, then the near ones
+    std::vector<std::int32_t> picked;  ///< candidates to re-pick, then the near ones
   };
   std::vector<Scratch> scratch_;
   std::vector<Candidate> found_vt_, found_ee_;  ///< new pairs of an update, all threads

@@ -61,7 +61,8 @@ std::size_t FeatureCentreGrid::Level::cell_of(const float c[3]) const {
          std::size_t(wrap(column_of(c[0]), gx));
 }
 
-void FeatureCentreGrid::build(double box_x, double box_y, double cell, const std::vector<Feature>& given) {
+void FeatureCentreGrid::build(double box_x, double box_y, double cell,
+                              const std::vector<Feature>& given) {
   const std::size_t n = given.size();
   box_x_ = float(box_x);
   box_y_ = float(box_y);
@@ -116,7 +117,7 @@ void FeatureCentreGrid::build(double box_x, double box_y, double cell, const std
 }
 
 std::size_t FeatureCentreGrid::test_run(const Level& level, std::size_t begin, std::size_t end,
-                                 const Query& q, NearFeature* o, std::size_t n) const {
+                                        const Query& q, NearFeature* o, std::size_t n) const {
   // Lanes of up to 64 features at a time: each feature's nearest image and
   // both bounds without a branch (every value the lanes read is a local or
   // a column: nothing that the loop writes could alias it, so the compiler
@@ -162,13 +163,14 @@ std::size_t FeatureCentreGrid::test_run(const Level& level, std::size_t begin, s
         shared = shared || node == q.node[0] || node == q.node[1] || node == q.node[2];
       if (shared) continue;
       o[n++] = NearFeature(level.id[i], std::int16_t(std::clamp(periods_x[k], -100.0f, 100.0f)),
-                   std::int16_t(std::clamp(periods_y[k], -100.0f, 100.0f)));
+                           std::int16_t(std::clamp(periods_y[k], -100.0f, 100.0f)));
     }
   }
   return n;
 }
 
-void FeatureCentreGrid::near(const Level& level, const Query& q, std::vector<NearFeature>& out) const {
+void FeatureCentreGrid::near(const Level& level, const Query& q,
+                             std::vector<NearFeature>& out) const {
   if (level.id.empty()) return;
   // Cells whose features may reach: the centre's cell range widened by the
   // largest radius, at most one period of columns and rows; each row's

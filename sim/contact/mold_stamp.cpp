@@ -13,7 +13,9 @@ namespace sulci {
 namespace {
 
 // Whole unit cells of side `cell` along a box side; at least one.
-int cells_along(double box, double cell) { return std::max(1, int(std::lround(box / cell))); }
+int cells_along(double box, double cell) {
+  return std::max(1, int(std::lround(box / cell)));
+}
 
 }  // namespace
 
@@ -25,7 +27,8 @@ MoldGeometry mold_geometry(const Scenario& s) {
 MoldStamp::MoldStamp(const MoldGeometry& spec, const TetMesh& mesh, double top) : mesh_(mesh) {
   const bool hex = spec.pattern == MoldPattern::kHex;
   if (!hex && spec.pattern != MoldPattern::kSquare)
-    throw std::invalid_argument("mold.pattern = \"" + mode_name(spec.pattern) + "\" has no stamp: choose \"square\" or \"hex\"");
+    throw std::invalid_argument("mold.pattern = \"" + mode_name(spec.pattern) +
+                                "\" has no stamp: choose \"square\" or \"hex\"");
   top_ = top;
   depth_ = spec.depth;
   width_ = spec.width;
@@ -39,8 +42,9 @@ MoldStamp::MoldStamp(const MoldGeometry& spec, const TetMesh& mesh, double top) 
   }
   const double px = mesh.box_x / cells_x_, py = mesh.box_y / cells_y_;
   if (std::min(px, py / aspect) < 4.0 * width_)
-    throw std::invalid_argument("mold.spacing is too small for mold.width: a unit cell must be at least 4 ridge "
-                                "half-widths wide");
+    throw std::invalid_argument(
+        "mold.spacing is too small for mold.width: a unit cell must be at least 4 ridge "
+        "half-widths wide");
   // Arms reach `arm` of the way to where neighbouring features meet: the
   // middle of the next I (half a square cell) or the centre of the triangle
   // of Y's (a_h / sqrt 3).
@@ -51,18 +55,23 @@ MoldStamp::MoldStamp(const MoldGeometry& spec, const TetMesh& mesh, double top) 
       if (!hex) {
         // Horizontal I's at (1/4, 1/4) and (3/4, 3/4) of the cell, vertical ones at the other two.
         for (int q = 0; q < 4; ++q) {
-          const Eigen::Vector2d c = o + Eigen::Vector2d((q % 2 ? 0.75 : 0.25) * px, (q / 2 ? 0.75 : 0.25) * py);
+          const Eigen::Vector2d c =
+              o + Eigen::Vector2d((q % 2 ? 0.75 : 0.25) * px, (q / 2 ? 0.75 : 0.25) * py);
           const bool horizontal = (q % 2) == (q / 2);
-          const Eigen::Vector2d d = horizontal ? Eigen::Vector2d(arm, 0) : Eigen::Vector2d(0, arm * py / px);
+          const Eigen::Vector2d d =
+              horizontal ? Eigen::Vector2d(arm, 0) : Eigen::Vector2d(0, arm * py / px);
           segments_.push_back({c - d, c + d});
         }
       } else {
         // Two Y's per cell; arms at 90, 210 and 330 degrees.
         for (int q = 0; q < 2; ++q) {
-          const Eigen::Vector2d c = o + Eigen::Vector2d((0.25 + 0.5 * q) * px, (0.25 + 0.5 * q) * py);
+          const Eigen::Vector2d c =
+              o + Eigen::Vector2d((0.25 + 0.5 * q) * px, (0.25 + 0.5 * q) * py);
           for (int k = 0; k < 3; ++k) {
             const double angle = M_PI / 2 + k * 2 * M_PI / 3;
-            segments_.push_back({c, c + arm * Eigen::Vector2d(std::cos(angle), std::sin(angle) * py / (aspect * px))});
+            segments_.push_back(
+                {c,
+                 c + arm * Eigen::Vector2d(std::cos(angle), std::sin(angle) * py / (aspect * px))});
           }
         }
       }
@@ -90,7 +99,8 @@ double MoldStamp::underside(double x, double y, Eigen::Vector2d* grad) const {
   }
   // A knife-edge ridge: a sharp imprint locks in the pattern's topology.
   const double depth = depth_ * pressed_;
-  if (grad) *grad = best < width_ ? Eigen::Vector2d(depth / width_ * away) : Eigen::Vector2d::Zero();
+  if (grad)
+    *grad = best < width_ ? Eigen::Vector2d(depth / width_ * away) : Eigen::Vector2d::Zero();
   return top_ - depth * std::max(0.0, 1.0 - best / width_);
 }
 

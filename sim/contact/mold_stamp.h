@@ -20,9 +20,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/mesh/tet_mesh.h"
 #include "sim/scenario/physical_units.h"
 #include "sim/scenario/scenario.h"
-#include "sim/mesh/tet_mesh.h"
 
 namespace sulci {
 

@@ -30,7 +30,8 @@ std::int64_t count_surface_intersections(const TetMesh& m, const double* x) {
       Eigen::Vector3d shift = Eigen::Vector3d::Zero();
       shift.x() = -m.box_x * nearest_periods(gap.x(), m.box_x);
       shift.y() = -m.box_y * nearest_periods(gap.y(), m.box_y);
-      if (((lo[b] + shift).array() > hi[a].array()).any() || ((hi[b] + shift).array() < lo[a].array()).any())
+      if (((lo[b] + shift).array() > hi[a].array()).any() ||
+          ((hi[b] + shift).array() < lo[a].array()).any())
         continue;
       const auto& ta = m.surface[a].node;
       const auto& tb = m.surface[b].node;

@@ -22,11 +22,11 @@ struct Diagnostics {
   std::int64_t step = 0;
   double time = 0.0;
   double lambda_x = 1.0, lambda_y = 1.0;
-  double energy = 0.0;          ///< elastic energy U
-  double energy_ref = 0.0;      ///< U_ref of the homogeneous state at the same stretches
+  double energy = 0.0;      ///< elastic energy U
+  double energy_ref = 0.0;  ///< U_ref of the homogeneous state at the same stretches
   double kinetic = 0.0;
-  double residual = 0.0;        ///< largest nodal force magnitude on a free node
-  std::int64_t inverted = 0;    ///< elements with J <= 0
+  double residual = 0.0;      ///< largest nodal force magnitude on a free node
+  std::int64_t inverted = 0;  ///< elements with J <= 0
   double contact_energy = 0.0;
   std::int64_t contacts = 0;    ///< surface pairs closer than the contact range
   double dt = 0.0;              ///< current time step

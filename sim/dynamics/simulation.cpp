@@ -5,9 +5,9 @@
 #include <string>
 
 #include "sim/core/homogeneous_state.h"
+#include "sim/core/random.h"
 #include "sim/mesh/layer_mesh.h"
 #include "sim/scenario/physical_units.h"
-#include "sim/core/random.h"
 
 namespace sulci {
 
@@ -59,12 +59,15 @@ void Simulation::apply_parameters() {
 
 void Simulation::take_scenario(const Scenario& next) {
   validate(next);
-  if (!(next.mesh == scenario_.mesh)) throw ScenarioError("the mesh cannot change without a restart");
+  if (!(next.mesh == scenario_.mesh))
+    throw ScenarioError("the mesh cannot change without a restart");
   scenario_ = next;
   apply_parameters();
 }
 
-void Simulation::update_parameters(const Scenario& scenario) { take_scenario(scenario); }
+void Simulation::update_parameters(const Scenario& scenario) {
+  take_scenario(scenario);
+}
 
 void Simulation::set_material(const MaterialSpec& material) {
   Scenario next = scenario_;
@@ -85,7 +88,8 @@ const std::vector<std::uint8_t>& Simulation::contact_flags() const {
 void Simulation::set_stretch(double lambda_x, double lambda_y) {
   for (const double l : {lambda_x, lambda_y})
     if (!(l > 0.0 && l <= 4.0))
-      throw ScenarioError("lambda = " + std::to_string(l) + " is invalid: allowed: a number in (0, 4]");
+      throw ScenarioError("lambda = " + std::to_string(l) +
+                          " is invalid: allowed: a number in (0, 4]");
   state_.lambda_x = lambda_x;
   state_.lambda_y = lambda_y;
   shapes_ = grow_shapes(mesh_, Eigen::Vector3d(1.0 / lambda_x, 1.0 / lambda_y, 1.0));

@@ -11,21 +11,21 @@
 #include <vector>
 
 #include "sim/contact/contact_model.h"
-#include "sim/elastic/cube_kernel.h"
-#include "sim/elastic/elastic_forces.h"
 #include "sim/contact/mold_stamp.h"
 #include "sim/dynamics/diagnostics.h"
+#include "sim/elastic/cube_kernel.h"
+#include "sim/elastic/elastic_forces.h"
+#include "sim/mesh/tet_mesh.h"
 #include "sim/scenario/physical_units.h"
 #include "sim/scenario/scenario.h"
-#include "sim/mesh/tet_mesh.h"
 
 namespace sulci {
 
 /// A numerical fault the simulation recovered from (or gave up on).
 struct FaultEvent {
-  std::int64_t step = 0;      ///< step at which the fault was detected
+  std::int64_t step = 0;  ///< step at which the fault was detected
   std::int64_t rolled_back_to = 0;
-  std::string reason;         ///< "non-finite forces" or "N inverted elements"
+  std::string reason;  ///< "non-finite forces" or "N inverted elements"
   double new_dt_scale = 1.0;
 };
 
@@ -40,7 +40,7 @@ struct DynamicState {
   std::int64_t step = 0;
   double time = 0.0;
   double lambda_x = 1.0, lambda_y = 1.0;
-  double dt_scale = 1.0;  ///< < 1 after numerical faults halved the time step
+  double dt_scale = 1.0;        ///< < 1 after numerical faults halved the time step
   std::int64_t recoveries = 0;  ///< faults recovered from by rollback so far
   // FIRE's own state (dynamics.integrator = Integrator::kFire): its time step in units
   // of dt(), the mixing factor, and the steps since the power was last negative.
@@ -52,7 +52,7 @@ struct DynamicState {
   std::int64_t protocol_stage = 0;
   std::int64_t protocol_stage_steps = 0;
   bool mold_pressed = false;
-  double mold_depth = 1.0;  ///< fraction of mold.depth the ridges are lowered to
+  double mold_depth = 1.0;   ///< fraction of mold.depth the ridges are lowered to
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -75,8 +75,8 @@ class Simulation {
   /// After every step the forces are checked: non-finite values or inverted
   /// elements roll the state back to the last good one (kept every
   /// kGoodStateEvery steps), halve the time step and return at once (fewer
-  /// than n steps on); each such event is kept in faults(). Below 1/64 of the scenario's time step it throws
-  /// SimulationFault, leaving the last good state in place.
+  /// than n steps on); each such event is kept in faults(). Below 1/64 of the scenario's time step
+  /// it throws SimulationFault, leaving the last good state in place.
   double advance(std::int64_t n = 1);
 
   static constexpr std::int64_t kGoodStateEvery = 100;
@@ -191,7 +191,7 @@ class Simulation {
   std::vector<double> batch_energy_;
   std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
   std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
-  std::unique_ptr<CubeKernel> fast_;       ///< dynamics.kernel = ForceKernel::kFast; refers to mesh_
+  std::unique_ptr<CubeKernel> fast_;  ///< dynamics.kernel = ForceKernel::kFast; refers to mesh_
   double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;
   DynamicState last_good_;

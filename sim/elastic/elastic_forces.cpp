@@ -46,8 +46,8 @@ TetResult tet_elastic(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, 
   const Eigen::Matrix3d P =
       material.mu * j23 * (F - (I1 / 3.0) * FinvT) + material.K * (r.J - 1.0) * FinvT;
   if (want_energy)
-    r.energy = volume * (0.5 * material.mu * (I1 * j23 - 3.0) +
-                         material.K * (r.J - std::log(r.J) - 1.0));
+    r.energy =
+        volume * (0.5 * material.mu * (I1 * j23 - 3.0) + material.K * (r.J - std::log(r.J) - 1.0));
   const Eigen::Matrix3d H = -volume * P * dm_inv.transpose();
   r.force.rightCols<3>() = H;
   r.force.col(0) = -H.rowwise().sum();
@@ -71,9 +71,9 @@ Eigen::Matrix<double, 3, 4> tet_viscous(const Eigen::Matrix3d& ds, const Eigen::
   return f;
 }
 
-std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
-                        const double* x, const double* v, double* f, ElasticTally* tally,
-                        std::vector<double>* batch_energy) {
+std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes,
+                                const ElasticParams& params, const double* x, const double* v,
+                                double* f, ElasticTally* tally, std::vector<double>* batch_energy) {
   const bool viscous = params.eta > 0.0 && v != nullptr;
   if (tally) batch_energy->assign(mesh.num_batches(), 0.0);
   std::int64_t inverted = 0;
@@ -94,7 +94,8 @@ std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, 
           Eigen::Matrix3d dv;
           const Eigen::Map<const Eigen::Vector3d> v0(v + 3 * std::size_t(tet.node[0]));
           for (int k = 1; k < 4; ++k)
-            dv.col(k - 1) = Eigen::Map<const Eigen::Vector3d>(v + 3 * std::size_t(tet.node[k])) - v0;
+            dv.col(k - 1) =
+                Eigen::Map<const Eigen::Vector3d>(v + 3 * std::size_t(tet.node[k])) - v0;
           force += tet_viscous(ds, dv, params.eta);
         }
         for (int k = 0; k < 4; ++k)

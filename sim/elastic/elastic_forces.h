@@ -29,7 +29,7 @@ Eigen::Matrix3d edge_matrix(const TetMesh& mesh, const Tet& tet, const double* x
 
 /// What an energy evaluation reports besides forces.
 struct ElasticTally {
-  double energy = 0.0;  ///< elastic energy, summed in a fixed order
+  double energy = 0.0;        ///< elastic energy, summed in a fixed order
   std::int64_t inverted = 0;  ///< elements with J <= 0 (their energy is not added)
 };
 
@@ -45,9 +45,9 @@ struct ElasticParams {
 /// contributions in the same order whatever the thread count. With tally
 /// non-null, per-batch energies are written to batch_energy (resized to the
 /// number of batches) and summed in batch order.
-std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes, const ElasticParams& params,
-                        const double* x, const double* v, double* f, ElasticTally* tally,
-                        std::vector<double>* batch_energy);
+std::int64_t add_elastic_forces(const TetMesh& mesh, const GrownShapes& shapes,
+                                const ElasticParams& params, const double* x, const double* v,
+                                double* f, ElasticTally* tally, std::vector<double>* batch_energy);
 
 /// Energy (when want_energy; else 0), forces on the four vertices (columns)
 /// and J of one tetrahedron: the element kernel of add_elastic_forces.

@@ -39,7 +39,9 @@ class Reader {
     return v;
   }
   void need(std::size_t n) const {
-    if (n > end_ - pos_) throw CheckpointError(origin_ + ": checkpoint payload is malformed (fields run past its end)");
+    if (n > end_ - pos_)
+      throw CheckpointError(origin_ +
+                            ": checkpoint payload is malformed (fields run past its end)");
   }
   std::string text(std::size_t n) {
     need(n);
@@ -104,8 +106,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     throw CheckpointError(origin + " has checkpoint format version " + std::to_string(version) +
                           "; this build reads versions 1 to " + std::to_string(kCheckpointVersion));
   if (bytes.size() - header < 8 || size > bytes.size() - header - 8)
-    throw CheckpointError(origin + " is truncated: " + std::to_string(bytes.size()) + " bytes, expected " +
-                          std::to_string(header + size + 8));
+    throw CheckpointError(origin + " is truncated: " + std::to_string(bytes.size()) +
+                          " bytes, expected " + std::to_string(header + size + 8));
   if (bytes.size() != header + size + 8)
     throw CheckpointError(origin + " has " + std::to_string(bytes.size() - header - size - 8) +
                           " unexpected trailing bytes");
@@ -136,7 +138,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
     c.state.protocol_stage = r.get<std::int64_t>();
     c.state.protocol_stage_steps = r.get<std::int64_t>();
     const auto pressed = r.get<std::int64_t>();
-    if (c.state.protocol_stage < 0 || c.state.protocol_stage_steps < 0 || (pressed != 0 && pressed != 1))
+    if (c.state.protocol_stage < 0 || c.state.protocol_stage_steps < 0 ||
+        (pressed != 0 && pressed != 1))
       throw CheckpointError(origin + " holds an invalid protocol position");
     c.state.mold_pressed = pressed == 1;
     c.state.mold_depth = r.get<double>();
@@ -144,13 +147,14 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
       throw CheckpointError(origin + " holds an invalid mold depth");
   }
   if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
-    throw CheckpointError(origin + " holds an invalid time-step scale " + std::to_string(c.state.dt_scale));
+    throw CheckpointError(origin + " holds an invalid time-step scale " +
+                          std::to_string(c.state.dt_scale));
   const auto n = r.get<std::uint64_t>();
   const std::uint64_t expected =
       3ull * std::uint64_t(c.scenario.mesh.nx * c.scenario.mesh.ny * c.scenario.mesh.nz);
   if (n != expected)
-    throw CheckpointError(origin + " holds " + std::to_string(n) + " coordinates but its mesh needs " +
-                          std::to_string(expected));
+    throw CheckpointError(origin + " holds " + std::to_string(n) +
+                          " coordinates but its mesh needs " + std::to_string(expected));
   r.need(2 * n * sizeof(double));
   c.state.x.resize(n);
   c.state.v.resize(n);
@@ -165,7 +169,8 @@ void save_checkpoint(const std::string& path, const Simulation& sim) {
 
 Checkpoint load_checkpoint(const std::string& path) {
   std::string bytes;
-  if (!read_whole_file(path, &bytes)) throw CheckpointError("cannot open checkpoint \"" + path + "\"");
+  if (!read_whole_file(path, &bytes))
+    throw CheckpointError("cannot open checkpoint \"" + path + "\"");
   return decode_checkpoint(bytes, path);
 }
 

@@ -6,13 +6,14 @@
 /// Layout (little-endian): "SULCICKP", u32 version, u32 0, u64 payload size,
 /// payload, u64 FNV-1a checksum of the payload. The payload holds the
 /// scenario JSON, step, time, lambda_x, lambda_y, dt_scale, recoveries, the
-/// FIRE state, the protocol's stage, steps in it and mold flag (version 2), then positions and velocities as float64.
+/// FIRE state, the protocol's stage, steps in it and mold flag (version 2), then positions and
+/// velocities as float64.
 
 #include <stdexcept>
 #include <string>
 
-#include "sim/scenario/scenario.h"
 #include "sim/dynamics/simulation.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 

@@ -25,7 +25,8 @@ bool StepTable::parse(const std::string& text, std::int64_t up_to_step, std::str
   }
   while (++pos < text.size()) {
     const std::size_t end = text.find('\n', pos);
-    const std::string row = text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    const std::string row =
+        text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     char* after = nullptr;
     const long long step = std::strtoll(row.c_str(), &after, 10);
     if (row.empty() || after == row.c_str() || *after != ',') {
@@ -40,6 +41,8 @@ bool StepTable::parse(const std::string& text, std::int64_t up_to_step, std::str
   return true;
 }
 
-void StepTable::write(const std::string& path) const { write_file_atomically(path, text()); }
+void StepTable::write(const std::string& path) const {
+  write_file_atomically(path, text());
+}
 
 }  // namespace sulci

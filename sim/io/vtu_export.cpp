@@ -53,23 +53,31 @@ std::string vtu_text(const Simulation& sim) {
                 "NumberOfCells=\"%zu\">\n",
                 point_of.size(), m.tets.size());
   out += head;
-  out += "<Points>\n<DataArray type=\"Float64\" Name=\"positions\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out +=
+      "<Points>\n<DataArray type=\"Float64\" Name=\"positions\" NumberOfComponents=\"3\" "
+      "format=\"ascii\">\n";
   auto offset = [&](int image) {
     return Eigen::Vector3d((image & 1) ? m.box_x : 0.0, (image & 2) ? m.box_y : 0.0, 0.0);
   };
   for (const auto& [n, image] : point_of) {
-    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(&x[3 * std::size_t(n)]) + offset(image);
+    const Eigen::Vector3d p =
+        Eigen::Map<const Eigen::Vector3d>(&x[3 * std::size_t(n)]) + offset(image);
     for (int d = 0; d < 3; ++d) append_number(out, p[d]);
     out += "\n";
   }
   out += "</DataArray>\n</Points>\n<PointData Scalars=\"contact\" Vectors=\"displacement\">\n";
-  out += "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out +=
+      "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" "
+      "format=\"ascii\">\n";
   for (const auto& [n, image] : point_of) {
-    for (int d = 0; d < 3; ++d) append_number(out, x[3 * std::size_t(n) + std::size_t(d)] - m.rest[3 * std::size_t(n) + std::size_t(d)]);
+    for (int d = 0; d < 3; ++d)
+      append_number(out, x[3 * std::size_t(n) + std::size_t(d)] -
+                             m.rest[3 * std::size_t(n) + std::size_t(d)]);
     out += "\n";
   }
   out += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"contact\" format=\"ascii\">\n";
-  for (const auto& [n, image] : point_of) out += (n >= s0 && contact[std::size_t(n - s0)]) ? "1 " : "0 ";
+  for (const auto& [n, image] : point_of)
+    out += (n >= s0 && contact[std::size_t(n - s0)]) ? "1 " : "0 ";
   out += "\n</DataArray>\n</PointData>\n<CellData Scalars=\"J\">\n";
   // Per element: J, energy density and Cauchy stress of the grown state.
   std::string j_text, w_text, s_text;
@@ -79,15 +87,20 @@ std::string vtu_text(const Simulation& sim) {
     const double J = F.determinant();
     append_number(j_text, J);
     append_number(w_text, J > 0.0 ? sim.material().energy_density(F) : 0.0);
-    const Eigen::Matrix3d sigma = J > 0.0 ? sim.material().cauchy_stress(F) : Eigen::Matrix3d::Zero();
+    const Eigen::Matrix3d sigma =
+        J > 0.0 ? sim.material().cauchy_stress(F) : Eigen::Matrix3d::Zero();
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) append_number(s_text, sigma(r, c));
     s_text += "\n";
   }
   out += "<DataArray type=\"Float64\" Name=\"J\" format=\"ascii\">\n" + j_text + "\n</DataArray>\n";
-  out += "<DataArray type=\"Float64\" Name=\"energy_density\" format=\"ascii\">\n" + w_text + "\n</DataArray>\n";
-  out += "<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"9\" format=\"ascii\">\n" + s_text +
-         "</DataArray>\n</CellData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  out += "<DataArray type=\"Float64\" Name=\"energy_density\" format=\"ascii\">\n" + w_text +
+         "\n</DataArray>\n";
+  out +=
+      "<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"9\" format=\"ascii\">\n" +
+      s_text +
+      "</DataArray>\n</CellData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
+      "format=\"ascii\">\n";
   for (const auto& c : cells) {
     for (int p : c) {
       out += std::to_string(p);
@@ -106,6 +119,8 @@ std::string vtu_text(const Simulation& sim) {
   return out;
 }
 
-void write_vtu(const std::string& path, const Simulation& sim) { write_file_atomically(path, vtu_text(sim)); }
+void write_vtu(const std::string& path, const Simulation& sim) {
+  write_file_atomically(path, vtu_text(sim));
+}
 
 }  // namespace sulci

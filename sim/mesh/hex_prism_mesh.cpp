@@ -12,7 +12,9 @@ namespace {
 
 // Three-colouring of the triangular lattice: neighbours always differ, and
 // it is periodic when nx is a multiple of 3 and ny is even.
-int node_color(int i, int j) { return (((i - j / 2 - j) % 3) + 3) % 3; }
+int node_color(int i, int j) {
+  return (((i - j / 2 - j) % 3) + 3) % 3;
+}
 
 // The two triangles between rows j and j+1 at column i, as (di, dj) corner
 // offsets in counter-clockwise order seen from above; rows alternate their
@@ -26,14 +28,17 @@ constexpr int kTriangles[2][2][3][2] = {
 
 TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x, double box_y) {
   if (nx < 6 || nx % 3)
-    throw std::invalid_argument("mesh.nx = " + std::to_string(nx) +
-                                " is invalid for mesh.kind \"hex\": must be a multiple of 3 and at least 6 "
-                                "(the three-colouring that reflects the prism split must close across the seam)");
+    throw std::invalid_argument(
+        "mesh.nx = " + std::to_string(nx) +
+        " is invalid for mesh.kind \"hex\": must be a multiple of 3 and at least 6 "
+        "(the three-colouring that reflects the prism split must close across the seam)");
   if (ny < 4 || ny % 2)
-    throw std::invalid_argument("mesh.ny = " + std::to_string(ny) +
-                                " is invalid for mesh.kind \"hex\": must be even and at least 4 (offset rows "
-                                "must close across the periodic seam)");
-  if (!(box_x >= 0.0) || !(box_y >= 0.0)) throw std::invalid_argument("the box sides must be positive");
+    throw std::invalid_argument(
+        "mesh.ny = " + std::to_string(ny) +
+        " is invalid for mesh.kind \"hex\": must be even and at least 4 (offset rows "
+        "must close across the periodic seam)");
+  if (!(box_x >= 0.0) || !(box_y >= 0.0))
+    throw std::invalid_argument("the box sides must be positive");
   TetMesh m = empty_layer_mesh(nx, ny, nz, a, box_x > 0.0 ? box_x : nx * a,
                                box_y > 0.0 ? box_y : ny * a * std::sqrt(3.0) / 2.0);
 
@@ -124,7 +129,8 @@ TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x, 
       for (int s = 0; s < 2; ++s) {
         SurfaceTriangle tri{};
         for (int v = 0; v < 3; ++v) {
-          const Corner c = corner(i + kTriangles[j & 1][s][v][0], j + kTriangles[j & 1][s][v][1], nz - 1);
+          const Corner c =
+              corner(i + kTriangles[j & 1][s][v][0], j + kTriangles[j & 1][s][v][1], nz - 1);
           tri.node[v] = c.node;
           if (c.wrap_x) tri.image |= std::uint8_t(1u << (2 * v));
           if (c.wrap_y) tri.image |= std::uint8_t(1u << (2 * v + 1));

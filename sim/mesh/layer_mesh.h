@@ -2,8 +2,8 @@
 /// @file layer_mesh.h
 /// The mesh a scenario asks for: its kind, node counts and box.
 
-#include "sim/scenario/scenario.h"
 #include "sim/mesh/tet_mesh.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 

@@ -12,13 +12,17 @@ namespace {
 // central tetrahedron on the odd corners {1,2,4,7} and one tetrahedron at each
 // even corner; an "odd" cube is its mirror image. Alternating the two makes
 // every shared face carry the same diagonal.
-constexpr int kEvenCube[5][4] = {{1, 2, 4, 7}, {0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}};
-constexpr int kOddCube[5][4] = {{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
+constexpr int kEvenCube[5][4] = {
+    {1, 2, 4, 7}, {0, 1, 2, 4}, {3, 1, 2, 7}, {5, 1, 4, 7}, {6, 2, 4, 7}};
+constexpr int kOddCube[5][4] = {
+    {0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
 // Top faces (corners 4..7) split along the same diagonal as the tetrahedra.
 constexpr int kEvenTop[2][3] = {{4, 5, 7}, {4, 7, 6}};
 constexpr int kOddTop[2][3] = {{4, 5, 6}, {5, 7, 6}};
 
-Eigen::Vector3d corner_offset(int c) { return {double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)}; }
+Eigen::Vector3d corner_offset(int c) {
+  return {double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)};
+}
 
 }  // namespace
 
@@ -31,9 +35,11 @@ std::uint8_t intern_shape(TetMesh& m, const Eigen::Matrix3d& X) {
 }
 
 TetMesh empty_layer_mesh(int nx, int ny, int nz, double a, double box_x, double box_y) {
-  if (nz < 2) throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
+  if (nz < 2)
+    throw std::invalid_argument("mesh.nz must be at least 2 (got " + std::to_string(nz) + ")");
   if (!(a > 0.0)) throw std::invalid_argument("mesh.a must be positive");
-  if (!(box_x > 0.0) || !(box_y > 0.0)) throw std::invalid_argument("the box sides must be positive");
+  if (!(box_x > 0.0) || !(box_y > 0.0))
+    throw std::invalid_argument("the box sides must be positive");
   TetMesh m;
   m.nx = nx;
   m.ny = ny;
@@ -53,8 +59,10 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x, doubl
                                 std::to_string(nx) + " x " + std::to_string(ny) +
                                 "): the reflected 5-tetrahedron split must close across the "
                                 "periodic seam");
-  if (!(box_x >= 0.0) || !(box_y >= 0.0)) throw std::invalid_argument("the box sides must be positive");
-  TetMesh m = empty_layer_mesh(nx, ny, nz, a, box_x > 0.0 ? box_x : nx * a, box_y > 0.0 ? box_y : ny * a);
+  if (!(box_x >= 0.0) || !(box_y >= 0.0))
+    throw std::invalid_argument("the box sides must be positive");
+  TetMesh m =
+      empty_layer_mesh(nx, ny, nz, a, box_x > 0.0 ? box_x : nx * a, box_y > 0.0 ? box_y : ny * a);
   const Eigen::Vector3d spacing(m.dx, m.dy, a);
 
   m.rest.resize(3 * std::size_t(m.num_nodes()));
@@ -75,7 +83,8 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x, doubl
       const int* c = parity ? kOddCube[t] : kEvenCube[t];
       int o[4] = {c[0], c[1], c[2], c[3]};
       Eigen::Matrix3d X;
-      for (int v = 0; v < 3; ++v) X.col(v) = spacing.cwiseProduct(corner_offset(o[v + 1]) - corner_offset(o[0]));
+      for (int v = 0; v < 3; ++v)
+        X.col(v) = spacing.cwiseProduct(corner_offset(o[v + 1]) - corner_offset(o[0]));
       if (X.determinant() < 0.0) {
         std::swap(o[2], o[3]);
         X.col(1).swap(X.col(2));
@@ -110,7 +119,8 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x, doubl
           if (k == ncz - 1) {
             for (int s = 0; s < 2; ++s) {
               SurfaceTriangle tri{};
-              for (int v = 0; v < 3; ++v) tri.node[v] = corner(parity ? kOddTop[s][v] : kEvenTop[s][v], tri.image, v);
+              for (int v = 0; v < 3; ++v)
+                tri.node[v] = corner(parity ? kOddTop[s][v] : kEvenTop[s][v], tri.image, v);
               m.surface.push_back(tri);
             }
           }

@@ -35,7 +35,7 @@ struct TetMesh {
   double a = 1.0;              ///< vertical lattice spacing; h = (nz - 1) a
   double dx = 1.0, dy = 1.0;   ///< in-plane spacing of columns and rows
   double box_x = 0.0, box_y = 0.0;
-  double volume = 0.0;         ///< reference volume of the layer before growth
+  double volume = 0.0;  ///< reference volume of the layer before growth
 
   std::vector<double> rest;  ///< reference positions, xyz interleaved
   std::vector<Tet> tets;
@@ -71,7 +71,8 @@ inline Eigen::Vector3d image_offset(const TetMesh& m, std::uint8_t image, int v)
 /// (0: nx a x ny a, cubes), so a unit cell's side is independent of the node
 /// count. nx and ny must be even and >= 4, nz >= 2; throws
 /// std::invalid_argument otherwise.
-TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x = 0.0, double box_y = 0.0);
+TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x = 0.0,
+                           double box_y = 0.0);
 
 /// The supplement's alternative: nodes on a triangular lattice (rows offset
 /// by half a column, row spacing sqrt(3)/2 of the column spacing by default),
@@ -81,7 +82,8 @@ TetMesh build_rect_lattice(int nx, int ny, int nz, double a, double box_x = 0.0,
 /// every shared face carries one diagonal; successive layers are mirrored in
 /// z. nx must be a multiple of 3 and >= 6, ny even and >= 4, nz >= 2. The
 /// box defaults to nx a x ny a sqrt(3)/2.
-TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x = 0.0, double box_y = 0.0);
+TetMesh build_hex_prism_lattice(int nx, int ny, int nz, double a, double box_x = 0.0,
+                                double box_y = 0.0);
 
 /// A mesh with its counts, spacing, box (both sides > 0) and volume set and
 /// no nodes or elements yet: the common start of the lattice builders.

@@ -13,7 +13,8 @@ double scan_aspect(const Scenario& base) {
   return base.mold.pattern == MoldPattern::kHex ? std::sqrt(3.0) : 1.0;
 }
 
-double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2, double* y_min) {
+double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2,
+                       double* y_min) {
   // Divided differences: y = y1 + b (x - x1) + c (x - x0)(x - x1) ... in Newton form.
   const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
   const double c = (d12 - d01) / (x2 - x0);
@@ -36,14 +37,16 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
   SideScanResult r;
   for (double side : sorted) {
     if (!(side > 0.0) || !std::isfinite(side))
-      throw ScenarioError("scan side " + std::to_string(side) + " is invalid: allowed a side > 0 in units of h");
+      throw ScenarioError("scan side " + std::to_string(side) +
+                          " is invalid: allowed a side > 0 in units of h");
     Scenario s = base;
     s.mesh.side_x = side;
     s.mesh.side_y = side * aspect;
     validate(s);
     Simulation sim(s);
     ProtocolRunner protocol(sim);
-    while (!protocol.done(sim) && sim.step_count() < s.run.steps) protocol.after_step(sim, sim.advance(1));
+    while (!protocol.done(sim) && sim.step_count() < s.run.steps)
+      protocol.after_step(sim, sim.advance(1));
     SideScanPoint p;
     p.side_x = s.mesh.side_x;
     p.side_y = s.mesh.side_y;
@@ -51,7 +54,9 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
     r.points.push_back(p);
     if (on_point) on_point(p);
   }
-  auto ratio = [&](std::size_t k) { return r.points[k].final.energy / r.points[k].final.energy_ref; };
+  auto ratio = [&](std::size_t k) {
+    return r.points[k].final.energy / r.points[k].final.energy_ref;
+  };
   std::size_t lo = 0;
   for (std::size_t k = 1; k < r.points.size(); ++k)
     if (ratio(k) < ratio(lo)) lo = k;
@@ -59,8 +64,9 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
   r.best_energy_ratio = ratio(lo);
   r.interior = lo > 0 && lo + 1 < r.points.size();
   if (r.interior)
-    r.best_side = parabola_vertex(r.points[lo - 1].side_x, ratio(lo - 1), r.points[lo].side_x, ratio(lo),
-                                  r.points[lo + 1].side_x, ratio(lo + 1), &r.best_energy_ratio);
+    r.best_side =
+        parabola_vertex(r.points[lo - 1].side_x, ratio(lo - 1), r.points[lo].side_x, ratio(lo),
+                        r.points[lo + 1].side_x, ratio(lo + 1), &r.best_energy_ratio);
   return r;
 }
 

@@ -10,8 +10,8 @@
 #include <functional>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
 #include "sim/dynamics/simulation.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 
@@ -40,6 +40,7 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
 
 /// Vertex of the parabola through three points (x0 < x1 < x2); returns x1
 /// when they are collinear or the parabola opens downwards.
-double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2, double* y_min);
+double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2,
+                       double* y_min);
 
 }  // namespace sulci

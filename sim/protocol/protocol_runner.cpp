@@ -1,7 +1,7 @@
 #include "sim/protocol/protocol_runner.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -10,9 +10,13 @@
 
 namespace sulci {
 
-double ProtocolPoint::measure() const { return state.lambda_x * std::sqrt(state.lambda_y); }
+double ProtocolPoint::measure() const {
+  return state.lambda_x * std::sqrt(state.lambda_y);
+}
 
-double lambda_y_for_ratio(double lambda_x, double ratio) { return 1.0 + ratio * (lambda_x - 1.0); }
+double lambda_y_for_ratio(double lambda_x, double ratio) {
+  return 1.0 + ratio * (lambda_x - 1.0);
+}
 
 namespace {
 
@@ -21,8 +25,8 @@ void add_ramp(std::vector<ProtocolStage>& out, double from, double to, const Pro
   double l = from;
   while (std::abs(to - l) > 1e-12) {
     l = std::abs(to - l) <= p.increment * (1 + 1e-9) ? to : l + std::copysign(p.increment, to - l);
-    out.push_back({l < from ? "load" : "unload", l, lambda_y_for_ratio(l, p.strain_ratio), false, false,
-                   p.max_steps, 0, p.tolerance});
+    out.push_back({l < from ? "load" : "unload", l, lambda_y_for_ratio(l, p.strain_ratio), false,
+                   false, p.max_steps, 0, p.tolerance});
     from = l;
   }
 }
@@ -34,22 +38,25 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   const double l0 = s.load.lambda_x;
   std::vector<ProtocolStage> st;
   if (p.kind == ProtocolKind::kSteps) {
-    st.push_back({"hold", l0, s.load.lambda_y, false, false, std::numeric_limits<std::int64_t>::max(), 0,
-                  s.run.tolerance});
+    st.push_back({"hold", l0, s.load.lambda_y, false, false,
+                  std::numeric_limits<std::int64_t>::max(), 0, s.run.tolerance});
   } else if (p.kind == ProtocolKind::kRelax) {
     st.push_back({"relax", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
   } else if (p.kind == ProtocolKind::kRamp || p.kind == ProtocolKind::kCycle) {
     const double ly0 = lambda_y_for_ratio(l0, p.strain_ratio);
     if (!(ly0 > 0.0))
       throw ScenarioError("protocol.strain_ratio = " + std::to_string(p.strain_ratio) +
-                          " makes lambda_y <= 0 at load.lambda_x; allowed: lambda_y = 1 + ratio (lambda_x - 1) > 0");
+                          " makes lambda_y <= 0 at load.lambda_x; allowed: lambda_y = 1 + ratio "
+                          "(lambda_x - 1) > 0");
     const bool cycle = p.kind == ProtocolKind::kCycle;
     if (!cycle && std::abs(p.target - l0) < 1e-12)
-      throw ScenarioError("protocol.target = load.lambda_x: the ramp goes nowhere; allowed: any other lambda_x");
+      throw ScenarioError(
+          "protocol.target = load.lambda_x: the ramp goes nowhere; allowed: any other lambda_x");
     if (cycle && !(p.turn < l0 && p.target > p.turn))
-      throw ScenarioError("a cycle loads from load.lambda_x down to protocol.turn, then unloads up to "
-                          "protocol.target; allowed: protocol.turn < load.lambda_x and protocol.target > "
-                          "protocol.turn");
+      throw ScenarioError(
+          "a cycle loads from load.lambda_x down to protocol.turn, then unloads up to "
+          "protocol.target; allowed: protocol.turn < load.lambda_x and protocol.target > "
+          "protocol.turn");
     st.push_back({cycle ? "load" : "relax", l0, ly0, false, false, p.max_steps, 0, p.tolerance});
     if (!cycle) {
       // A ramp from a freshly perturbed layer: time for its sulci to form.
@@ -96,7 +103,8 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
   }
   if (sim.step_count() == 0 && sim.state().protocol_stage == 0) {
     const ProtocolStage& first = stages_.front();
-    const bool moved = first.lambda_x != sim.state().lambda_x || first.lambda_y != sim.state().lambda_y;
+    const bool moved =
+        first.lambda_x != sim.state().lambda_x || first.lambda_y != sim.state().lambda_y;
     begin_stage(sim, 0);
     // A fresh layer starts in the homogeneous state of the first stage.
     if (moved) sim.reset_homogeneous(true);
@@ -110,7 +118,8 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
     return;
   }
   const ProtocolStage& s = stages_[std::size_t(stage)];
-  if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) sim.set_stretch(s.lambda_x, s.lambda_y);
+  if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y)
+    sim.set_stretch(s.lambda_x, s.lambda_y);
   if (s.perturb) sim.add_perturbation();
   if (s.mold && !sim.mold()) {
     sim.set_mold_depth(0.0);
@@ -132,8 +141,11 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   sim.set_protocol_progress(stage, steps);
   const ProtocolStage& s = stages_[std::size_t(stage)];
   // The mold's ridges go down over the first half of its stage, then hold.
-  if (s.mold) sim.set_mold_depth(std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
-  const bool relaxed = !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
+  if (s.mold)
+    sim.set_mold_depth(
+        std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
+  const bool relaxed =
+      !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
   if (!relaxed && steps < s.cap) return false;
   ProtocolPoint p;
   p.stage = stage;
@@ -147,18 +159,21 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
 }
 
 std::string ProtocolRunner::csv_header() {
-  return "step,stage,phase,lambda_x,lambda_y,lambda_x_sqrt_lambda_y,energy_ratio,energy,energy_ref,residual,"
+  return "step,stage,phase,lambda_x,lambda_y,lambda_x_sqrt_lambda_y,energy_ratio,energy,energy_ref,"
+         "residual,"
          "contacts,sulci_I,sulci_Y,networks,junctions,steps,relaxed";
 }
 
 std::string ProtocolRunner::format_point(const ProtocolPoint& p) {
   const Diagnostics& d = p.state;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%d",
-                static_cast<long long>(d.step), static_cast<long long>(p.stage), p.phase.c_str(), d.lambda_x,
-                d.lambda_y, p.measure(), d.energy / d.energy_ref, d.energy, d.energy_ref, d.residual,
-                static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions,
-                static_cast<long long>(p.steps), p.relaxed ? 1 : 0);
+  std::snprintf(buf, sizeof buf,
+                "%lld,%lld,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%d",
+                static_cast<long long>(d.step), static_cast<long long>(p.stage), p.phase.c_str(),
+                d.lambda_x, d.lambda_y, p.measure(), d.energy / d.energy_ref, d.energy,
+                d.energy_ref, d.residual, static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y,
+                d.sulci.networks, d.sulci.junctions, static_cast<long long>(p.steps),
+                p.relaxed ? 1 : 0);
   return buf;
 }
 

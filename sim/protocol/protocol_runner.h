@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
 #include "sim/dynamics/diagnostics.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 
@@ -21,12 +21,12 @@ class Simulation;
 struct ProtocolStage {
   std::string phase;  ///< "hold", "relax", "load", "unload", "mold" or "release"
   double lambda_x = 1.0, lambda_y = 1.0;
-  bool mold = false;   ///< the mold is pressed during the stage
-  bool fixed = false;  ///< runs exactly `cap` steps instead of until relaxed
-  std::int64_t cap = 0;      ///< step cap (or the steps of a fixed stage)
+  bool mold = false;           ///< the mold is pressed during the stage
+  bool fixed = false;          ///< runs exactly `cap` steps instead of until relaxed
+  std::int64_t cap = 0;        ///< step cap (or the steps of a fixed stage)
   std::int64_t min_steps = 0;  ///< not relaxed before this many steps (time for sulci to form)
-  double tolerance = 0.0;    ///< relaxed once the residual is below it (0: never)
-  bool perturb = false;      ///< the scenario's perturbation is added as the stage begins
+  double tolerance = 0.0;      ///< relaxed once the residual is below it (0: never)
+  bool perturb = false;        ///< the scenario's perturbation is added as the stage begins
 };
 
 /// The state at the end of a stage.

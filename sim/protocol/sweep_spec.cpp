@@ -10,14 +10,17 @@ namespace {
 using nlohmann::ordered_json;
 
 // The text --set would take for a JSON value.
-std::string assignment_text(const ordered_json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+std::string assignment_text(const ordered_json& v) {
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
 
 std::vector<std::string> split_keys(const std::string& name) {
   std::vector<std::string> keys;
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = name.find(',', start);
-    keys.push_back(name.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    keys.push_back(
+        name.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -26,21 +29,24 @@ std::vector<std::string> split_keys(const std::string& name) {
 
 }  // namespace
 
-SweepPlan expand_sweep(const std::string& json_text, const std::string& origin, const std::string& base_dir) {
+SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
+                       const std::string& base_dir) {
   ordered_json root;
   try {
     root = ordered_json::parse(json_text);
   } catch (const ordered_json::exception& e) {
     throw ScenarioError(origin + " is not valid JSON: " + e.what());
   }
-  if (!root.is_object()) throw ScenarioError(origin + ": a sweep spec is a JSON object with \"vary\"");
+  if (!root.is_object())
+    throw ScenarioError(origin + ": a sweep spec is a JSON object with \"vary\"");
   for (auto& [k, v] : root.items())
     if (k != "base" && k != "set" && k != "vary")
       throw ScenarioError(origin + ": unknown entry \"" + k + "\"; allowed: base, set, vary");
 
   Scenario base;
   if (root.contains("base")) {
-    if (!root["base"].is_string()) throw ScenarioError(origin + ": \"base\" must be a scenario file name");
+    if (!root["base"].is_string())
+      throw ScenarioError(origin + ": \"base\" must be a scenario file name");
     const std::string path = root["base"].get<std::string>();
     base = load_scenario_file(!path.empty() && path[0] == '/' ? path : base_dir + "/" + path);
   }
@@ -52,11 +58,13 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin, 
     }
   };
   if (root.contains("set")) {
-    if (!root["set"].is_object()) throw ScenarioError(origin + ": \"set\" must be an object of section.key: value");
+    if (!root["set"].is_object())
+      throw ScenarioError(origin + ": \"set\" must be an object of section.key: value");
     for (auto& [k, v] : root["set"].items()) apply(base, k, v);
   }
   if (!root.contains("vary") || !root["vary"].is_object() || root["vary"].empty())
-    throw ScenarioError(origin + ": \"vary\" must be an object of section.key: [values] with at least one key");
+    throw ScenarioError(
+        origin + ": \"vary\" must be an object of section.key: [values] with at least one key");
 
   SweepPlan plan;
   std::vector<std::vector<std::string>> keys;
@@ -70,8 +78,9 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin, 
     values.emplace_back(list.begin(), list.end());
     total *= list.size();
     if (total > kMaxSweepJobs)
-      throw ScenarioError(origin + ": the sweep expands into more than " + std::to_string(kMaxSweepJobs) +
-                          " jobs; allowed: at most " + std::to_string(kMaxSweepJobs));
+      throw ScenarioError(origin + ": the sweep expands into more than " +
+                          std::to_string(kMaxSweepJobs) + " jobs; allowed: at most " +
+                          std::to_string(kMaxSweepJobs));
   }
   // Mixed-radix count over the lists, the last one fastest.
   for (std::size_t j = 0; j < total; ++j) {

@@ -38,6 +38,7 @@ inline constexpr std::size_t kMaxSweepJobs = 100000;
 /// Expand a spec's JSON text; `origin` names it in errors and `base_dir`
 /// resolves a relative "base". Throws ScenarioError naming the offending
 /// key or value.
-SweepPlan expand_sweep(const std::string& json_text, const std::string& origin, const std::string& base_dir);
+SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
+                       const std::string& base_dir);
 
 }  // namespace sulci

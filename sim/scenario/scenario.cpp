@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "common/atomic_file.h"
-#include <sstream>
 
 namespace sulci {
 
@@ -34,11 +34,13 @@ std::string range_text(const ScenarioField& f) {
   const bool integer = std::holds_alternative<std::int64_t*>(f.value);
   std::string r = integer ? "an integer in " : "a number in ";
   r += f.min_exclusive ? "(" : "[";
-  r += format_number(f.min) + ", " + (f.max == kInf ? std::string("inf)") : format_number(f.max) + "]");
+  r += format_number(f.min) + ", " +
+       (f.max == kInf ? std::string("inf)") : format_number(f.max) + "]");
   return r;
 }
 
-[[noreturn]] void fail(const ScenarioField& f, const std::string& value, const std::string& why = "") {
+[[noreturn]] void fail(const ScenarioField& f, const std::string& value,
+                       const std::string& why = "") {
   throw ScenarioError(f.key + " = " + value + " is invalid: " + (why.empty() ? "" : why + "; ") +
                       "allowed: " + range_text(f));
 }
@@ -77,7 +79,8 @@ void assign(ScenarioField& f, const json& j) {
 
 // A field's value as JSON: numbers and flags as they are, modes by their word.
 json value_json(const ScenarioField& f) {
-  if (const auto* m = std::get_if<ModeRef>(&f.value)) return f.choices[std::size_t(m->get(m->member))];
+  if (const auto* m = std::get_if<ModeRef>(&f.value))
+    return f.choices[std::size_t(m->get(m->member))];
   json j;
   std::visit(
       [&](auto p) {
@@ -144,10 +147,12 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
   return {
       choice("mesh.kind", "element layout: boxes of five tetrahedra, or triangular prisms of three",
              &s.mesh.kind),
-      number("mesh.nx", "nodes along x (periodic; even, a multiple of 3 for hex)", &s.mesh.nx, 4, 4096),
+      number("mesh.nx", "nodes along x (periodic; even, a multiple of 3 for hex)", &s.mesh.nx, 4,
+             4096),
       number("mesh.ny", "nodes (rows for hex) along y (periodic, even)", &s.mesh.ny, 4, 4096),
       number("mesh.nz", "node layers through the thickness; h = (nz-1) a", &s.mesh.nz, 2, 1024),
-      number("mesh.a", "lattice spacing (vertical; in-plane too unless a side is set)", &s.mesh.a, 0, 1e6, true),
+      number("mesh.a", "lattice spacing (vertical; in-plane too unless a side is set)", &s.mesh.a,
+             0, 1e6, true),
       number("mesh.side_x", "periodic box along x in units of h (0: nx a)", &s.mesh.side_x, 0, 1e4),
       number("mesh.side_y", "periodic box along y in units of h (0: ny a; hex: ny a sqrt(3)/2)",
              &s.mesh.side_y, 0, 1e4),
@@ -159,50 +164,63 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       choice("dynamics.integrator",
              "energy minimiser: the supplement's damped dynamics, or FIRE 2.0 (ignores gamma)",
              &s.dynamics.integrator),
-      choice("dynamics.kernel",
-             "force pass of the steps: double-precision reference, the single-precision cube kernel "
-             "(rect mesh, no viscosity; energies stay double), or auto (fast where it applies)",
-             &s.dynamics.kernel),
-      number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor, 0, 10, true),
-      number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0, 1e6),
-      number("perturbation.amplitude", "largest random vertical surface displacement, in units of a",
+      choice(
+          "dynamics.kernel",
+          "force pass of the steps: double-precision reference, the single-precision cube kernel "
+          "(rect mesh, no viscosity; energies stay double), or auto (fast where it applies)",
+          &s.dynamics.kernel),
+      number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor,
+             0, 10, true),
+      number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0,
+             1e6),
+      number("perturbation.amplitude",
+             "largest random vertical surface displacement, in units of a",
              &s.perturbation.amplitude, 0, 1),
       number("perturbation.seed", "seed of the random perturbation", &s.perturbation.seed, 0,
              9.007199254740992e15),
       flag("contact.enabled", "self-avoidance of the free surface", &s.contact.enabled),
       number("contact.range", "contact range d_c in units of a", &s.contact.range, 0, 1, true),
       choice("protocol.kind",
-             "what the run does: fixed steps, relax to tolerance, a quasistatic ramp, a load/unload cycle, "
+             "what the run does: fixed steps, relax to tolerance, a quasistatic ramp, a "
+             "load/unload cycle, "
              "or press and release the mold",
              &s.protocol.kind),
       number("protocol.tolerance", "a stage is relaxed once the largest nodal force is below this",
              &s.protocol.tolerance, 0, 1e9, true),
-      number("protocol.max_steps", "step cap of each relaxation stage", &s.protocol.max_steps, 1, 1e12),
-      number("protocol.target", "final lambda_x of a ramp or cycle", &s.protocol.target, 0, 4, true),
-      number("protocol.turn", "lambda_x where a cycle turns from loading to unloading", &s.protocol.turn, 0, 4,
+      number("protocol.max_steps", "step cap of each relaxation stage", &s.protocol.max_steps, 1,
+             1e12),
+      number("protocol.target", "final lambda_x of a ramp or cycle", &s.protocol.target, 0, 4,
              true),
-      number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1, true),
+      number("protocol.turn", "lambda_x where a cycle turns from loading to unloading",
+             &s.protocol.turn, 0, 4, true),
+      number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1,
+             true),
       number("protocol.strain_ratio", "eps_y/eps_x held by a ramp or cycle (1 isotropic)",
              &s.protocol.strain_ratio, 0, 1),
       number("protocol.hold_steps",
-             "least steps of the stage where sulci grow from the noise (a ramp's first stage, a cycle's turn)",
+             "least steps of the stage where sulci grow from the noise (a ramp's first stage, a "
+             "cycle's turn)",
              &s.protocol.hold_steps, 0, 1e12),
-      number("protocol.mold_steps", "steps with the mold pressed before release", &s.protocol.mold_steps, 0,
-             1e12),
-      choice("mold.pattern", "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
+      number("protocol.mold_steps", "steps with the mold pressed before release",
+             &s.protocol.mold_steps, 0, 1e12),
+      choice("mold.pattern",
+             "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
              &s.mold.pattern),
-      number("mold.spacing", "unit-cell side in units of h (0: the box is one unit cell)", &s.mold.spacing, 0,
-             1e4),
+      number("mold.spacing", "unit-cell side in units of h (0: the box is one unit cell)",
+             &s.mold.spacing, 0, 1e4),
       number("mold.depth", "ridge depth in units of h", &s.mold.depth, 0, 0.8),
-      number("mold.width", "ridge half-width at the surface in units of a", &s.mold.width, 0, 100, true),
+      number("mold.width", "ridge half-width at the surface in units of a", &s.mold.width, 0, 100,
+             true),
       number("mold.arm",
              "I half-length or Y arm length as a fraction of the way to the neighbouring feature "
              "(square: a_s/2; hex: a_h/sqrt(3))",
              &s.mold.arm, 0, 0.9, true),
-      number("mold.stiffness", "stamp penalty stiffness in units of K a", &s.mold.stiffness, 0, 1e3, true),
-      number("run.steps", "the most steps a run takes, whatever its protocol", &s.run.steps, 0, 1e12),
-      number("run.tolerance", "stop once the largest nodal force is below this (0: never)", &s.run.tolerance,
-             0, 1e9),
+      number("mold.stiffness", "stamp penalty stiffness in units of K a", &s.mold.stiffness, 0, 1e3,
+             true),
+      number("run.steps", "the most steps a run takes, whatever its protocol", &s.run.steps, 0,
+             1e12),
+      number("run.tolerance", "stop once the largest nodal force is below this (0: never)",
+             &s.run.tolerance, 0, 1e9),
       number("output.every", "steps between rows of energy.csv", &s.output.every, 1, 1e12),
   };
 }
@@ -210,7 +228,8 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
 void validate(const Scenario& s_in) {
   Scenario s = s_in;
   for (auto& f : scenario_fields(s)) {
-    if (auto* p = std::get_if<std::int64_t*>(&f.value)) check_range(f, double(**p), std::to_string(**p));
+    if (auto* p = std::get_if<std::int64_t*>(&f.value))
+      check_range(f, double(**p), std::to_string(**p));
     if (auto* d = std::get_if<double*>(&f.value)) check_range(f, **d, format_number(**d));
     if (auto* m = std::get_if<ModeRef>(&f.value)) {
       const int index = m->get(m->member);
@@ -220,20 +239,23 @@ void validate(const Scenario& s_in) {
   const bool hex = s.mesh.kind == MeshKind::kHex;
   for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
     if (n % 2 && !(hex && std::string(key) == "mesh.nx"))
-      throw ScenarioError(std::string(key) + " = " + std::to_string(n) + " is invalid: must be even (" +
-                          (hex ? "offset rows" : "the reflected 5-tetrahedron split") +
-                          " must close across the periodic seam); allowed: an even integer in [4, 4096]");
+      throw ScenarioError(
+          std::string(key) + " = " + std::to_string(n) + " is invalid: must be even (" +
+          (hex ? "offset rows" : "the reflected 5-tetrahedron split") +
+          " must close across the periodic seam); allowed: an even integer in [4, 4096]");
   }
   if (hex && (s.mesh.nx % 3 || s.mesh.nx < 6))
-    throw ScenarioError("mesh.nx = " + std::to_string(s.mesh.nx) +
-                        " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
-                        "across the seam; allowed: a multiple of 3 in [6, 4095]");
+    throw ScenarioError(
+        "mesh.nx = " + std::to_string(s.mesh.nx) +
+        " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
+        "across the seam; allowed: a multiple of 3 in [6, 4095]");
   if (s.dynamics.kernel == ForceKernel::kFast && (hex || s.material.eta > 0.0))
     throw ScenarioError("dynamics.kernel = \"fast\" is invalid with " +
                         std::string(hex ? "mesh.kind = \"hex\"" : "material.eta > 0") +
                         "; allowed: the rect mesh without viscosity, or \"reference\"");
   if (s.protocol.kind == ProtocolKind::kMold && s.mold.pattern == MoldPattern::kNone)
-    throw ScenarioError("protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");
+    throw ScenarioError(
+        "protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
   if (nodes > 2.0e8)
     throw ScenarioError("mesh.nx * mesh.ny * mesh.nz = " + format_number(nodes) +
@@ -248,14 +270,17 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
     // Syntax errors and numbers beyond double range alike.
     throw ScenarioError(origin + " is not valid JSON: " + e.what());
   }
-  if (!root.is_object()) throw ScenarioError(origin + ": the top level must be a JSON object of sections");
+  if (!root.is_object())
+    throw ScenarioError(origin + ": the top level must be a JSON object of sections");
   Scenario s;
   auto fields = scenario_fields(s);
   for (auto& [section, body] : root.items()) {
     if (known_keys(fields, section).empty())
       throw ScenarioError(origin + ": unknown section \"" + section +
-                          "\"; known sections: mesh, material, load, dynamics, perturbation, contact, protocol, mold, run, output");
-    if (!body.is_object()) throw ScenarioError(origin + ": section \"" + section + "\" must be an object");
+                          "\"; known sections: mesh, material, load, dynamics, perturbation, "
+                          "contact, protocol, mold, run, output");
+    if (!body.is_object())
+      throw ScenarioError(origin + ": section \"" + section + "\" must be an object");
     for (auto& [name, value] : body.items()) {
       ScenarioField* f = find_field(fields, section + "." + name);
       if (!f)
@@ -278,7 +303,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
 
 Scenario load_scenario_file(const std::string& path) {
   std::string text;
-  if (!read_whole_file(path, &text)) throw ScenarioError("cannot open scenario file \"" + path + "\"");
+  if (!read_whole_file(path, &text))
+    throw ScenarioError("cannot open scenario file \"" + path + "\"");
   return parse_scenario(text, path);
 }
 
@@ -289,7 +315,9 @@ void apply_override(Scenario& s, const std::string& assignment) {
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   auto fields = scenario_fields(s);
   ScenarioField* f = find_field(fields, key);
-  if (!f) throw ScenarioError("--set: unknown key \"" + key + "\"; known keys: " + known_keys(fields, ""));
+  if (!f)
+    throw ScenarioError("--set: unknown key \"" + key +
+                        "\"; known keys: " + known_keys(fields, ""));
   json value;
   if (std::holds_alternative<ModeRef>(f->value)) {
     value = text;
@@ -332,8 +360,8 @@ double estimated_memory_bytes(const Scenario& s) {
   // Per node: position, velocity, force, rest position (4 x 24 bytes); per
   // tetrahedron: its 20-byte record plus per-batch energy; 10% slack.
   const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
-  const double tets =
-      (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
+  const double tets = (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * double(s.mesh.nx) *
+                      double(s.mesh.ny) * double(s.mesh.nz - 1);
   return 1.1 * (nodes * 96.0 + tets * 22.0);
 }
 
@@ -344,9 +372,10 @@ namespace sulci {
 void check_memory_fits(const Scenario& s, double available_bytes) {
   const double need = estimated_memory_bytes(s);
   if (need > available_bytes)
-    throw ScenarioError("mesh " + std::to_string(s.mesh.nx) + " x " + std::to_string(s.mesh.ny) + " x " +
-                        std::to_string(s.mesh.nz) + " needs about " + format_number(need / 1e9) +
-                        " GB of memory but " + format_number(available_bytes / 1e9) +
+    throw ScenarioError("mesh " + std::to_string(s.mesh.nx) + " x " + std::to_string(s.mesh.ny) +
+                        " x " + std::to_string(s.mesh.nz) + " needs about " +
+                        format_number(need / 1e9) + " GB of memory but " +
+                        format_number(available_bytes / 1e9) +
                         " GB are available; choose a smaller mesh");
 }
 

@@ -23,7 +23,8 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct MeshSpec {
-  MeshKind kind = MeshKind::kRect;  ///< rect: boxes of five tetrahedra; hex: triangular prisms of three
+  MeshKind kind =
+      MeshKind::kRect;  ///< rect: boxes of five tetrahedra; hex: triangular prisms of three
   std::int64_t nx = 96, ny = 96, nz = 13;
   double a = 1.0;       ///< vertical lattice spacing; h = (nz - 1) a
   double side_x = 0.0;  ///< periodic box along x in units of h (0: nx a)
@@ -61,12 +62,12 @@ struct PerturbationSpec {
 
 struct RunSpec {
   std::int64_t steps = 6000;  ///< the most steps a run takes, whatever its protocol
-  double tolerance = 0.0;  ///< stop once the force residual is below it (0: never)
+  double tolerance = 0.0;     ///< stop once the force residual is below it (0: never)
 };
 
 struct ContactSpec {
-  bool enabled = true;        ///< self-avoidance of the free surface
-  double range = 1.0 / 3.0;   ///< contact range d_c in units of a
+  bool enabled = true;       ///< self-avoidance of the free surface
+  double range = 1.0 / 3.0;  ///< contact range d_c in units of a
 };
 
 /// The paper's protocols (sim/protocol/protocol_runner.h runs them).
@@ -76,13 +77,13 @@ struct ProtocolSpec {
   /// target; "cycle": load to turn, then unload to target; "mold": press the
   /// mold, release it, relax.
   ProtocolKind kind = ProtocolKind::kSteps;
-  double tolerance = 1e-3;          ///< a stage is relaxed once the largest nodal force is below this
-  std::int64_t max_steps = 2000;    ///< step cap of each relaxation stage
-  double target = 0.75;             ///< final lambda_x of a ramp or cycle
-  double turn = 0.54;               ///< lambda_x where a cycle turns from loading to unloading
-  double increment = 0.005;         ///< change of lambda_x per ramp stage
-  double strain_ratio = 1.0;        ///< eps_y / eps_x held during a ramp or cycle
-  std::int64_t mold_steps = 1500;   ///< steps with the mold pressed before it is released
+  double tolerance = 1e-3;        ///< a stage is relaxed once the largest nodal force is below this
+  std::int64_t max_steps = 2000;  ///< step cap of each relaxation stage
+  double target = 0.75;           ///< final lambda_x of a ramp or cycle
+  double turn = 0.54;             ///< lambda_x where a cycle turns from loading to unloading
+  double increment = 0.005;       ///< change of lambda_x per ramp stage
+  double strain_ratio = 1.0;      ///< eps_y / eps_x held during a ramp or cycle
+  std::int64_t mold_steps = 1500;  ///< steps with the mold pressed before it is released
   /// Least steps of the stage where sulci must grow from the noise: the
   /// first stage of a ramp, the turn of a cycle.
   std::int64_t hold_steps = 0;
@@ -91,7 +92,8 @@ struct ProtocolSpec {
 /// The mold: a rigid stamp whose ridges, along the lines of an ordered
 /// sulcus pattern, press into the surface (sim/contact/mold_stamp.h).
 struct MoldSpec {
-  MoldPattern pattern = MoldPattern::kNone;  ///< none, square (I's of alternating orientation), hex (Y's)
+  MoldPattern pattern =
+      MoldPattern::kNone;  ///< none, square (I's of alternating orientation), hex (Y's)
   double spacing = 0.0;    ///< unit-cell side in units of h (0: the box is one unit cell)
   double depth = 0.6;      ///< ridge depth in units of h
   double width = 2.0;      ///< ridge half-width at the surface in units of a
@@ -131,8 +133,8 @@ struct ScenarioField {
   std::string key;  ///< "section.name"
   std::string doc;
   std::variant<std::int64_t*, double*, ModeRef, bool*> value;
-  double min = 0.0, max = 0.0;  ///< allowed closed range for numbers
-  bool min_exclusive = false;   ///< the lower bound itself is not allowed
+  double min = 0.0, max = 0.0;       ///< allowed closed range for numbers
+  bool min_exclusive = false;        ///< the lower bound itself is not allowed
   std::vector<std::string> choices;  ///< the words of a mode key, indexed by its value
 };
 

@@ -19,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (c.state.x.size() != 3 * nodes || c.state.v.size() != 3 * nodes) std::abort();
   // The embedded JSON is re-written canonically, so compare after one more pass.
   const std::string again = sulci::encode_checkpoint(c.scenario, c.state);
-  if (sulci::encode_checkpoint(sulci::decode_checkpoint(again, "again").scenario, c.state) != again) std::abort();
+  if (sulci::encode_checkpoint(sulci::decode_checkpoint(again, "again").scenario, c.state) != again)
+    std::abort();
   return 0;
 }

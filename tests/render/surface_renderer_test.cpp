@@ -9,11 +9,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "render/colormap.h"
-#include "sim/analysis/surface_snapshot_builder.h"
-#include "render/offscreen_context.h"
-#include "common/png_image.h"
 #include "common/atomic_file.h"
+#include "common/png_image.h"
+#include "render/colormap.h"
+#include "render/offscreen_context.h"
+#include "sim/analysis/surface_snapshot_builder.h"
 #include "sim/dynamics/simulation.h"
 #include "synthetic_surface.h"
 
@@ -24,12 +24,14 @@
 namespace sulci {
 namespace {
 
-RgbaImage render(const SurfaceSnapshot& s, const RenderSettings& settings, CameraPreset view, int w, int h) {
+RgbaImage render(const SurfaceSnapshot& s, const RenderSettings& settings, CameraPreset view, int w,
+                 int h) {
   OffscreenContext context(w, h);
   SurfaceRenderer renderer(context.gl());
   renderer.set_surface(s);
-  const OrbitCamera cam = OrbitCamera::framing(view, settings.tile ? 2 * s.box_x : s.box_x,
-                                               settings.tile ? 2 * s.box_y : s.box_y, s.mean_height);
+  const OrbitCamera cam =
+      OrbitCamera::framing(view, settings.tile ? 2 * s.box_x : s.box_x,
+                           settings.tile ? 2 * s.box_y : s.box_y, s.mean_height);
   renderer.draw(settings, cam, w, h);
   return {w, h, renderer.read_pixels(w, h)};
 }
@@ -87,7 +89,8 @@ Comparison compare(const RgbaImage& a, const RgbaImage& b, int threshold) {
   std::size_t over = 0;
   for (std::size_t i = 0; i < a.pixels.size(); i += 4) {
     int d = 0;
-    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])));
+    for (int k = 0; k < 3; ++k)
+      d = std::max(d, std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])));
     c.worst = std::max(c.worst, d);
     over += d > threshold;
     const std::uint8_t shown = std::uint8_t(std::min(255, d * 8));
@@ -103,7 +106,8 @@ Comparison compare(const RgbaImage& a, const RgbaImage& b, int threshold) {
 // Compares with tests/render/goldens/NAME.png: at most `max_fraction` of the
 // pixels may differ by more than `threshold` in any channel. Set
 // SULCI_UPDATE_GOLDENS=1 to write the goldens instead.
-void expect_matches_golden(const RgbaImage& actual, const std::string& name, int threshold, double max_fraction) {
+void expect_matches_golden(const RgbaImage& actual, const std::string& name, int threshold,
+                           double max_fraction) {
   const std::string golden_path = std::string(SULCI_GOLDEN_DIR) + "/" + name + ".png";
   if (std::getenv("SULCI_UPDATE_GOLDENS")) {
     write_png(golden_path, actual);
@@ -130,9 +134,9 @@ void expect_matches_golden(const RgbaImage& actual, const std::string& name, int
     const std::string diff_path = out_dir + "/" + name + ".diff.png";
     write_png(actual_path, actual);
     write_png(diff_path, c.diff);
-    ADD_FAILURE() << name << ": " << 100.0 * c.fraction_over << "% of pixels differ by more than " << threshold
-                  << " (largest " << c.worst << "); allowed " << 100.0 * max_fraction << "%. Actual: "
-                  << actual_path << ", diff: " << diff_path;
+    ADD_FAILURE() << name << ": " << 100.0 * c.fraction_over << "% of pixels differ by more than "
+                  << threshold << " (largest " << c.worst << "); allowed " << 100.0 * max_fraction
+                  << "%. Actual: " << actual_path << ", diff: " << diff_path;
   }
 }
 
@@ -146,12 +150,14 @@ TEST(GoldenImages, AnalyticEggCrateSurface) {
   settings.range_lo = 1.0f;
   settings.range_hi = 3.0f;
   settings.caption = false;
-  expect_matches_golden(render(s, settings, CameraPreset::kOblique, 320, 240), "egg_crate_oblique", 16, 0.002);
+  expect_matches_golden(render(s, settings, CameraPreset::kOblique, 320, 240), "egg_crate_oblique",
+                        16, 0.002);
   settings.tile = true;
   settings.field = SurfaceField::kHeight;
   settings.range_lo = 8.5f;
   settings.range_hi = 11.5f;
-  expect_matches_golden(render(s, settings, CameraPreset::kTop, 240, 240), "egg_crate_top_tiled", 16, 0.002);
+  expect_matches_golden(render(s, settings, CameraPreset::kTop, 240, 240), "egg_crate_top_tiled",
+                        16, 0.002);
 }
 
 TEST(GoldenImages, ShortSeededRun) {
@@ -167,8 +173,9 @@ TEST(GoldenImages, ShortSeededRun) {
   omp_set_num_threads(2);
   RenderSettings settings;
   settings.field = SurfaceField::kHeight;
-  expect_matches_golden(render(make_surface_snapshot(sim), settings, CameraPreset::kOblique, 320, 240),
-                        "seeded_run_oblique", 16, 0.002);
+  expect_matches_golden(
+      render(make_surface_snapshot(sim), settings, CameraPreset::kOblique, 320, 240),
+      "seeded_run_oblique", 16, 0.002);
 }
 
 }  // namespace

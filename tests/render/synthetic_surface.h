@@ -9,7 +9,8 @@ namespace sulci::testing {
 
 /// An n x n periodic cell of side `box` with height z(x, y) and every field
 /// set to value(x, y).
-inline SurfaceSnapshot synthetic_surface(int n, float box, const std::function<float(float, float)>& z,
+inline SurfaceSnapshot synthetic_surface(int n, float box,
+                                         const std::function<float(float, float)>& z,
                                          const std::function<float(float, float)>& value) {
   SurfaceSnapshot s;
   s.nx = s.ny = n;

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <algorithm>
 #include <array>
 #include <map>
@@ -60,7 +59,8 @@ inline void expect_surface_tiles_top_counter_clockwise(const TetMesh& m) {
 
 /// The simulation's forces at `nodes` equal minus the central difference of
 /// its energy (step 1e-6) to 1e-6.
-inline void expect_forces_are_minus_energy_gradient(Simulation& sim, const std::vector<int>& nodes) {
+inline void expect_forces_are_minus_energy_gradient(Simulation& sim,
+                                                    const std::vector<int>& nodes) {
   const DynamicState base = sim.state();
   const std::vector<double> f = sim.evaluate_forces();
   for (int node : nodes)

@@ -94,7 +94,8 @@ TEST(SulcusAnalysis, HoneycombIsOneNetworkWithAllItsJunctions) {
   auto hexagon = [&](double cx, double cy) {
     for (int k = 0; k < 6; ++k) {
       const double a0 = M_PI / 6 + k * M_PI / 3, a1 = a0 + M_PI / 3;
-      c.line(cx + s * std::cos(a0), cy + s * std::sin(a0), cx + s * std::cos(a1), cy + s * std::sin(a1));
+      c.line(cx + s * std::cos(a0), cy + s * std::sin(a0), cx + s * std::cos(a1),
+             cy + s * std::sin(a1));
     }
   };
   for (int row = 0; row < 2; ++row)

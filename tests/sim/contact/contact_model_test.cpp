@@ -6,10 +6,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
-#include "sim/core/random.h"
-#include "sim/dynamics/simulation.h"
 #include "sim/contact/surface_geometry.h"
 #include "sim/contact/surface_intersections.h"
+#include "sim/core/random.h"
+#include "sim/dynamics/simulation.h"
 #include "tests/sim/test_scenarios.h"
 
 namespace sulci {

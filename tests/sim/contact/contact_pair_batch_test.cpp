@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/core/random.h"
 #include "sim/contact/surface_geometry.h"
+#include "sim/core/random.h"
 
 namespace sulci {
 namespace {

@@ -15,7 +15,7 @@ using sulci::FeatureCentreGrid;
 // Features with one to three vertices strewn over a periodic box (and past
 // it: nodes drift out of [0, box)), a few stretched ones among them.
 std::vector<FeatureCentreGrid::Feature> strewn_features(double box_x, double box_y, int n,
-                                                 std::mt19937& rng) {
+                                                        std::mt19937& rng) {
   std::uniform_real_distribution<double> ux(-0.3 * box_x, 1.3 * box_x),
       uy(-0.3 * box_y, 1.3 * box_y), uz(-2.0, 2.0), unit(-1.0, 1.0);
   std::vector<FeatureCentreGrid::Feature> out;
@@ -64,8 +64,8 @@ std::vector<FeatureCentreGrid::Feature> strewn_features(double box_x, double box
 
 // Whether g's image shifted by (kx, ky) periods meets q within reach by
 // ball and box, in double precision.
-bool meets(const FeatureCentreGrid::Feature& q, const FeatureCentreGrid::Feature& g, int kx, int ky, double box_x,
-           double box_y, double reach) {
+bool meets(const FeatureCentreGrid::Feature& q, const FeatureCentreGrid::Feature& g, int kx, int ky,
+           double box_x, double box_y, double reach) {
   const double shift[3] = {kx * box_x, ky * box_y, 0.0};
   double d2 = 0.0;
   bool box = true;
@@ -94,7 +94,8 @@ TEST(FeatureCentreGrid, FindsEveryFeatureWithinReachWithItsNearestImage) {
   std::mt19937 rng(7);
   for (const double box : {23.0, 3.0}) {
     const double box_x = box, box_y = 0.8 * box;
-    const std::vector<FeatureCentreGrid::Feature> features = strewn_features(box_x, box_y, 600, rng);
+    const std::vector<FeatureCentreGrid::Feature> features =
+        strewn_features(box_x, box_y, 600, rng);
     FeatureCentreGrid grid;
     grid.build(box_x, box_y, 1.5, features);
     EXPECT_GT(grid.large_features(), 0u);

@@ -7,10 +7,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "sim/protocol/protocol_runner.h"
-#include "sim/dynamics/simulation.h"
 #include "sim/analysis/sulcus_analysis.h"
+#include "sim/dynamics/simulation.h"
 #include "sim/mesh/tet_mesh.h"
+#include "sim/protocol/protocol_runner.h"
 
 namespace sulci {
 namespace {
@@ -95,7 +95,8 @@ TEST(MoldStamp, ForcesAreMinusGradientOfTheStampEnergy) {
       q[3 * n + d] -= h;
       const double ep = stamp.add_forces(p.data(), scratch.data());
       const double eq = stamp.add_forces(q.data(), scratch.data());
-      EXPECT_NEAR(f[3 * n + d], -(ep - eq) / (2 * h), 1e-5 * (1 + std::abs(f[3 * n + d]))) << n << " " << d;
+      EXPECT_NEAR(f[3 * n + d], -(ep - eq) / (2 * h), 1e-5 * (1 + std::abs(f[3 * n + d])))
+          << n << " " << d;
     }
     ++checked;
   }

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "tests/sim/mesh_checks.h"
 #include "sim/core/homogeneous_state.h"
+#include "tests/sim/mesh_checks.h"
 #include "tests/sim/test_scenarios.h"
 #include "tests/sim/thread_runs.h"
 

@@ -23,7 +23,8 @@ RandomTet make_random_tet(SplitMix64& rng) {
   do {
     for (int i = 0; i < 9; ++i) X(i) = rng.symmetric();
   } while (X.determinant() < 0.2);
-  const Eigen::Vector3d g(0.5 + rng.uniform() * 1.5, 0.5 + rng.uniform() * 1.5, 0.7 + rng.uniform());
+  const Eigen::Vector3d g(0.5 + rng.uniform() * 1.5, 0.5 + rng.uniform() * 1.5,
+                          0.7 + rng.uniform());
   const Eigen::Matrix3d dm = g.asDiagonal() * X;
   t.dm_inv = dm.inverse();
   t.volume = dm.determinant() / 6.0;
@@ -57,7 +58,8 @@ TEST(ElasticForces, ForcesAreMinusEnergyGradientByCentralDifferences) {
         const double ep = tet_elastic(edges(xp), t.dm_inv, t.volume, mat).energy;
         const double em = tet_elastic(edges(xm), t.dm_inv, t.volume, mat).energy;
         const double fd = -(ep - em) / (2 * h);
-        EXPECT_NEAR(r.force(d, v), fd, 1e-6 * (1.0 + std::abs(fd))) << "trial " << trial << " v " << v;
+        EXPECT_NEAR(r.force(d, v), fd, 1e-6 * (1.0 + std::abs(fd)))
+            << "trial " << trial << " v " << v;
       }
   }
 }

@@ -53,14 +53,16 @@ TEST_F(CheckpointTest, ResumingGivesTheSameTrajectoryAsRunningOn) {
   resumed.restore(decode_checkpoint(bytes, "test.ckpt").state);
   sim.advance(50);
   resumed.advance(50);
-  EXPECT_EQ(std::memcmp(sim.state().x.data(), resumed.state().x.data(), sim.state().x.size() * 8), 0);
+  EXPECT_EQ(std::memcmp(sim.state().x.data(), resumed.state().x.data(), sim.state().x.size() * 8),
+            0);
   EXPECT_EQ(sim.diagnostics().energy, resumed.diagnostics().energy);
 }
 
 TEST_F(CheckpointTest, TruncatedFileIsRefused) {
   for (std::size_t keep : {bytes.size() - 1, bytes.size() - 100, std::size_t(30), std::size_t(5)}) {
     const std::string msg = expect_refused(bytes.substr(0, keep));
-    EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("not a Sulci") != std::string::npos)
+    EXPECT_TRUE(msg.find("truncated") != std::string::npos ||
+                msg.find("not a Sulci") != std::string::npos)
         << msg;
   }
   EXPECT_NE(expect_refused(bytes.substr(0, bytes.size() - 9)).find("truncated"), std::string::npos);

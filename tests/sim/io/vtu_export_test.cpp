@@ -51,7 +51,8 @@ TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueSha
         for (int b = a + 1; b < 4; ++b) {
           double d2 = 0;
           for (int k = 0; k < 3; ++k) {
-            const double d = points[3 * std::size_t(conn[4 * t + a]) + k] - points[3 * std::size_t(conn[4 * t + b]) + k];
+            const double d = points[3 * std::size_t(conn[4 * t + a]) + k] -
+                             points[3 * std::size_t(conn[4 * t + b]) + k];
             d2 += d * d;
           }
           EXPECT_LT(d2, 4.0) << mode_name(kind) << " cell " << t << ": no edge spans the box";

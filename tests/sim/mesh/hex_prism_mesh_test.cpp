@@ -10,11 +10,11 @@
 #include <map>
 #include <set>
 
-#include "tests/sim/mesh_checks.h"
 #include "sim/core/homogeneous_state.h"
-#include "sim/mesh/layer_mesh.h"
 #include "sim/dynamics/simulation.h"
+#include "sim/mesh/layer_mesh.h"
 #include "sim/mesh/tet_mesh.h"
+#include "tests/sim/mesh_checks.h"
 #include "tests/sim/test_scenarios.h"
 #include "tests/sim/thread_runs.h"
 

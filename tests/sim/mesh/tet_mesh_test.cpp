@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/sim/mesh_checks.h"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <map>
 #include <set>
+
+#include "tests/sim/mesh_checks.h"
 
 namespace sulci {
 namespace {
@@ -46,9 +46,11 @@ TEST(TetMesh, ElementShapesMatchTheirUnwrappedVertexPositions) {
   const TetMesh m = build_rect_lattice(6, 4, 3, 1.0);
   for (const Tet& t : m.tets) {
     Eigen::Matrix3d ds;
-    Eigen::Vector3d p0 = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[0]]) + image_offset(m, t.image, 0);
+    Eigen::Vector3d p0 =
+        Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[0]]) + image_offset(m, t.image, 0);
     for (int v = 1; v < 4; ++v)
-      ds.col(v - 1) = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[v]]) + image_offset(m, t.image, v) - p0;
+      ds.col(v - 1) = Eigen::Map<const Eigen::Vector3d>(&m.rest[3 * t.node[v]]) +
+                      image_offset(m, t.image, v) - p0;
     EXPECT_LT((ds - m.shapes[t.shape]).norm(), 1e-12);
   }
 }

@@ -22,7 +22,7 @@ TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
   Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.01);
   s.protocol.kind = ProtocolKind::kRelax;
   s.protocol.max_steps = 5;
-  s.protocol.tolerance = 1e-14;  // every run goes to its cap
+  s.protocol.tolerance = 1e-14;        // every run goes to its cap
   s.mold.pattern = MoldPattern::kHex;  // aspect sqrt(3) unless side_y is given
   std::vector<double> seen;
   const SideScanResult r =
@@ -31,7 +31,8 @@ TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
   EXPECT_EQ(seen, (std::vector<double>{2.0, 2.5, 3.0}));  // sorted
   for (const auto& p : r.points) {
     EXPECT_NEAR(p.side_y / p.side_x, std::sqrt(3.0), 1e-12);
-    EXPECT_NEAR(p.final.energy / p.final.energy_ref, 1.0, 1e-3) << "a nearly flat cell above the Biot point";
+    EXPECT_NEAR(p.final.energy / p.final.energy_ref, 1.0, 1e-3)
+        << "a nearly flat cell above the Biot point";
     EXPECT_EQ(p.final.step, 5);
   }
   EXPECT_THROW(run_side_scan(s, {}), ScenarioError);

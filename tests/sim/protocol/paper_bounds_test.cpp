@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "sim/analysis/sulcus_analysis.h"
-#include "sim/protocol/protocol_runner.h"
-#include "sim/dynamics/simulation.h"
 #include "sim/analysis/surface_analysis.h"
+#include "sim/dynamics/simulation.h"
+#include "sim/protocol/protocol_runner.h"
 #include "tests/sim/test_scenarios.h"
 
 namespace sulci {
@@ -64,7 +64,8 @@ TEST(PaperBounds, YJunctionsAtStrongCompressionBecomeIsOnUnloading) {
   const std::vector<ProtocolPoint> points = unload_from_054(48, 48, 9, 0.05, 12000, 0.66);
   ASSERT_EQ(points.size(), 7u);
   const ProtocolPoint& first = points.front();
-  EXPECT_GE(first.state.sulci.Y, 3) << "I " << first.state.sulci.I << " networks " << first.state.sulci.networks;
+  EXPECT_GE(first.state.sulci.Y, 3)
+      << "I " << first.state.sulci.I << " networks " << first.state.sulci.networks;
   EXPECT_GE(first.state.sulci.Y, first.state.sulci.I);
   for (const ProtocolPoint& p : points)
     if (p.state.lambda_x > 0.63) {

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <map>
 
-#include "sim/io/checkpoint.h"
 #include "sim/dynamics/simulation.h"
+#include "sim/io/checkpoint.h"
 #include "tests/sim/test_scenarios.h"
 
 namespace sulci {
@@ -94,7 +94,8 @@ TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
     EXPECT_NEAR(pts[i].measure(), pts[i].state.lambda_x * std::sqrt(pts[i].state.lambda_y), 1e-15);
     EXPECT_TRUE(pts[i].relaxed);
     EXPECT_LT(pts[i].state.residual, 2e-6);
-    EXPECT_NEAR(pts[i].state.energy / pts[i].state.energy_ref, 1.0, 1e-6) << "a flat layer stays homogeneous";
+    EXPECT_NEAR(pts[i].state.energy / pts[i].state.energy_ref, 1.0, 1e-6)
+        << "a flat layer stays homogeneous";
     if (i > 0) {
       EXPECT_GT(pts[i].state.step, pts[i - 1].state.step);
     }
@@ -126,7 +127,8 @@ TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
   ProtocolRunner p(sim);
   const auto pts = run_to_end(sim, p);
   std::map<long, ProtocolPoint> load, unload;
-  for (const auto& q : pts) (q.phase == "load" ? load : unload)[std::lround(q.state.lambda_x * 1000)] = q;
+  for (const auto& q : pts)
+    (q.phase == "load" ? load : unload)[std::lround(q.state.lambda_x * 1000)] = q;
   ASSERT_EQ(load.size(), 11u);
   ASSERT_EQ(unload.size(), 10u);
   EXPECT_GT(load[500].state.contacts, 0) << "sulci at the turn";
@@ -135,13 +137,16 @@ TEST(HysteresisCycle, UnloadingKeepsSulciBelowTheLoadingBranchUntilTheyUnfold) {
     const ProtocolPoint& d = load.at(l);
     if (l <= 600) {
       EXPECT_EQ(d.state.contacts, 0) << "loading stays flat at lambda " << double(l) / 1000.0;
-      EXPECT_GT(u.state.contacts, 0) << "unloading keeps its sulci at lambda " << double(l) / 1000.0;
-      EXPECT_LT(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref - 0.005) << double(l) / 1000.0;
+      EXPECT_GT(u.state.contacts, 0)
+          << "unloading keeps its sulci at lambda " << double(l) / 1000.0;
+      EXPECT_LT(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref - 0.005)
+          << double(l) / 1000.0;
       ++kept;
     }
     if (l >= 710) {
       EXPECT_EQ(u.state.contacts, 0) << "unfolded by lambda " << double(l) / 1000.0;
-      EXPECT_NEAR(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref, 1e-5) << double(l) / 1000.0;
+      EXPECT_NEAR(u.state.energy / u.state.energy_ref, d.state.energy / d.state.energy_ref, 1e-5)
+          << double(l) / 1000.0;
     }
   }
   EXPECT_EQ(kept, 3);  // 0.53, 0.56, 0.59
@@ -171,7 +176,8 @@ TEST(ProtocolRunner, CheckpointTakenMidProtocolResumesBitExactly) {
   ASSERT_EQ(rest.size(), 2u);
   EXPECT_EQ(rest.back().state.step, straight.back().state.step);
   EXPECT_EQ(rest.back().state.energy, straight.back().state.energy);
-  EXPECT_EQ(std::memcmp(r.state().x.data(), a.state().x.data(), a.state().x.size() * sizeof(double)), 0);
+  EXPECT_EQ(
+      std::memcmp(r.state().x.data(), a.state().x.data(), a.state().x.size() * sizeof(double)), 0);
 }
 
 TEST(ProtocolRunner, MoldIsPressedDuringItsStageAndLiftedAfter) {

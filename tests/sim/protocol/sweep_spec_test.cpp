@@ -36,18 +36,22 @@ TEST(SweepSpec, BadSpecsAreRefusedNamingWhatIsWrong) {
     return std::string("accepted");
   };
   EXPECT_NE(message(R"({"vary": {"material.Q": [1]}})").find("material.Q"), std::string::npos);
-  EXPECT_NE(message(R"({"vary": {"material.K": [-1]}})").find("material.K = -1"), std::string::npos);
+  EXPECT_NE(message(R"({"vary": {"material.K": [-1]}})").find("material.K = -1"),
+            std::string::npos);
   EXPECT_NE(message(R"({"vary": {"material.K": []}})").find("non-empty"), std::string::npos);
   EXPECT_NE(message(R"({"vary": {}})").find("vary"), std::string::npos);
   EXPECT_NE(message(R"({"vry": {}})").find("unknown entry \"vry\""), std::string::npos);
-  EXPECT_NE(message(R"({"base": "no/such.json", "vary": {"material.K": [2]}})").find("no/such.json"),
-            std::string::npos);
+  EXPECT_NE(
+      message(R"({"base": "no/such.json", "vary": {"material.K": [2]}})").find("no/such.json"),
+      std::string::npos);
   EXPECT_NE(message("{not json").find("not valid JSON"), std::string::npos);
-  EXPECT_NE(message(R"({"vary": {"run.steps": [1,2,3,4,5,6,7,8,9,10], "output.every": [1,2,3,4,5,6,7,8,9,10],
+  EXPECT_NE(
+      message(
+          R"({"vary": {"run.steps": [1,2,3,4,5,6,7,8,9,10], "output.every": [1,2,3,4,5,6,7,8,9,10],
       "material.K": [1,2,3,4,5,6,7,8,9,10], "material.mu": [1,2,3,4,5,6,7,8,9,10],
       "perturbation.seed": [1,2,3,4,5,6,7,8,9,10,11]}})")
-                .find("more than 100000"),
-            std::string::npos);
+          .find("more than 100000"),
+      std::string::npos);
 }
 
 }  // namespace

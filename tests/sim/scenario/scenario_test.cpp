@@ -14,7 +14,8 @@ void expect_error(const std::string& json, std::initializer_list<const char*> wo
     ADD_FAILURE() << "accepted: " << json;
   } catch (const ScenarioError& e) {
     const std::string msg = e.what();
-    for (const char* w : words) EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' missing in: " << msg;
+    for (const char* w : words)
+      EXPECT_NE(msg.find(w), std::string::npos) << "'" << w << "' missing in: " << msg;
   }
 }
 
@@ -73,7 +74,8 @@ TEST(Scenario, UnknownKeysSectionsAndBadJsonAreRefused) {
   expect_error(R"({"mesh": {"nx": 4)", {"bad.json", "not valid JSON"});
   expect_error(R"([1, 2])", {"top level"});
   // Found by the scenario fuzzer: a number beyond double range.
-  expect_error(R"({"run": {"steps": 1e55555555555555535}})", {"bad.json", "not valid JSON", "overflow"});
+  expect_error(R"({"run": {"steps": 1e55555555555555535}})",
+               {"bad.json", "not valid JSON", "overflow"});
 }
 
 TEST(Scenario, OverridesParseValidateAndRefuseNaN) {
