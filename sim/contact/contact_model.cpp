@@ -83,8 +83,11 @@ ContactModel::ContactModel(const TetMesh& mesh, const ContactParams& params)
 }
 
 void ContactModel::set_params(const ContactParams& p) {
+  // A new stiffness changes no list: only new distances rebuild them.
+  const bool same_lists =
+      p.range == params_.range && p.skin == params_.skin && p.near_skin == params_.near_skin;
   params_ = p;
-  built_ = false;
+  if (!same_lists) built_ = false;
 }
 
 std::size_t ContactModel::count_moved_nodes(const double* x, std::vector<double>& at, double skin) {

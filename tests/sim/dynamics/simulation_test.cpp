@@ -324,3 +324,57 @@ TEST(Fire, OneAndTwoThreadsGiveBitIdenticalResultsAndResumeExactly) {
 
 }  // namespace
 }  // namespace sulci
+
+namespace sulci {
+namespace {
+
+// The state owns the stretch: new parameters keep it and the positions;
+// a material change re-derives the time step and nothing of the state.
+TEST(LiveChanges, ParametersKeepTheStateAndItsStretch) {
+  Simulation sim(testing::small_layer(8, 8, 5, 0.7, 0.01));
+  sim.advance(20);
+  sim.set_stretch(0.65, 0.66);
+  const DynamicState before = sim.state();
+  Scenario next = sim.scenario();
+  next.dynamics.gamma = 2.0;
+  next.load.lambda_x = next.load.lambda_y = 0.9;  // only where a run starts
+  sim.update_parameters(next);
+  EXPECT_EQ(sim.state().lambda_x, 0.65);
+  EXPECT_EQ(sim.state().lambda_y, 0.66);
+  MaterialSpec m = sim.scenario().material;
+  m.K = 50.0;
+  sim.set_material(m);
+  EXPECT_DOUBLE_EQ(sim.dt(), 0.1 / std::sqrt(50.0));
+  EXPECT_EQ(sim.state().x, before.x);
+  EXPECT_EQ(sim.state().step, before.step);
+  EXPECT_EQ(sim.scenario().material.K, 50.0);
+  DynamicsSpec d = sim.scenario().dynamics;
+  d.integrator = Integrator::kFire;
+  sim.set_dynamics(d);
+  EXPECT_EQ(sim.scenario().dynamics.integrator, Integrator::kFire);
+  EXPECT_EQ(sim.state().x, before.x);
+  // A stiffer material keeps the contact lists (their distances are the same).
+  sim.advance(1);
+  const std::int64_t rebuilds = sim.contact()->rebuilds();
+  m.K = 40.0;
+  sim.set_material(m);
+  sim.advance(1);
+  EXPECT_EQ(sim.contact()->rebuilds(), rebuilds);
+}
+
+TEST(LiveChanges, OutOfRangeValuesAreRefusedAndLeaveTheSimulationAsItWas) {
+  Simulation sim(testing::small_layer(8, 8, 5, 0.7));
+  for (const double bad : {0.0, -0.5, 4.5, std::nan("")})
+    EXPECT_THROW(sim.set_stretch(bad, 0.7), ScenarioError) << bad;
+  EXPECT_EQ(sim.state().lambda_x, 0.7);
+  MaterialSpec m = sim.scenario().material;
+  m.K = -1.0;
+  EXPECT_THROW(sim.set_material(m), ScenarioError);
+  EXPECT_EQ(sim.scenario().material.K, 30.0);
+  Scenario other = sim.scenario();
+  other.mesh.nz = 7;
+  EXPECT_THROW(sim.update_parameters(other), ScenarioError);
+}
+
+}  // namespace
+}  // namespace sulci

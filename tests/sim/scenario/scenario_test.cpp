@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/dynamics/simulation.h"
+#include "sim/scenario/physical_units.h"
 
 namespace sulci {
 namespace {
@@ -126,6 +127,65 @@ TEST(Scenario, MeshLargerThanMemoryIsRefusedWithTheEstimate) {
     EXPECT_NE(msg.find("GB"), std::string::npos) << msg;
   }
   EXPECT_NO_THROW(check_memory_fits(s, 1e12));
+}
+
+}  // namespace
+}  // namespace sulci
+
+namespace sulci {
+namespace {
+
+// Every mode's words map to their values and back, and a scenario file
+// written with any mode reads back to the same modes.
+TEST(ScenarioModes, WordsRoundTripThroughFilesAndParsing) {
+  for (const MeshKind k : {MeshKind::kRect, MeshKind::kHex})
+    EXPECT_EQ(parse_mode<MeshKind>(mode_name(k)), k);
+  for (const ProtocolKind k : {ProtocolKind::kSteps, ProtocolKind::kRelax, ProtocolKind::kRamp,
+                               ProtocolKind::kCycle, ProtocolKind::kMold})
+    EXPECT_EQ(parse_mode<ProtocolKind>(mode_name(k)), k);
+  EXPECT_FALSE(parse_mode<Integrator>("newton").has_value());
+  EXPECT_EQ(mode_name(ForceKernel::kAuto), "auto");
+  Scenario s;
+  s.mesh.kind = MeshKind::kHex;
+  s.mesh.nx = 12;
+  s.dynamics.integrator = Integrator::kFire;
+  s.dynamics.kernel = ForceKernel::kAuto;
+  s.mold.pattern = MoldPattern::kSquare;
+  s.protocol.kind = ProtocolKind::kMold;
+  const std::string text = to_json(s);
+  EXPECT_NE(text.find("\"kind\": \"hex\""), std::string::npos) << text;
+  const Scenario back = parse_scenario(text, "written");
+  EXPECT_EQ(back.mesh.kind, MeshKind::kHex);
+  EXPECT_EQ(back.dynamics.integrator, Integrator::kFire);
+  EXPECT_EQ(back.dynamics.kernel, ForceKernel::kAuto);
+  EXPECT_EQ(back.mold.pattern, MoldPattern::kSquare);
+  EXPECT_EQ(back.protocol.kind, ProtocolKind::kMold);
+  EXPECT_EQ(to_json(back), text);
+}
+
+// The one conversion into the simulation's units.
+TEST(PhysicalUnits, ScaleWithTheLatticeSpacingBulkModulusAndThickness) {
+  Scenario s;
+  s.mesh.a = 0.5;
+  s.mesh.nz = 9;  // h = 4
+  s.material.K = 25.0;
+  s.dynamics.dt_factor = 2.0;
+  s.dynamics.gamma = 3.0;
+  s.mold.depth = 0.5;
+  s.mold.spacing = 2.0;
+  s.mold.width = 2.0;
+  s.mold.stiffness = 0.5;
+  const PhysicalUnits u = physical_units(s);
+  EXPECT_DOUBLE_EQ(u.thickness, 4.0);
+  EXPECT_DOUBLE_EQ(u.node_mass, 0.125);
+  EXPECT_DOUBLE_EQ(u.damping, 0.375);
+  EXPECT_DOUBLE_EQ(u.time_step, 2.0 * 0.1 * 0.5 / 5.0);
+  EXPECT_DOUBLE_EQ(u.contact_stiffness, 25.0 * 0.25);
+  EXPECT_DOUBLE_EQ(u.contact_range, 0.5 / 3.0);
+  EXPECT_DOUBLE_EQ(u.mold_depth, 2.0);
+  EXPECT_DOUBLE_EQ(u.mold_cell, 8.0);
+  EXPECT_DOUBLE_EQ(u.mold_width, 1.0);
+  EXPECT_DOUBLE_EQ(u.mold_stiffness, 0.5 * 25.0 * 0.5);
 }
 
 }  // namespace
