@@ -31,7 +31,7 @@ void SimulationWorker::apply(SimCommand& command) {
       if (!(m == scenario_.mesh)) {
         // A new mesh starts afresh, at the stretch the layer had.
         Scenario next = a->scenario;
-        next.load = scenario_at_current_stretch().load;
+        next.load = at_current_stretch().load;
         sim_ = std::make_unique<Simulation>(next);
         protocol_.reset();
         history_.clear();
@@ -51,7 +51,7 @@ void SimulationWorker::apply(SimCommand& command) {
       scenario_.dynamics = dyn->dynamics;
     } else if (auto* r = std::get_if<ResetSimulation>(&command)) {
       if (r->seed >= 0) scenario_.perturbation.seed = r->seed;
-      sim_ = std::make_unique<Simulation>(scenario_at_current_stretch());
+      sim_ = std::make_unique<Simulation>(at_current_stretch());
       protocol_.reset();
       history_.clear();
     } else if (auto* s = std::get_if<SaveCheckpoint>(&command)) {
@@ -100,7 +100,7 @@ void SimulationWorker::apply(SimCommand& command) {
       sim_->release_mold();
       mold_lowering_ = -1;
     } else if (auto* j = std::get_if<SaveScenario>(&command)) {
-      write_file_atomically(j->path, to_json(scenario_at_current_stretch()));
+      write_file_atomically(j->path, to_json(at_current_stretch()));
       messages_.push_back("saved " + j->path);
     }
   } catch (const std::exception& e) {
@@ -109,10 +109,10 @@ void SimulationWorker::apply(SimCommand& command) {
   }
 }
 
-Scenario SimulationWorker::scenario_at_current_stretch() const {
+// The worker's parameters, starting from the layer's current stretch.
+Scenario SimulationWorker::at_current_stretch() const {
   Scenario s = scenario_;
-  s.load.lambda_x = sim_->state().lambda_x;
-  s.load.lambda_y = sim_->state().lambda_y;
+  s.load = sim_->scenario_at_current_stretch().load;
   return s;
 }
 

@@ -124,9 +124,8 @@ class SimulationWorker {
   std::vector<ProtocolPoint> last_points_;
   ProtocolKind protocol_kind_ = ProtocolKind::kSteps;
   std::int64_t scenario_replaced_ = 0;
-  /// The scenario with its load at the current stretch: where a restart
-  /// begins and what a saved scenario repeats.
-  Scenario scenario_at_current_stretch() const;
+  /// scenario_ with its load at the layer's stretch (restarts, saved scenarios).
+  Scenario at_current_stretch() const;
   std::int64_t protocols_ended_ = 0;
   int mold_lowering_ = -1;  ///< steps since a window press, while lowering
   Scenario scenario_;

@@ -67,6 +67,14 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   const Scenario& scenario() const { return scenario_; }
+  /// The scenario with its load at the state's stretch: where a new run
+  /// made from this state starts.
+  Scenario scenario_at_current_stretch() const {
+    Scenario s = scenario_;
+    s.load.lambda_x = state_.lambda_x;
+    s.load.lambda_y = state_.lambda_y;
+    return s;
+  }
   const TetMesh& mesh() const { return mesh_; }
 
   /// Advance n steps. Returns the residual (largest nodal force on a free

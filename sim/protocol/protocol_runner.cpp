@@ -82,21 +82,9 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   return st;
 }
 
-namespace {
-
-// The scenario of a protocol begun now: it starts from the state's stretch
-// (the scenario's load is where the run began).
-Scenario starting_here(const Simulation& sim) {
-  Scenario s = sim.scenario();
-  s.load.lambda_x = sim.state().lambda_x;
-  s.load.lambda_y = sim.state().lambda_y;
-  return s;
-}
-
-}  // namespace
-
 ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
-    : stages_(protocol_stages(start == Start::kNow ? starting_here(sim) : sim.scenario())) {
+    : stages_(protocol_stages(start == Start::kNow ? sim.scenario_at_current_stretch()
+                                                   : sim.scenario())) {
   if (start == Start::kNow) {
     begin_stage(sim, 0);
     return;
