@@ -28,7 +28,11 @@ int analyse_command(const AnalyseOptions& o) {
     const Diagnostics d = measure_state(sim);
     const TetMesh& m = sim.mesh();
     const double h = (m.nz - 1) * m.a;
-    prepare_output_folder(o.out_dir, o.force);
+    prepare_output_folder(
+        o.out_dir, o.force,
+        {{"analysis.json", "profile.csv", "energy_map.csv", "energy_map.png", "energy_depth.csv"},
+         {},
+         false});
     char buf[512];
 
     const double spacing = dominant_spacing(sim), anisotropy = surface_anisotropy(sim);

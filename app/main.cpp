@@ -132,38 +132,53 @@ int main(int argc, char** argv) {
   collect_cmd->add_flag("--stages", collect.stages,
                         "Every protocol.csv row instead of the final energy.csv row");
 
+  auto run_parsed = [&]() -> int {
+    std::string error;
+    if (run_cmd->parsed()) {
+      if (run.frames_every < 0 || !run_frames.resolve(&run.frame, &error)) {
+        std::fprintf(stderr, "sulci run: %s\n",
+                     error.empty() ? "--frames must be >= 0" : error.c_str());
+        return 2;
+      }
+      return sulci::run_command(run);
+    }
+    if (resume_cmd->parsed()) return sulci::resume_command(resume);
+    if (render_cmd->parsed()) {
+      sulci::FrameOptions options;
+      if (!render_frames.resolve(&options, &error)) {
+        std::fprintf(stderr, "sulci render: %s\n", error.c_str());
+        return 2;
+      }
+      return sulci::render_command(ckpt, png, options);
+    }
+    if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
+    if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
+    if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
+    if (analyse_cmd->parsed()) return sulci::analyse_command(analyse);
+    if (scan_cmd->parsed()) return sulci::scan_command(scan);
+    if (collect_cmd->parsed()) return sulci::collect_command(collect);
+    if (gui.benchmark_seconds < 0 || gui.threads < 0) {
+      std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");
+      return 2;
+    }
+    return sulci::run_gui(gui);
+  };
+  app.footer(
+      "Exit codes: 0 done; 2 invalid input (a scenario key, an option, a file that cannot be read "
+      "or a folder that cannot be written); 3 stopped by repeated numerical faults (the last good "
+      "state is saved); 4 a result file could not be written; 128 + N stopped by signal N after "
+      "a final checkpoint (SIGHUP 129, SIGINT 130, SIGQUIT 131, SIGTERM 143); 5 an unexpected "
+      "error (a bug: the message says where).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the help or the error; its own codes are not ours.
+    return app.exit(e) == 0 ? 0 : 2;
   }
-  std::string error;
-  if (run_cmd->parsed()) {
-    if (run.frames_every < 0 || !run_frames.resolve(&run.frame, &error)) {
-      std::fprintf(stderr, "sulci run: %s\n",
-                   error.empty() ? "--frames must be >= 0" : error.c_str());
-      return 2;
-    }
-    return sulci::run_command(run);
+  try {
+    return run_parsed();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sulci: unexpected error: %s\n", e.what());
+    return 5;
   }
-  if (resume_cmd->parsed()) return sulci::resume_command(resume);
-  if (render_cmd->parsed()) {
-    sulci::FrameOptions options;
-    if (!render_frames.resolve(&options, &error)) {
-      std::fprintf(stderr, "sulci render: %s\n", error.c_str());
-      return 2;
-    }
-    return sulci::render_command(ckpt, png, options);
-  }
-  if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
-  if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
-  if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
-  if (analyse_cmd->parsed()) return sulci::analyse_command(analyse);
-  if (scan_cmd->parsed()) return sulci::scan_command(scan);
-  if (collect_cmd->parsed()) return sulci::collect_command(collect);
-  if (gui.benchmark_seconds < 0 || gui.threads < 0) {
-    std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");
-    return 2;
-  }
-  return sulci::run_gui(gui);
 }

@@ -3,21 +3,68 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <regex>
 
 #include "common/atomic_file.h"
 
 namespace sulci {
 
-void prepare_output_folder(const std::string& dir, bool force) {
-  namespace fs = std::filesystem;
+namespace fs = std::filesystem;
+
+FolderContents run_folder_contents() {
+  return {{"energy.csv", "protocol.csv", "scenario.json", "state.ckpt"}, {}, true};
+}
+
+void remove_stale_temporaries(const std::string& dir, const FolderContents& contents) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const std::string& f : contents.files)
+      if (name.size() > f.size() + 5 && name.compare(0, f.size() + 5, f + ".tmp.") == 0 &&
+          name.find_first_not_of("0123456789", f.size() + 5) == std::string::npos &&
+          entry.is_regular_file(ec))
+        fs::remove(entry.path(), ec);
+  }
+}
+
+namespace {
+
+void remove_or_throw(const fs::path& p, bool whole) {
+  std::error_code ec;
+  if (whole)
+    fs::remove_all(p, ec);
+  else
+    fs::remove(p, ec);
+  if (ec) throw OutputError("--force cannot remove \"" + p.string() + "\": " + ec.message());
+}
+
+}  // namespace
+
+void prepare_output_folder(const std::string& dir, bool force, const FolderContents& contents) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec))
       throw OutputError("output \"" + dir + "\" exists and is not a folder");
-    if (!force && !fs::is_empty(dir, ec))
-      throw OutputError(
-          "output folder \"" + dir +
-          "\" already holds files; choose another --out or pass --force to overwrite them");
+    if (!fs::is_empty(dir, ec)) {
+      if (!force)
+        throw OutputError(
+            "output folder \"" + dir +
+            "\" already holds files; choose another --out or pass --force to overwrite them");
+      // Exactly what this command writes, so no file of an older run is mixed in.
+      for (const std::string& f : contents.files)
+        if (fs::is_regular_file(fs::symlink_status(fs::path(dir) / f, ec)))
+          remove_or_throw(fs::path(dir) / f, false);
+      for (const std::string& f : contents.folders)
+        if (fs::is_directory(fs::symlink_status(fs::path(dir) / f, ec)))
+          remove_or_throw(fs::path(dir) / f, true);
+      if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
+        static const std::regex frame("frame_[0-9]{6}\\.png");
+        for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
+          if (std::regex_match(e.path().filename().string(), frame) && e.is_regular_file(ec))
+            remove_or_throw(e.path(), false);
+      }
+      remove_stale_temporaries(dir, contents);
+    }
   } else if (!fs::create_directories(dir, ec)) {
     throw OutputError("cannot create output folder \"" + dir + "\": " + ec.message());
   }

@@ -1,14 +1,31 @@
 #pragma once
 /// @file output_folder.h
-/// Preparing the folder a run writes into: created if missing, never
+/// Preparing the folder a command writes into: created if missing, never
 /// silently overwritten, checked for writability before any work starts.
 
 #include <string>
+#include <vector>
 
 namespace sulci {
 
-/// Create `dir` (and parents). An existing non-empty folder is refused unless
-/// `force`. Throws OutputError naming the folder and the reason.
-void prepare_output_folder(const std::string& dir, bool force);
+/// What a command writes into its folder, for --force to clear.
+struct FolderContents {
+  std::vector<std::string> files;    ///< file names in the folder
+  std::vector<std::string> folders;  ///< subfolders the command writes whole
+  bool frames = false;               ///< frames/frame_NNNNNN.png
+};
+
+/// What `sulci run` writes.
+FolderContents run_folder_contents();
+
+/// Create `dir` (and parents). An existing non-empty folder is refused
+/// unless `force`, which removes exactly what the command writes
+/// (`contents`, and temporaries of those files left by a killed run) and
+/// nothing else. Throws OutputError naming the folder and the reason.
+void prepare_output_folder(const std::string& dir, bool force, const FolderContents& contents);
+
+/// Remove the temporaries (NAME.tmp.PID) of `contents`' files that a killed
+/// run left in `dir`.
+void remove_stale_temporaries(const std::string& dir, const FolderContents& contents);
 
 }  // namespace sulci

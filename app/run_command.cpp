@@ -29,6 +29,22 @@ void on_signal(int sig) {
   g_signal.store(sig);
 }
 
+// The signals that end a run with a final checkpoint; exit code 128 + signal.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "SIGQUIT";
+  }
+}
+
 std::string status_text(const Diagnostics& d) {
   char buf[128];
   std::snprintf(buf, sizeof buf, "U/Uref=%.6f residual=%.3g contacts=%lld", d.energy / d.energy_ref,
@@ -61,9 +77,10 @@ struct RunContext {
 int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
                 const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
+  // The handlers stay until the final files are written, so a second
+  // signal cannot cut that write short.
   g_signal.store(0);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  for (const int sig : kStopSignals) std::signal(sig, on_signal);
   const Scenario& scenario = sim.scenario();
   const auto& m = sim.mesh();
   if (!c.quiet)
@@ -109,6 +126,17 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   int exit_code = 0;
   std::string stop_reason = "reached run.steps";
   int write_failures = 0;
+  auto write_checkpoint = [&]() {
+    try {
+      // The state is always a good one: faults roll back before they are kept.
+      save_checkpoint(ckpt_path, sim);
+      return true;
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "\n%s: %s\n", c.who, e.what());
+      return false;
+    }
+  };
+  auto last_checkpoint = start;
   auto write_csv = [&](bool final) {
     try {
       log.write(csv_path);
@@ -119,7 +147,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     }
   };
 
-  std::size_t faults_reported = 0;
+  std::size_t faults_reported = 0, faults_seen = sim.faults().size();
   while (sim.step_count() < scenario.run.steps && !protocol.done(sim)) {
     double residual = 0.0;
     bool stopped = false;
@@ -136,10 +164,16 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
           "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
           c.who, static_cast<long long>(f.step), f.reason.c_str(),
           static_cast<long long>(f.rolled_back_to), f.new_dt_scale);
+    }
+    // A rollback (or the last one, when the run gave up) returns to a state
+    // whose rows are already written: drop the later ones and take no step.
+    const bool rolled_back = sim.faults().size() > faults_seen || stopped;
+    faults_seen = sim.faults().size();
+    if (rolled_back) {
       log.truncate_after(sim.step_count());
       stages.truncate_after(sim.step_count());
     }
-    const bool stage_ended = !stopped && protocol.after_step(sim, residual);
+    const bool stage_ended = !rolled_back && protocol.after_step(sim, residual);
     if (stage_ended && staged) {
       const ProtocolPoint& p = protocol.points().back();
       stages.add_row(ProtocolRunner::format_point(p));
@@ -156,7 +190,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
         sim.step_count() % scenario.output.every == 0 || sim.step_count() == scenario.run.steps;
     // An interruption adds no row: a resumed run then writes the same file
     // as an uninterrupted one.
-    if (at_output || converged) {
+    if (!rolled_back && (at_output || converged)) {
       last = measure_state(sim);
       log.add(last);
       bar.update(sim.step_count(), status_text(last));
@@ -166,7 +200,20 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
         last_flush = now;
       }
     }
-    if (frames && !stopped && sim.step_count() % c.frames_every == 0) write_frame();
+    if (frames && !rolled_back && sim.step_count() % c.frames_every == 0) write_frame();
+    // Periodic checkpoints, by steps and by wall time, with the tables first:
+    // a run killed by any means resumes from the last one.
+    const OutputSpec& out = scenario.output;
+    const auto now = std::chrono::steady_clock::now();
+    const bool by_steps = out.checkpoint_every > 0 && sim.step_count() % out.checkpoint_every == 0;
+    const bool by_time =
+        out.checkpoint_seconds > 0 &&
+        std::chrono::duration<double>(now - last_checkpoint).count() >= out.checkpoint_seconds;
+    if (!rolled_back && !stopped && !converged && !interrupted && (by_steps || by_time)) {
+      write_csv(false);
+      write_checkpoint();
+      last_checkpoint = last_flush = now;
+    }
     if (stopped) {
       stop_reason = "stopped: repeated numerical faults (try a smaller dynamics.dt_factor)";
       exit_code = 3;
@@ -178,25 +225,18 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       break;
     }
     if (interrupted) {
-      stop_reason = g_signal.load() == SIGINT ? "interrupted by SIGINT" : "interrupted by SIGTERM";
-      exit_code = 130;
+      stop_reason = std::string("interrupted by ") + signal_name(g_signal.load());
+      exit_code = 128 + g_signal.load();
       break;
     }
   }
   bar.finish();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   write_csv(true);
-  try {
-    // The state is always a good one: faults roll back before they are kept.
-    save_checkpoint(ckpt_path, sim);
-  } catch (const OutputError& e) {
-    std::fprintf(stderr, "%s: %s\n", c.who, e.what());
-    ++write_failures;
-  }
+  if (!write_checkpoint()) ++write_failures;
+  for (const int sig : kStopSignals) std::signal(sig, SIG_DFL);
   if (!c.quiet) {
     const double done = double(sim.step_count() - first_step);
     std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who,
@@ -231,7 +271,7 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   try {
-    prepare_output_folder(o.out_dir, o.force);
+    prepare_output_folder(o.out_dir, o.force, run_folder_contents());
     write_file_atomically(o.out_dir + "/scenario.json", to_json(scenario));
   } catch (const OutputError& e) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
@@ -248,17 +288,55 @@ int resume_command(const ResumeOptions& o) {
   const char* who = "sulci resume";
   if (!set_threads(o.threads, who)) return 2;
   Checkpoint c;
+  Scenario checkpointed;
   try {
     c = load_checkpoint(o.dir + "/state.ckpt");
+    checkpointed = c.scenario;
     if (o.steps >= 0) apply_override(c.scenario, "run.steps=" + std::to_string(o.steps));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  std::string csv, error = "cannot be read";
+  // Temporaries of a write that a kill cut short are not part of the run.
+  remove_stale_temporaries(o.dir, run_folder_contents());
+  // The folder is checked as a whole: its scenario, checkpoint and tables
+  // must be of one run and agree on where it stands.
+  std::string json, csv, error;
+  if (!read_whole_file(o.dir + "/scenario.json", &json)) {
+    std::fprintf(stderr, "%s: %s/scenario.json cannot be read\n", who, o.dir.c_str());
+    return 2;
+  }
+  try {
+    const std::string ours = to_json(checkpointed), theirs = to_json(parse_scenario(json, "x"));
+    if (ours != theirs) {
+      std::size_t at = 0;
+      while (at < ours.size() && at < theirs.size() && ours[at] == theirs[at]) ++at;
+      const std::size_t line = ours.rfind('\n', at) + 1;
+      std::fprintf(stderr,
+                   "%s: %s/scenario.json and state.ckpt are of different runs: the checkpoint "
+                   "has %s\n",
+                   who, o.dir.c_str(), ours.substr(line, ours.find('\n', at) - line).c_str());
+      return 2;
+    }
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s/scenario.json: %s\n", who, o.dir.c_str(), e.what());
+    return 2;
+  }
   EnergyLog log;
+  error = "cannot be read";
   if (!read_whole_file(o.dir + "/energy.csv", &csv) || !log.parse(csv, c.state.step, &error)) {
     std::fprintf(stderr, "%s: %s/energy.csv: %s\n", who, o.dir.c_str(), error.c_str());
+    return 2;
+  }
+  const std::int64_t every = c.scenario.output.every;
+  const std::int64_t want = c.state.step - c.state.step % every;
+  if (log.size() == 0 || log.rows().front().rfind("0,", 0) != 0 || log.last_step() < want) {
+    std::fprintf(stderr,
+                 "%s: %s/energy.csv does not match state.ckpt: it must hold the rows from step 0 "
+                 "to step %lld (the checkpoint's step %lld), but its last row up to there is at "
+                 "step %lld\n",
+                 who, o.dir.c_str(), static_cast<long long>(want),
+                 static_cast<long long>(c.state.step), static_cast<long long>(log.last_step()));
     return 2;
   }
   StepTable stages(ProtocolRunner::csv_header());
@@ -270,12 +348,20 @@ int resume_command(const ResumeOptions& o) {
       std::fprintf(stderr, "%s: %s/protocol.csv: %s\n", who, o.dir.c_str(), error.c_str());
       return 2;
     }
+    if (std::int64_t(stages.size()) != c.state.protocol_stage) {
+      std::fprintf(stderr,
+                   "%s: %s/protocol.csv does not match state.ckpt: it holds %zu ended stages up "
+                   "to step %lld, the checkpoint stands in stage %lld\n",
+                   who, o.dir.c_str(), stages.size(), static_cast<long long>(c.state.step),
+                   static_cast<long long>(c.state.protocol_stage + 1));
+      return 2;
+    }
   }
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<ProtocolRunner> protocol;
   try {
     sim = std::make_unique<Simulation>(c.scenario);
-    sim->restore(c.state);
+    sim->restore(c.state, &c.last_good);
     protocol = std::make_unique<ProtocolRunner>(*sim);
     write_file_atomically(o.dir + "/scenario.json", to_json(c.scenario));
   } catch (const std::exception& e) {

@@ -85,7 +85,7 @@ int scan_command(const ScanOptions& o) {
       "networks,junctions\n";
   const std::string path = o.out_dir + "/scan.csv";
   try {
-    prepare_output_folder(o.out_dir, o.force);
+    prepare_output_folder(o.out_dir, o.force, {{"scan.csv", "scenario.json"}, {}, false});
     write_file_atomically(o.out_dir + "/scenario.json", to_json(base));
     const SideScanResult r = run_side_scan(base, sides, [&](const SideScanPoint& p) {
       const Diagnostics& d = p.final;

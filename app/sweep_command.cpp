@@ -58,7 +58,7 @@ int sweep_command(const SweepOptions& o) {
     return 2;
   }
   try {
-    prepare_output_folder(o.out_dir, o.force);
+    prepare_output_folder(o.out_dir, o.force, {{"jobs.txt", "slurm.sbatch"}, {"jobs"}, false});
     const std::string dir = fs::canonical(o.out_dir).string();
     std::error_code ec;
     const std::string exe = fs::canonical("/proc/self/exe", ec).string();

@@ -1,6 +1,7 @@
 #include "common/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -18,7 +19,21 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
     std::remove(tmp.c_str());
     throw OutputError("cannot write \"" + path + "\": " + what + ": " + reason);
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // Output goes to regular files or new paths only: a FIFO, a device, a
+  // folder or a link given as the output is refused, never replaced.
+  struct stat st;
+  if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    const char* kind = S_ISDIR(st.st_mode)                          ? "a folder"
+                       : S_ISLNK(st.st_mode)                        ? "a symbolic link"
+                       : S_ISFIFO(st.st_mode)                       ? "a FIFO"
+                       : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                                                                    : "a special file";
+    throw OutputError("cannot write \"" + path + "\": it is " + kind +
+                      "; output goes only to regular files or new paths");
+  }
+  // A fresh temporary of our own: never one planted there, nor through a link.
+  ::unlink(tmp.c_str());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0) fail("open");
   std::size_t done = 0;
   while (done < bytes.size()) {

@@ -60,7 +60,7 @@ void SimulationWorker::apply(SimCommand& command) {
     } else if (auto* l = std::get_if<LoadCheckpoint>(&command)) {
       Checkpoint c = load_checkpoint(l->path);
       auto loaded = std::make_unique<Simulation>(c.scenario);
-      loaded->restore(c.state);
+      loaded->restore(c.state, &c.last_good);
       sim_ = std::move(loaded);
       protocol_.reset();
       scenario_ = c.scenario;

@@ -292,12 +292,18 @@ void Simulation::recover(const std::string& reason) {
   e.rolled_back_to = last_good_.step;
   e.reason = reason;
   e.new_dt_scale = 0.5 * last_good_.dt_scale;
-  if (e.new_dt_scale < kSmallestDtScale)
+  if (e.new_dt_scale < kSmallestDtScale) {
+    // Give up on the last good state, not on the faulty one.
+    state_ = last_good_;
+    set_stretch(state_.lambda_x, state_.lambda_y);
+    sync_mold();
+    if (contact_) contact_->invalidate();
     throw SimulationFault("step " + std::to_string(e.step) + ": " + reason +
                           " even with the time step cut to 1/" +
                           std::to_string(int(1.0 / last_good_.dt_scale)) +
                           " of dynamics.dt_factor; the last good state (step " +
                           std::to_string(last_good_.step) + ") is kept");
+  }
   const std::int64_t recoveries = state_.recoveries + 1;
   state_ = last_good_;
   state_.dt_scale = e.new_dt_scale;
@@ -348,13 +354,15 @@ Diagnostics Simulation::diagnostics() {
   return d;
 }
 
-void Simulation::restore(const DynamicState& state) {
-  if (state.x.size() != state_.x.size() || state.v.size() != state_.v.size())
-    throw ScenarioError("state has " + std::to_string(state.x.size() / 3) +
-                        " nodes but the mesh has " + std::to_string(state_.x.size() / 3));
+void Simulation::restore(const DynamicState& state, const DynamicState* last_good) {
+  for (const DynamicState* s : {&state, last_good})
+    if (s && !(s == last_good && s->x.empty()) &&
+        (s->x.size() != state_.x.size() || s->v.size() != state_.v.size()))
+      throw ScenarioError("state has " + std::to_string(s->x.size() / 3) +
+                          " nodes but the mesh has " + std::to_string(state_.x.size() / 3));
   set_stretch(state.lambda_x, state.lambda_y);
   state_ = state;
-  last_good_ = state_;
+  last_good_ = last_good && !last_good->x.empty() ? *last_good : state_;
   faults_.clear();
   sync_mold();
   if (contact_) contact_->invalidate();

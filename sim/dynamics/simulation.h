@@ -132,8 +132,14 @@ class Simulation {
   std::int64_t step_count() const { return state_.step; }
   const DynamicState& state() const { return state_; }
 
-  /// Replace the evolving state (from a checkpoint); sizes must match the mesh.
-  void restore(const DynamicState& state);
+  /// Replace the evolving state (from a checkpoint); sizes must match the
+  /// mesh. `last_good`, when given with positions, becomes the rollback
+  /// target (so a resumed run rolls back where the uninterrupted one would);
+  /// otherwise the state itself is.
+  void restore(const DynamicState& state, const DynamicState* last_good = nullptr);
+
+  /// The state a fault rolls back to (empty before the first step).
+  const DynamicState& last_good() const { return last_good_; }
 
   /// U_ref at the current stretches: W_hom times the grown reference volume.
   double reference_energy() const;

@@ -1,5 +1,6 @@
 #include "sim/io/checkpoint.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -49,6 +50,7 @@ class Reader {
     pos_ += n;
     return s;
   }
+  bool at_end() const { return pos_ == end_; }
   void doubles(double* dst, std::size_t n) {
     need(n * sizeof(double));
     std::memcpy(dst, bytes_.data() + pos_, n * sizeof(double));
@@ -63,11 +65,9 @@ class Reader {
 
 }  // namespace
 
-std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state) {
-  std::string payload;
-  const std::string json = to_json(scenario);
-  put(payload, std::uint64_t(json.size()));
-  payload += json;
+namespace {
+
+void put_state(std::string& payload, const DynamicState& state) {
   put(payload, std::int64_t(state.step));
   put(payload, state.time);
   put(payload, state.lambda_x);
@@ -84,6 +84,83 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
+}
+
+bool finite_all(const std::vector<double>& v) {
+  for (const double d : v)
+    if (!std::isfinite(d)) return false;
+  return true;
+}
+
+// One state as written by put_state (version 1 lacks the protocol fields),
+// each number checked against what a run can produce.
+DynamicState get_state(Reader& r, unsigned version, const Scenario& scenario,
+                       const std::string& origin) {
+  DynamicState st;
+  st.step = r.get<std::int64_t>();
+  st.time = r.get<double>();
+  st.lambda_x = r.get<double>();
+  st.lambda_y = r.get<double>();
+  st.dt_scale = r.get<double>();
+  st.recoveries = r.get<std::int64_t>();
+  st.fire_dt_ratio = r.get<double>();
+  st.fire_alpha = r.get<double>();
+  st.fire_positive_steps = r.get<std::int64_t>();
+  // Version 2 added where a protocol stands; version 1 runs were plain steps.
+  if (version >= 2) {
+    st.protocol_stage = r.get<std::int64_t>();
+    st.protocol_stage_steps = r.get<std::int64_t>();
+    const auto pressed = r.get<std::int64_t>();
+    if (st.protocol_stage < 0 || st.protocol_stage_steps < 0 || (pressed != 0 && pressed != 1))
+      throw CheckpointError(origin + " holds an invalid protocol position");
+    st.mold_pressed = pressed == 1;
+    st.mold_depth = r.get<double>();
+    if (!(st.mold_depth >= 0.0 && st.mold_depth <= 1.0))
+      throw CheckpointError(origin + " holds an invalid mold depth");
+  }
+  if (!(st.dt_scale > 0.0 && st.dt_scale <= 1.0))
+    throw CheckpointError(origin + " holds an invalid time-step scale " +
+                          std::to_string(st.dt_scale));
+  if (st.step < 0 || !(st.time >= 0.0 && std::isfinite(st.time)) || st.recoveries < 0)
+    throw CheckpointError(origin + " holds an invalid step, time or recovery count (step " +
+                          std::to_string(st.step) + ", time " + std::to_string(st.time) + ")");
+  for (const double l : {st.lambda_x, st.lambda_y})
+    if (!(l > 0.0 && l <= 4.0))
+      throw CheckpointError(origin + " holds an invalid stretch " + std::to_string(l) +
+                            "; allowed (0, 4]");
+  if (!(std::isfinite(st.fire_dt_ratio) && st.fire_dt_ratio > 0.0 && std::isfinite(st.fire_alpha) &&
+        st.fire_alpha >= 0.0 && st.fire_alpha <= 1.0) ||
+      st.fire_positive_steps < 0)
+    throw CheckpointError(origin + " holds an invalid FIRE state");
+  const auto n = r.get<std::uint64_t>();
+  const std::uint64_t expected =
+      3ull * std::uint64_t(scenario.mesh.nx * scenario.mesh.ny * scenario.mesh.nz);
+  if (n != expected)
+    throw CheckpointError(origin + " holds " + std::to_string(n) +
+                          " coordinates but its mesh needs " + std::to_string(expected));
+  r.need(2 * n * sizeof(double));
+  st.x.resize(n);
+  st.v.resize(n);
+  r.doubles(st.x.data(), n);
+  r.doubles(st.v.data(), n);
+  if (!finite_all(st.x) || !finite_all(st.v))
+    throw CheckpointError(origin + " holds positions or velocities that are not finite numbers");
+  return st;
+}
+
+}  // namespace
+
+std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state,
+                              const DynamicState& last_good) {
+  std::string payload;
+  const std::string json = to_json(scenario);
+  put(payload, std::uint64_t(json.size()));
+  payload += json;
+  put_state(payload, state);
+  // Version 3: the rollback target, so a resumed run rolls back where the
+  // uninterrupted one would.
+  put(payload, std::uint64_t(last_good.x.empty() ? 0 : 1));
+  if (!last_good.x.empty()) put_state(payload, last_good);
 
   std::string out(kMagic, sizeof kMagic);
   put(out, std::uint32_t(kCheckpointVersion));
@@ -102,7 +179,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   const auto version = head.get<std::uint32_t>();
   head.get<std::uint32_t>();
   const auto size = head.get<std::uint64_t>();
-  if (version != kCheckpointVersion && version != 1)
+  if (version < 1 || version > kCheckpointVersion)
     throw CheckpointError(origin + " has checkpoint format version " + std::to_string(version) +
                           "; this build reads versions 1 to " + std::to_string(kCheckpointVersion));
   if (bytes.size() - header < 8 || size > bytes.size() - header - 8)
@@ -124,47 +201,20 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
   } catch (const ScenarioError& e) {
     throw CheckpointError(e.what());
   }
-  c.state.step = r.get<std::int64_t>();
-  c.state.time = r.get<double>();
-  c.state.lambda_x = r.get<double>();
-  c.state.lambda_y = r.get<double>();
-  c.state.dt_scale = r.get<double>();
-  c.state.recoveries = r.get<std::int64_t>();
-  c.state.fire_dt_ratio = r.get<double>();
-  c.state.fire_alpha = r.get<double>();
-  c.state.fire_positive_steps = r.get<std::int64_t>();
-  // Version 2 added where a protocol stands; version 1 runs were plain steps.
-  if (version >= 2) {
-    c.state.protocol_stage = r.get<std::int64_t>();
-    c.state.protocol_stage_steps = r.get<std::int64_t>();
-    const auto pressed = r.get<std::int64_t>();
-    if (c.state.protocol_stage < 0 || c.state.protocol_stage_steps < 0 ||
-        (pressed != 0 && pressed != 1))
-      throw CheckpointError(origin + " holds an invalid protocol position");
-    c.state.mold_pressed = pressed == 1;
-    c.state.mold_depth = r.get<double>();
-    if (!(c.state.mold_depth >= 0.0 && c.state.mold_depth <= 1.0))
-      throw CheckpointError(origin + " holds an invalid mold depth");
+  c.state = get_state(r, version, c.scenario, origin);
+  if (version >= 3 && r.get<std::uint64_t>() == 1) {
+    c.last_good = get_state(r, version, c.scenario, origin);
+    if (c.last_good.step > c.state.step)
+      throw CheckpointError(origin + " holds a last good state (step " +
+                            std::to_string(c.last_good.step) + ") after its state (step " +
+                            std::to_string(c.state.step) + ")");
   }
-  if (!(c.state.dt_scale > 0.0 && c.state.dt_scale <= 1.0))
-    throw CheckpointError(origin + " holds an invalid time-step scale " +
-                          std::to_string(c.state.dt_scale));
-  const auto n = r.get<std::uint64_t>();
-  const std::uint64_t expected =
-      3ull * std::uint64_t(c.scenario.mesh.nx * c.scenario.mesh.ny * c.scenario.mesh.nz);
-  if (n != expected)
-    throw CheckpointError(origin + " holds " + std::to_string(n) +
-                          " coordinates but its mesh needs " + std::to_string(expected));
-  r.need(2 * n * sizeof(double));
-  c.state.x.resize(n);
-  c.state.v.resize(n);
-  r.doubles(c.state.x.data(), n);
-  r.doubles(c.state.v.data(), n);
+  if (!r.at_end()) throw CheckpointError(origin + ": checkpoint payload has unread bytes");
   return c;
 }
 
 void save_checkpoint(const std::string& path, const Simulation& sim) {
-  write_file_atomically(path, encode_checkpoint(sim.scenario(), sim.state()));
+  write_file_atomically(path, encode_checkpoint(sim.scenario(), sim.state(), sim.last_good()));
 }
 
 Checkpoint load_checkpoint(const std::string& path) {

@@ -7,7 +7,9 @@
 /// payload, u64 FNV-1a checksum of the payload. The payload holds the
 /// scenario JSON, step, time, lambda_x, lambda_y, dt_scale, recoveries, the
 /// FIRE state, the protocol's stage, steps in it and mold flag (version 2), then positions and
-/// velocities as float64.
+/// velocities as float64; then (version 3) a u64 flag and, when it is 1,
+/// the last good state (the rollback target) in the same layout. Every
+/// number is checked on reading: finite, in range, and the mesh's size.
 
 #include <stdexcept>
 #include <string>
@@ -17,7 +19,7 @@
 
 namespace sulci {
 
-inline constexpr unsigned kCheckpointVersion = 2;
+inline constexpr unsigned kCheckpointVersion = 3;
 
 /// A checkpoint that cannot be read: the message says why (missing,
 /// truncated, corrupt, other version).
@@ -30,10 +32,12 @@ class CheckpointError : public std::runtime_error {
 struct Checkpoint {
   Scenario scenario;
   DynamicState state;
+  DynamicState last_good;  ///< the rollback target; empty x when not stored (versions 1, 2)
 };
 
 /// Serialise to the file format's bytes.
-std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state);
+std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state,
+                              const DynamicState& last_good = {});
 
 /// Parse bytes; `origin` names the source in errors. Throws CheckpointError.
 Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin);

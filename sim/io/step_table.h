@@ -18,13 +18,17 @@ class StepTable {
   const std::string& header() const { return header_; }
   void add_row(std::string row) { rows_.push_back(std::move(row)); }
   std::size_t size() const { return rows_.size(); }
+  /// The step of the last row, or -1 with none.
+  std::int64_t last_step() const;
   const std::vector<std::string>& rows() const { return rows_; }
   /// Drop the rows taken after `step` (a rollback went back before them).
   void truncate_after(std::int64_t step);
   /// The whole file's text.
   std::string text() const;
   /// Keep the rows of an existing file up to and including `up_to_step`.
-  /// False, with a reason, if the header differs or a row has no step.
+  /// False, with a reason, if the header differs, or a row has no step, the
+  /// wrong number of fields, a field that is not a finite number or a word,
+  /// a step not above the one before, or no end of line.
   bool parse(const std::string& text, std::int64_t up_to_step, std::string* error);
   /// Write the file atomically (throws OutputError).
   void write(const std::string& path) const;

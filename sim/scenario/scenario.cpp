@@ -222,6 +222,11 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("run.tolerance", "stop once the largest nodal force is below this (0: never)",
              &s.run.tolerance, 0, 1e9),
       number("output.every", "steps between rows of energy.csv", &s.output.every, 1, 1e12),
+      number("output.checkpoint_every",
+             "steps between periodic checkpoints, with the tables flushed (0: none)",
+             &s.output.checkpoint_every, 0, 1e12),
+      number("output.checkpoint_seconds", "wall seconds between periodic checkpoints (0: none)",
+             &s.output.checkpoint_seconds, 0, 1e9),
   };
 }
 

@@ -105,6 +105,10 @@ struct MoldSpec {
 
 struct OutputSpec {
   std::int64_t every = 100;  ///< steps between rows of energy.csv
+  /// Steps between periodic checkpoints (0: none; the final one is always written).
+  std::int64_t checkpoint_every = 1000;
+  /// Wall seconds between periodic checkpoints (0: none).
+  double checkpoint_seconds = 60.0;
 };
 
 /// The whole scenario.

@@ -148,5 +148,71 @@ else
   expect_error 2 "apt-get install -y ffmpeg" "$sulci" movie framed --out m.mp4
 fi
 
+# Every stop signal ends a run with a final checkpoint and exit code
+# 128 + N; SIGKILL (no handler) leaves the last periodic checkpoint. Each
+# interrupted run, resumed, ends with the uninterrupted run's files.
+"$sulci" run small.json --out sig_full --quiet --set run.steps=3000 --set output.checkpoint_every=200
+for sig in TERM:143 HUP:129 QUIT:131 KILL:137; do
+  name=${sig%%:*}
+  want=${sig##*:}
+  rm -rf "sig_$name"
+  "$sulci" run small.json --out "sig_$name" --quiet --set run.steps=3000 \
+    --set output.checkpoint_every=200 &
+  pid=$!
+  for _ in $(seq 600); do [ -s "sig_$name/state.ckpt" ] && break; sleep 0.05; done
+  sleep 0.3
+  kill -"$name" $pid
+  wait $pid
+  rc=$?
+  check "SIG$name exits with $want (got $rc)" test $rc -eq "$want"
+  check "SIG$name leaves a loadable checkpoint" "$sulci" render "sig_$name/state.ckpt" --out "sig_$name.png" --width 32 --height 24
+  "$sulci" resume "sig_$name" --quiet
+  check "after SIG$name the resumed energy.csv equals the uninterrupted one" cmp -s sig_full/energy.csv "sig_$name/energy.csv"
+  check "after SIG$name the resumed checkpoint equals the uninterrupted one" cmp -s sig_full/state.ckpt "sig_$name/state.ckpt"
+done
+
+# Rollbacks write no row twice: the steps of energy.csv only go up.
+"$sulci" run small.json --out rolled --quiet --set dynamics.dt_factor=10 --set run.steps=400 --set output.every=10
+check "a run with rollbacks repeats no energy.csv row" \
+  awk -F, 'NR > 2 && $1 <= prev { bad = 1 } NR > 1 { prev = $1 } END { exit bad }' rolled/energy.csv
+check "the run did roll back" awk -F, 'NR > 1 { r = $13 } END { exit !(r > 0) }' rolled/energy.csv
+
+# The command line's own errors use the documented exit code 2.
+expect_error 2 "--bogus" "$sulci" run small.json --out x --bogus
+expect_error 2 "required" "$sulci" run
+"$sulci" --help > help.txt
+check "--help lists the exit codes" grep -q "Exit codes: 0 done; 2 invalid input" help.txt
+
+# --force removes exactly what a run writes: no table or frame of the older
+# run stays, and a file of the user's is kept.
+"$sulci" run ramp.json --out forced --quiet --frames 50 --width 32 --height 24 --set run.steps=200
+echo "mine" > forced/notes.txt
+touch forced/state.ckpt.tmp.12345
+"$sulci" run small.json --out forced --force --quiet --set run.steps=100
+check "--force removes the older protocol.csv" test ! -e forced/protocol.csv
+check "--force removes the older frames" test -z "$(ls forced/frames 2>/dev/null)"
+check "--force removes a stale temporary" test ! -e forced/state.ckpt.tmp.12345
+check "--force keeps the user's own file" grep -q mine forced/notes.txt
+check "--force writes the new run" test -s forced/state.ckpt
+
+# resume checks the folder as a whole: spliced, cut, reordered, edited or
+# emptied files are refused with what disagrees, and nothing is written.
+splice() {  # splice NAME: a copy of the finished small run to damage
+  rm -rf "$1" && cp -r full "$1"
+}
+splice other && cp ramp_full/state.ckpt other/state.ckpt
+expect_error 2 "different runs" "$sulci" resume other --steps 900
+splice cut && head -c -7 full/energy.csv > cut/energy.csv
+expect_error 2 "cut short" "$sulci" resume cut --steps 900
+splice reordered && { head -1 full/energy.csv; tail -n +2 full/energy.csv | sort -t, -k1,1nr; } > reordered/energy.csv
+expect_error 2 "out of order" "$sulci" resume reordered --steps 900
+splice garbage && sed -i '4s/.*/garbage,rows,here/' garbage/energy.csv
+expect_error 2 "line 4" "$sulci" resume garbage --steps 900
+splice edited && sed -i '5s/,[^,]*$/,nan/' edited/energy.csv
+expect_error 2 "not a finite number" "$sulci" resume edited --steps 900
+splice header && head -1 full/energy.csv > header/energy.csv
+expect_error 2 "does not match state.ckpt" "$sulci" resume header --steps 900
+check "a refused resume leaves the folder as it was" cmp -s full/energy.csv other/energy.csv
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "sim/core/homogeneous_state.h"
+#include "sim/io/checkpoint.h"
 #include "tests/sim/mesh_checks.h"
 #include "tests/sim/test_scenarios.h"
 #include "tests/sim/thread_runs.h"
@@ -273,6 +274,55 @@ TEST(SimulationFaults, PersistentInversionStopsWithTheLastGoodStateKept) {
   EXPECT_THROW(for (int i = 0; i < 10; ++i) sim.advance(100), SimulationFault);
   EXPECT_EQ(sim.faults().size(), 6u);  // 1/2 ... 1/64
   EXPECT_TRUE(all_finite(sim.state().x));
+  // Given up, the simulation holds the last good state, not the faulty one.
+  EXPECT_EQ(sim.step_count(), sim.last_good().step);
+  EXPECT_EQ(sim.state().x, sim.last_good().x);
+}
+
+// A fault rolls back to the last good state, which may predate the step a
+// run was stopped at: restored with its rollback target, the run goes on
+// bit for bit as the uninterrupted one, rollbacks included.
+TEST(SimulationFaults, RestoredWithItsRollbackTargetARunRollsBackAsTheUninterruptedOne) {
+  Scenario s = testing::small_layer(16, 16, 5, 0.6, 0.05);
+  s.dynamics.dt_factor = 10.0;
+  const std::int64_t end = 1200;
+  auto run_to = [](Simulation& sim, std::int64_t step) {
+    for (int calls = 0; sim.step_count() < step && calls < 200; ++calls)
+      sim.advance(step - sim.step_count());
+  };
+  Simulation straight(s);
+  run_to(straight, end);
+  // Split just before a fault whose rollback target lies before the split.
+  std::int64_t split = -1;
+  for (const FaultEvent& f : straight.faults())
+    if (f.step - 1 > f.rolled_back_to) {
+      split = f.step - 1;
+      break;
+    }
+  ASSERT_GT(split, 0) << "no fault after its last good state";
+  Simulation first(s);
+  run_to(first, split);
+  ASSERT_EQ(first.step_count(), split);
+  ASSERT_LT(first.last_good().step, split);
+  const Checkpoint c = decode_checkpoint(
+      encode_checkpoint(first.scenario(), first.state(), first.last_good()), "memory");
+  EXPECT_EQ(c.last_good.step, first.last_good().step);
+  Simulation resumed(c.scenario);
+  resumed.restore(c.state, &c.last_good);
+  run_to(resumed, end);
+  EXPECT_EQ(resumed.state().x, straight.state().x);
+  EXPECT_EQ(resumed.state().dt_scale, straight.state().dt_scale);
+  // Without the target it rolls back to the split, the eve of the fault,
+  // and goes another way (here it cannot recover at all).
+  Simulation forgetful(c.scenario);
+  forgetful.restore(c.state);
+  bool same = false;
+  try {
+    run_to(forgetful, end);
+    same = forgetful.state().x == straight.state().x;
+  } catch (const SimulationFault&) {
+  }
+  EXPECT_FALSE(same);
 }
 
 }  // namespace

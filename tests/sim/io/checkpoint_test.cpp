@@ -1,7 +1,9 @@
 #include "sim/io/checkpoint.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -85,6 +87,43 @@ TEST_F(CheckpointTest, OtherVersionAndOtherFormatAreRefused) {
   EXPECT_NE(expect_refused(bytes + "xx").find("trailing"), std::string::npos);
 }
 
+// A checkpoint is trusted by its contents: a valid checksum over numbers no
+// run can produce (an edited file re-signed) is still refused.
+TEST_F(CheckpointTest, NumbersNoRunCanProduceAreRefusedEvenWithAValidChecksum) {
+  struct Edit {
+    const char* what;
+    void (*apply)(DynamicState&);
+  };
+  const Edit edits[] = {
+      {"not finite", [](DynamicState& s) { s.x[7] = std::nan(""); }},
+      {"not finite", [](DynamicState& s) { s.v[3] = INFINITY; }},
+      {"stretch", [](DynamicState& s) { s.lambda_x = -0.5; }},
+      {"stretch", [](DynamicState& s) { s.lambda_y = 9.0; }},
+      {"step", [](DynamicState& s) { s.step = -3; }},
+      {"step", [](DynamicState& s) { s.time = std::nan(""); }},
+      {"FIRE", [](DynamicState& s) { s.fire_alpha = 2.0; }},
+  };
+  for (const Edit& e : edits) {
+    DynamicState st = sim.state();
+    e.apply(st);
+    EXPECT_NE(expect_refused(encode_checkpoint(sim.scenario(), st)).find(e.what), std::string::npos)
+        << e.what;
+  }
+  // The rollback target may not lie after the state.
+  DynamicState later = sim.state();
+  later.step += 10;
+  EXPECT_NE(expect_refused(encode_checkpoint(sim.scenario(), sim.state(), later)).find("after"),
+            std::string::npos);
+}
+
+TEST_F(CheckpointTest, TheRollbackTargetRoundTrips) {
+  const Checkpoint c = decode_checkpoint(
+      encode_checkpoint(sim.scenario(), sim.state(), sim.last_good()), "test.ckpt");
+  EXPECT_EQ(c.last_good.step, sim.last_good().step);
+  EXPECT_EQ(c.last_good.x, sim.last_good().x);
+  EXPECT_TRUE(decode_checkpoint(bytes, "test.ckpt").last_good.x.empty());
+}
+
 TEST_F(CheckpointTest, FileRoundTripAndMissingFile) {
   const std::string path = ::testing::TempDir() + "/sulci_ckpt_test.ckpt";
   save_checkpoint(path, sim);
@@ -104,6 +143,35 @@ TEST(AtomicFile, UnwritableFolderIsReportedAndOldFileKept) {
   in >> text;
   EXPECT_EQ(text, "second");
   std::filesystem::remove(path);
+}
+
+// Special files given as outputs are refused and left as they were.
+TEST(AtomicFile, FifosFoldersAndLinksAreRefusedNotReplaced) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "sulci_special_outputs";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "folder");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0644), 0);
+  write_file_atomically((dir / "target").string(), "kept");
+  fs::create_symlink(dir / "target", dir / "link");
+  for (const char* name : {"fifo", "folder", "link"}) {
+    try {
+      write_file_atomically((dir / name).string(), "x");
+      ADD_FAILURE() << name << " was written";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("regular files or new paths"), std::string::npos);
+    }
+  }
+  EXPECT_TRUE(fs::is_fifo(dir / "fifo"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link"));
+  std::string text;
+  ASSERT_TRUE(read_whole_file((dir / "target").string(), &text));
+  EXPECT_EQ(text, "kept");
+  if (fs::exists("/dev/full")) {
+    EXPECT_THROW(write_file_atomically("/dev/full", "x"), OutputError);
+    EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
