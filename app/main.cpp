@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
     return sulci::run_gui(gui);
   };
   app.footer(
-      "Exit codes: 0 done; 2 invalid input (a scenario key, an option, a file that cannot be read "
+      "Exit codes: 0 done; 1 sulci collect found jobs that did not finish; 2 invalid input (a "
+      "scenario key, an option, a file that cannot be read "
       "or a folder that cannot be written); 3 stopped by repeated numerical faults (the last good "
       "state is saved); 4 a result file could not be written; 128 + N stopped by signal N after "
       "a final checkpoint (SIGHUP 129, SIGINT 130, SIGQUIT 131, SIGTERM 143); 5 an unexpected "

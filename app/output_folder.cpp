@@ -12,7 +12,7 @@ namespace sulci {
 namespace fs = std::filesystem;
 
 FolderContents run_folder_contents() {
-  return {{"energy.csv", "protocol.csv", "scenario.json", "state.ckpt"}, {}, true};
+  return {{"energy.csv", "protocol.csv", "scenario.json", "state.ckpt", "status.txt"}, {}, true};
 }
 
 void remove_stale_temporaries(const std::string& dir, const FolderContents& contents) {

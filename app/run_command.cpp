@@ -118,6 +118,15 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   const std::string protocol_path = c.out_dir + "/protocol.csv";
   const std::string csv_path = c.out_dir + "/energy.csv";
   const std::string ckpt_path = c.out_dir + "/state.ckpt";
+  // status.txt says how the run ended, for sulci collect; "running" until then
+  // (a run killed without a handler, SIGKILL or a power cut, leaves it so).
+  const std::string status_path = c.out_dir + "/status.txt";
+  try {
+    write_file_atomically(status_path, "running\n");
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", c.who, e.what());
+    return 2;
+  }
   Diagnostics last = measure_state(sim);
   const std::int64_t first_step = sim.step_count();
   ProgressBar bar(scenario.run.steps, c.quiet);
@@ -246,6 +255,16 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
                  c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
   }
   if (write_failures && exit_code == 0) exit_code = 4;
+  const char* status = exit_code == 0   ? "finished"
+                       : exit_code == 3 ? "fault"
+                       : exit_code == 4 ? "unwritten"
+                                        : "interrupted";
+  try {
+    write_file_atomically(status_path, std::string(status) + "\n");
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", c.who, e.what());
+    if (exit_code == 0) exit_code = 4;
+  }
   return exit_code;
 }
 
@@ -255,7 +274,7 @@ int run_command(const RunOptions& o) {
   Scenario scenario;
   try {
     scenario = load_scenario_file(o.scenario_path);
-    for (const auto& a : o.overrides) apply_override(scenario, a);
+    apply_overrides(scenario, o.overrides);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     return 2;

@@ -66,7 +66,7 @@ int scan_command(const ScanOptions& o) {
   std::string error;
   try {
     base = load_scenario_file(o.scenario_path);
-    for (const auto& a : o.overrides) apply_override(base, a);
+    apply_overrides(base, o.overrides);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;

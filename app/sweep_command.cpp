@@ -13,6 +13,18 @@ namespace sulci {
 
 namespace {
 
+// A word for the shell that stands for exactly `s`, whatever it holds
+// (spaces, quotes, $, backquotes): single-quoted, each ' written as '\''.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+}  // namespace
+
+namespace {
+
 namespace fs = std::filesystem;
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -58,7 +70,8 @@ int sweep_command(const SweepOptions& o) {
     return 2;
   }
   try {
-    prepare_output_folder(o.out_dir, o.force, {{"jobs.txt", "slurm.sbatch"}, {"jobs"}, false});
+    prepare_output_folder(o.out_dir, o.force,
+                          {{"jobs.txt", "slurm.sbatch", "sweep.csv"}, {"jobs"}, false});
     const std::string dir = fs::canonical(o.out_dir).string();
     std::error_code ec;
     const std::string exe = fs::canonical("/proc/self/exe", ec).string();
@@ -75,9 +88,10 @@ int sweep_command(const SweepOptions& o) {
       write_file_atomically(jd + "/scenario.json", to_json(j.scenario));
       // $SULCI overrides the executable, e.g. on other machines of a cluster.
       std::ostringstream line;
-      line << "\"${SULCI:-" << exe << "}\" run \"" << jd << "/scenario.json\" --out \"" << jd
-           << "/out\" --force --quiet --threads " << o.threads_per_job << " > \"" << jd
-           << "/log.txt\" 2>&1\n";
+      line << "s=${SULCI:-" << shell_quote(exe) << "}; \"$s\" run "
+           << shell_quote(jd + "/scenario.json") << " --out " << shell_quote(jd + "/out")
+           << " --force --quiet --threads " << o.threads_per_job << " > "
+           << shell_quote(jd + "/log.txt") << " 2>&1\n";
       jobs += line.str();
       table += j.name;
       for (const auto& v : j.values) {
@@ -92,7 +106,7 @@ int sweep_command(const SweepOptions& o) {
     slurm << "#!/bin/bash\n#SBATCH --job-name=sulci-sweep\n#SBATCH --array=1-" << plan.jobs.size()
           << "\n#SBATCH --cpus-per-task=" << o.threads_per_job
           << "\n# One line of jobs.txt per array task.\n"
-          << "sed -n \"${SLURM_ARRAY_TASK_ID}p\" \"" << dir << "/jobs.txt\" | bash\n";
+          << "sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << shell_quote(dir + "/jobs.txt") << " | bash\n";
     write_file_atomically(dir + "/slurm.sbatch", slurm.str());
     std::fprintf(stderr,
                  "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s/jobs.txt   (or "
@@ -123,22 +137,30 @@ int collect_command(const CollectOptions& o) {
   }
   const std::string file = o.stages ? "protocol.csv" : "energy.csv";
   std::string header, out;
-  int missing = 0;
+  int unfinished = 0;
   for (std::size_t r = 1; r < plan.size(); ++r) {
     const std::string job = cells_of(plan[r]).at(0);
-    std::string results;
-    const bool found = read_whole_file(o.dir + "/jobs/" + job + "/out/" + file, &results);
+    const std::string out_dir = o.dir + "/jobs/" + job + "/out/";
+    std::string results, status = "missing";
+    const bool found = read_whole_file(out_dir + file, &results);
     const auto rows = found ? lines_of(results) : std::vector<std::string>{};
+    // The job's own word for how it ended (written by sulci run).
+    std::string said;
+    if (rows.size() >= 2) {
+      status = read_whole_file(out_dir + "status.txt", &said) ? lines_of(said).at(0) : "unknown";
+      if (status == "running") status = "running-or-killed";
+    }
+    if (status != "finished") ++unfinished;
     if (rows.size() < 2) {
-      ++missing;
-      out += plan[r] + ",missing\n";
+      out += plan[r] + "," + status + "\n";
       continue;
     }
     if (header.empty()) header = plan[0] + ",status," + rows[0];
     if (o.stages)
-      for (std::size_t k = 1; k < rows.size(); ++k) out += plan[r] + ",done," + rows[k] + "\n";
+      for (std::size_t k = 1; k < rows.size(); ++k)
+        out += plan[r] + "," + status + "," + rows[k] + "\n";
     else
-      out += plan[r] + ",done," + rows.back() + "\n";
+      out += plan[r] + "," + status + "," + rows.back() + "\n";
   }
   if (header.empty()) header = plan[0] + ",status";
   try {
@@ -147,9 +169,10 @@ int collect_command(const CollectOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  std::fprintf(stderr, "%s: %zu jobs, %d without %s; table in %s\n", who, plan.size() - 1, missing,
-               file.c_str(), o.out.c_str());
-  return missing ? 1 : 0;
+  std::fprintf(stderr,
+               "%s: %zu jobs, %d not finished (missing, stopped or interrupted); table in %s\n",
+               who, plan.size() - 1, unfinished, o.out.c_str());
+  return unfinished ? 1 : 0;
 }
 
 }  // namespace sulci

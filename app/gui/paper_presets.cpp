@@ -30,10 +30,12 @@ std::vector<Preset> teaching_presets(const Scenario& quick_start, std::string* e
       preset.name = p.at("name").get<std::string>();
       preset.watch = p.at("watch").get<std::string>();
       preset.scenario = load_scenario_file(dir + "/" + p.at("file").get<std::string>());
+      std::vector<std::string> window;
       if (p.contains("window"))
         for (const auto& [key, value] : p["window"].items())
-          apply_override(preset.scenario,
-                         key + "=" + (value.is_string() ? value.get<std::string>() : value.dump()));
+          window.push_back(key + "=" +
+                           (value.is_string() ? value.get<std::string>() : value.dump()));
+      apply_overrides(preset.scenario, window);
       out.push_back(std::move(preset));
     }
   } catch (const std::exception& e) {

@@ -40,6 +40,9 @@ struct ProtocolPoint {
   double measure() const;
 };
 
+/// The most stages one ramp of a protocol may have.
+inline constexpr std::int64_t kMaxProtocolStages = 100000;
+
 /// The stretch lambda_y that keeps eps_y / eps_x = ratio at lambda_x.
 double lambda_y_for_ratio(double lambda_x, double ratio);
 

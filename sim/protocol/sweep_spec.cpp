@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "sim/scenario/strict_json.h"
+
 namespace sulci {
 
 namespace {
@@ -33,7 +35,7 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
                        const std::string& base_dir) {
   ordered_json root;
   try {
-    root = ordered_json::parse(json_text);
+    root = parse_json_without_repeated_keys<ordered_json>(json_text, origin);
   } catch (const ordered_json::exception& e) {
     throw ScenarioError(origin + " is not valid JSON: " + e.what());
   }
@@ -52,7 +54,7 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
   }
   auto apply = [&](Scenario& s, const std::string& key, const ordered_json& v) {
     try {
-      apply_override(s, key + "=" + assignment_text(v));
+      assign_override(s, key + "=" + assignment_text(v));
     } catch (const ScenarioError& e) {
       throw ScenarioError(origin + ": " + e.what());
     }
@@ -62,6 +64,14 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
       throw ScenarioError(origin + ": \"set\" must be an object of section.key: value");
     for (auto& [k, v] : root["set"].items()) apply(base, k, v);
   }
+  // Each job is validated once, whole, after its values are set.
+  auto check = [&](const Scenario& s, const std::string& what) {
+    try {
+      validate(s);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(origin + ": " + what + ": " + e.what());
+    }
+  };
   if (!root.contains("vary") || !root["vary"].is_object() || root["vary"].empty())
     throw ScenarioError(
         origin + ": \"vary\" must be an object of section.key: [values] with at least one key");
@@ -97,6 +107,7 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
       for (const auto& k : keys[d]) apply(job.scenario, k, v);
       job.values.push_back(assignment_text(v));
     }
+    check(job.scenario, job.name);
     plan.jobs.push_back(std::move(job));
   }
   return plan;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/atomic_file.h"
+#include "sim/scenario/strict_json.h"
 
 namespace sulci {
 
@@ -270,7 +271,7 @@ void validate(const Scenario& s_in) {
 Scenario parse_scenario(const std::string& json_text, const std::string& origin) {
   json root;
   try {
-    root = json::parse(json_text);
+    root = parse_json_without_repeated_keys<json>(json_text, origin);
   } catch (const json::exception& e) {
     // Syntax errors and numbers beyond double range alike.
     throw ScenarioError(origin + " is not valid JSON: " + e.what());
@@ -313,7 +314,7 @@ Scenario load_scenario_file(const std::string& path) {
   return parse_scenario(text, path);
 }
 
-void apply_override(Scenario& s, const std::string& assignment) {
+void assign_override(Scenario& s, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw ScenarioError("--set \"" + assignment + "\" is invalid: expected section.key=value");
@@ -336,6 +337,17 @@ void apply_override(Scenario& s, const std::string& assignment) {
     }
   }
   assign(*f, value);
+}
+
+void apply_override(Scenario& s, const std::string& assignment) {
+  assign_override(s, assignment);
+  validate(s);
+}
+
+void apply_overrides(Scenario& s, const std::vector<std::string>& assignments) {
+  // Every value first, then the checks that span keys: the order of the
+  // assignments never decides whether the whole is accepted.
+  for (const std::string& a : assignments) assign_override(s, a);
   validate(s);
 }
 

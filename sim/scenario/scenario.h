@@ -152,8 +152,15 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
 /// Read and parse a scenario file.
 Scenario load_scenario_file(const std::string& path);
 
-/// Apply "section.key=value" (as given to --set) and re-validate.
+/// Set "section.key=value" (as given to --set), checking the key and its
+/// range but not the checks that span keys (see validate()).
+void assign_override(Scenario& s, const std::string& assignment);
+
+/// Apply "section.key=value" and validate the whole scenario.
 void apply_override(Scenario& s, const std::string& assignment);
+
+/// Apply every assignment, then validate once: their order never matters.
+void apply_overrides(Scenario& s, const std::vector<std::string>& assignments);
 
 /// Check every key's range and the checks that span keys; throws ScenarioError.
 void validate(const Scenario& s);

@@ -181,7 +181,7 @@ check "the run did roll back" awk -F, 'NR > 1 { r = $13 } END { exit !(r > 0) }'
 expect_error 2 "--bogus" "$sulci" run small.json --out x --bogus
 expect_error 2 "required" "$sulci" run
 "$sulci" --help > help.txt
-check "--help lists the exit codes" grep -q "Exit codes: 0 done; 2 invalid input" help.txt
+check "--help lists the exit codes" grep -q "Exit codes: 0 done; 1 sulci collect" help.txt
 
 # --force removes exactly what a run writes: no table or frame of the older
 # run stays, and a file of the user's is kept.

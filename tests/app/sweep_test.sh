@@ -35,11 +35,34 @@ SULCI="$SULCI" "$SULCI" collect "$work/sweep" --out "$work/results.csv" 2> "$wor
 [ "$(wc -l < "$work/results.csv")" = 5 ] || fail "header + 4 rows"
 head -1 "$work/results.csv" | grep -q "^job,material.K,load.lambda_x;load.lambda_y,status,step," || fail "header: $(head -1 "$work/results.csv")"
 # Every job ran its 40 steps at its own stretch; the softer layer at 0.6 stores less energy than the stiffer one.
-awk -F, 'NR > 1 { if ($4 != "done" || $5 != 40) bad = 1; if ($7 != $3) bad = 1 } END { exit bad }' "$work/results.csv" ||
+awk -F, 'NR > 1 { if ($4 != "finished" || $5 != 40) bad = 1; if ($7 != $3) bad = 1 } END { exit bad }' "$work/results.csv" ||
   fail "rows: $(cat "$work/results.csv")"
 e_soft=$(awk -F, '$1 == "job_0001" { print $9 }' "$work/results.csv")
 e_stiff=$(awk -F, '$1 == "job_0003" { print $9 }' "$work/results.csv")
 awk -v a="$e_soft" -v b="$e_stiff" 'BEGIN { exit !(a < b) }' || fail "U_ref(K=2) $e_soft not below U_ref(K=30) $e_stiff"
+
+# A job's status is its own: one interrupted by SIGTERM is reported so, and
+# collect exits 1.
+"$SULCI" run "$work/sweep/jobs/job_0002/scenario.json" --out "$work/sweep/jobs/job_0002/out" \
+  --force --quiet --set run.steps=100000000 &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid || true
+set +e
+"$SULCI" collect "$work/sweep" --out "$work/late.csv" 2>/dev/null
+rc=$?
+set -e
+[ $rc = 1 ] || fail "collect with an interrupted job should exit 1 (got $rc)"
+grep -q '^job_0002,.*,interrupted,' "$work/late.csv" || fail "job 2 not reported interrupted: $(cat "$work/late.csv")"
+[ "$(grep -c ',finished,' "$work/late.csv")" = 3 ] || fail "3 finished rows"
+
+# Paths with spaces, quotes and $ are safe in jobs.txt and slurm.sbatch.
+odd="$work/it's a \$HOME \"sweep\""
+"$SULCI" sweep "$work/spec.json" --out "$odd" 2> "$work/odd.log" || fail "sweep into an odd path: $(cat "$work/odd.log")"
+head -1 "$odd/jobs.txt" | bash || fail "the first job of an odd path failed: $(head -1 "$odd/jobs.txt")"
+[ -s "$odd/jobs/job_0001/out/state.ckpt" ] || fail "the odd path's job wrote nothing"
+grep -q "jobs.txt' | bash" "$odd/slurm.sbatch" || fail "slurm.sbatch quotes its path: $(tail -1 "$odd/slurm.sbatch")"
 
 # Bad input is named.
 echo '{"vary": {"material.K": [0]}}' > "$work/bad.json"

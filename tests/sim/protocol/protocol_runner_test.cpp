@@ -83,6 +83,21 @@ TEST(ProtocolStages, RampsThatGoNowhereAreRefusedWithTheReason) {
   }
 }
 
+// The work a ramp may ask for is bounded before any is done: tiny
+// increments (even ones that would never advance lambda) are refused.
+TEST(ProtocolStages, RampsOfTooManyStagesAreRefusedBeforeAnyIsBuilt) {
+  for (const double increment : {1e-6, 1e-9, 1e-300}) {
+    const Scenario s = ramp_scenario(0.54, 0.75, increment, 1.0);
+    try {
+      protocol_stages(s);
+      ADD_FAILURE() << increment;
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("at most 100000 stages"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(protocol_stages(ramp_scenario(0.54, 0.75, 0.21 / 1000, 1.0)).size(), 1001u);
+}
+
 TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
   Simulation sim(ramp_scenario(0.8, 0.7, 0.02, 0.5));
   ProtocolRunner p(sim);

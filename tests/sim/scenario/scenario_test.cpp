@@ -190,3 +190,31 @@ TEST(PhysicalUnits, ScaleWithTheLatticeSpacingBulkModulusAndThickness) {
 
 }  // namespace
 }  // namespace sulci
+
+namespace sulci {
+namespace {
+
+// Ambiguous input is refused, not resolved: a key named twice in one object.
+TEST(ScenarioInput, RepeatedKeysAreRefused) {
+  expect_error(R"({"load": {"lambda_x": 0.5, "lambda_x": 0.6}})", {"lambda_x", "twice"});
+  expect_error(R"({"load": {"lambda_x": 0.5}, "load": {"lambda_y": 0.6}})", {"load", "twice"});
+  // The same key in two objects is no repetition.
+  EXPECT_NO_THROW(parse_scenario(R"({"load": {"lambda_x": 0.6}, "material": {"K": 5}})", "ok"));
+}
+
+// A scenario is validated once, whole, after every override: the order of
+// --set options never decides whether it is accepted.
+TEST(ScenarioInput, TheOrderOfOverridesDoesNotMatter) {
+  const std::vector<std::string> a = {"protocol.kind=mold", "mold.pattern=hex"};
+  const std::vector<std::string> b = {"mold.pattern=hex", "protocol.kind=mold"};
+  Scenario sa, sb;
+  apply_overrides(sa, a);
+  apply_overrides(sb, b);
+  EXPECT_EQ(to_json(sa), to_json(sb));
+  Scenario bad;
+  EXPECT_THROW(apply_overrides(bad, {"mesh.kind=hex", "mesh.nx=20"}), ScenarioError);
+  EXPECT_THROW(apply_overrides(bad, {"mesh.nx=20", "mesh.kind=hex"}), ScenarioError);
+}
+
+}  // namespace
+}  // namespace sulci
