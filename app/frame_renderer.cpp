@@ -12,8 +12,10 @@ RgbaImage FrameRenderer::render(const SurfaceSnapshot& snapshot) {
   renderer_.set_surface(snapshot);
   if (!camera_) {
     const float tiles = options_.settings.tile ? 2.0f : 1.0f;
+    framed_height_ =
+        options_.frame_height >= 0.0 ? options_.frame_height : double(snapshot.mean_height);
     camera_ = OrbitCamera::framing(options_.view, tiles * snapshot.box_x, tiles * snapshot.box_y,
-                                   snapshot.mean_height);
+                                   float(framed_height_));
   }
   renderer_.draw(options_.settings, *camera_, options_.width, options_.height);
   RgbaImage image;

@@ -18,19 +18,25 @@ struct FrameOptions {
   int width = 1280, height = 720;
   CameraPreset view = CameraPreset::kOblique;
   RenderSettings settings;
+  /// Mean surface height the camera is framed on (< 0: the first frame's).
+  double frame_height = -1.0;
 };
 
 class FrameRenderer {
  public:
   explicit FrameRenderer(const FrameOptions& options);  ///< throws RenderError
-  /// Render a snapshot; the camera is framed on the first one and kept.
+  /// Render a snapshot; the camera is framed on the first one (or on
+  /// options.frame_height) and kept.
   RgbaImage render(const SurfaceSnapshot& snapshot);
+  /// The mean surface height the camera was framed on (-1 before the first frame).
+  double framed_height() const { return framed_height_; }
 
  private:
   FrameOptions options_;
   OffscreenContext context_;
   SurfaceRenderer renderer_;
   std::optional<OrbitCamera> camera_;
+  double framed_height_ = -1.0;
 };
 
 /// Parse "lo:hi" into a fixed colour range; false if malformed or lo >= hi.

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   resume_cmd->add_option("dir", resume.dir, "Output folder of an earlier sulci run")->required();
   resume_cmd->add_option("--steps", resume.steps, "New total run.steps (default: the scenario's)");
   resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)");
+  resume_cmd->add_option("--frames", resume.frames_every,
+                         "A frame every N steps (default: as the run drew them; 0: none)");
   resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
 
   std::string ckpt, png;
@@ -142,7 +144,13 @@ int main(int argc, char** argv) {
       }
       return sulci::run_command(run);
     }
-    if (resume_cmd->parsed()) return sulci::resume_command(resume);
+    if (resume_cmd->parsed()) {
+      if (resume.frames_every < -1) {
+        std::fprintf(stderr, "sulci resume: --frames must be >= 0\n");
+        return 2;
+      }
+      return sulci::resume_command(resume);
+    }
     if (render_cmd->parsed()) {
       sulci::FrameOptions options;
       if (!render_frames.resolve(&options, &error)) {

@@ -60,7 +60,9 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
       if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
         static const std::regex frame("frame_[0-9]{6}\\.png");
         for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
-          if (std::regex_match(e.path().filename().string(), frame) && e.is_regular_file(ec))
+          if ((std::regex_match(e.path().filename().string(), frame) ||
+               e.path().filename() == "frames.json") &&
+              e.is_regular_file(ec))
             remove_or_throw(e.path(), false);
       }
       remove_stale_temporaries(dir, contents);

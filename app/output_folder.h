@@ -12,7 +12,7 @@ namespace sulci {
 struct FolderContents {
   std::vector<std::string> files;    ///< file names in the folder
   std::vector<std::string> folders;  ///< subfolders the command writes whole
-  bool frames = false;               ///< frames/frame_NNNNNN.png
+  bool frames = false;               ///< frames/frame_NNNNNN.png and frames/frames.json
 };
 
 /// What `sulci run` writes.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/frame_record.h"
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
 #include "common/atomic_file.h"
@@ -101,18 +102,23 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       return 2;
     }
   }
+  // Frame k shows step k * frames_every, so a resumed run numbers them as
+  // the uninterrupted one; frames/frames.json keeps how they are drawn.
   auto write_frame = [&] {
     char name[64];
+    frame_index = sim.step_count() / c.frames_every;
     std::snprintf(name, sizeof name, "/frames/frame_%06lld.png",
                   static_cast<long long>(frame_index));
     try {
       write_png(c.out_dir + name, frames->render(make_surface_snapshot(sim)));
-      ++frame_index;
-    } catch (const OutputError& e) {
+      FrameRecord record{c.frames_every, c.frame};
+      record.options.frame_height = frames->framed_height();
+      write_file_atomically(c.out_dir + "/frames/frames.json", frame_record_json(record));
+    } catch (const std::exception& e) {  // an unwritable file or a frame GL cannot draw
       std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
     }
   };
-  if (frames) write_frame();
+  if (frames && sim.step_count() % c.frames_every == 0) write_frame();
 
   const bool staged = scenario.protocol.kind != ProtocolKind::kSteps;
   const std::string protocol_path = c.out_dir + "/protocol.csv";
@@ -391,7 +397,20 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: continuing %s from step %lld to %lld\n", who, o.dir.c_str(),
                  static_cast<long long>(c.state.step),
                  static_cast<long long>(c.scenario.run.steps));
-  return execute_run(*sim, *protocol, log, stages, {who, o.dir, o.quiet, 0, {}});
+  // Frames go on as the run drew them, or as --frames asks.
+  RunContext context{who, o.dir, o.quiet, 0, {}};
+  std::string record_text;
+  if (read_whole_file(o.dir + "/frames/frames.json", &record_text)) {
+    FrameRecord record;
+    if (!parse_frame_record(record_text, &record, &error)) {
+      std::fprintf(stderr, "%s: %s/frames/frames.json %s\n", who, o.dir.c_str(), error.c_str());
+      return 2;
+    }
+    context.frames_every = record.every;
+    context.frame = record.options;
+  }
+  if (o.frames_every >= 0) context.frames_every = o.frames_every;
+  return execute_run(*sim, *protocol, log, stages, context);
 }
 
 }  // namespace sulci

@@ -32,6 +32,8 @@ int run_command(const RunOptions& options);
 struct ResumeOptions {
   std::string dir;          ///< output folder of an earlier sulci run
   std::int64_t steps = -1;  ///< new run.steps (-1: keep the scenario's)
+  /// Frames every this many steps (-1: as the run drew them, none if it drew none).
+  std::int64_t frames_every = -1;
   int threads = 0;
   bool quiet = false;
 };

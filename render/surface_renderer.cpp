@@ -220,8 +220,8 @@ std::pair<float, float> SurfaceRenderer::color_range(const RenderSettings& s) co
   return {lo, hi};
 }
 
-void SurfaceRenderer::ensure_msaa(int width, int height, int samples) {
-  if (msaa_fbo_ && width == msaa_w_ && height == msaa_h_ && samples == msaa_samples_) return;
+bool SurfaceRenderer::ensure_msaa(int width, int height, int samples) {
+  if (msaa_fbo_ && width == msaa_w_ && height == msaa_h_ && samples == msaa_samples_) return true;
   if (!msaa_fbo_) {
     gl_.GenFramebuffers(1, &msaa_fbo_);
     gl_.GenRenderbuffers(1, &msaa_color_);
@@ -234,17 +234,24 @@ void SurfaceRenderer::ensure_msaa(int width, int height, int samples) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("the multisampled framebuffer is incomplete");
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    // Too large to multisample here (memory): free it, draw without.
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.DeleteFramebuffers(1, &msaa_fbo_);
+    gl_.DeleteRenderbuffers(1, &msaa_color_);
+    gl_.DeleteRenderbuffers(1, &msaa_depth_);
+    msaa_fbo_ = msaa_color_ = msaa_depth_ = 0;
+    return false;
+  }
   msaa_w_ = width;
   msaa_h_ = height;
   msaa_samples_ = samples;
+  return true;
 }
 
 void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& camera, int width,
                            int height) {
-  const bool msaa = settings.samples > 1;
-  if (msaa) ensure_msaa(width, height, settings.samples);
+  const bool msaa = settings.samples > 1 && ensure_msaa(width, height, settings.samples);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo_ : 0);
   gl_.Viewport(0, 0, width, height);
   gl_.ClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);

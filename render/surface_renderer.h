@@ -58,7 +58,8 @@ class SurfaceRenderer {
 
  private:
   void upload_vertices(SurfaceField field);
-  void ensure_msaa(int width, int height, int samples);
+  /// Multisampled buffers of this size; false (and none kept) where they do not fit.
+  bool ensure_msaa(int width, int height, int samples);
   void draw_overlay(const RenderSettings& settings, int width, int height);
 
   const GlApi& gl_;

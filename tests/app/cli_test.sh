@@ -183,6 +183,16 @@ expect_error 2 "required" "$sulci" run
 "$sulci" --help > help.txt
 check "--help lists the exit codes" grep -q "Exit codes: 0 done; 1 sulci collect" help.txt
 
+# A resumed run goes on drawing frames as the run did: the same numbers,
+# the same camera, the same bytes as an uninterrupted run's frames.
+"$sulci" run small.json --out frames_full --quiet --set run.steps=300 --frames 50 --width 96 --height 64 --view top
+"$sulci" run small.json --out frames_part --quiet --set run.steps=120 --frames 50 --width 96 --height 64 --view top
+"$sulci" resume frames_part --steps 300 --quiet
+check "a resumed run writes the same frames" diff -r frames_full/frames frames_part/frames
+"$sulci" run small.json --out frames_none --quiet --set run.steps=100
+"$sulci" resume frames_none --steps 200 --frames 100 --quiet
+check "resume --frames draws frames for a run that had none" test -s frames_none/frames/frame_000002.png
+
 # --force removes exactly what a run writes: no table or frame of the older
 # run stays, and a file of the user's is kept.
 "$sulci" run ramp.json --out forced --quiet --frames 50 --width 32 --height 24 --set run.steps=200
