@@ -1,6 +1,7 @@
 #include "app/run_command.h"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <chrono>
@@ -86,9 +87,11 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   const auto& m = sim.mesh();
   if (!c.quiet)
     std::fprintf(stderr,
-                 "%s: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads\n",
+                 "%s: %d x %d x %d nodes, %zu tetrahedra, lambda = (%g, %g), K = %g, %d threads, "
+                 "about %.0f MB\n",
                  c.who, m.nx, m.ny, m.nz, m.tets.size(), sim.state().lambda_x, sim.state().lambda_y,
-                 scenario.material.K, omp_get_max_threads());
+                 scenario.material.K, omp_get_max_threads(),
+                 estimated_memory_bytes(scenario) / 1e6);
 
   // Frames: one renderer and camera for the whole run, frames numbered in order.
   std::unique_ptr<FrameRenderer> frames;
@@ -254,9 +257,14 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   for (const int sig : kStopSignals) std::signal(sig, SIG_DFL);
   if (!c.quiet) {
     const double done = double(sim.step_count() - first_step);
-    std::fprintf(stderr, "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f\n", c.who,
-                 stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds,
-                 done / std::max(seconds, 1e-9), last.energy / last.energy_ref);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::fprintf(stderr,
+                 "%s: %s at step %lld after %.1f s (%.1f steps/s); U/U_ref = %.6f; peak memory "
+                 "%.0f MB\n",
+                 c.who, stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds,
+                 done / std::max(seconds, 1e-9), last.energy / last.energy_ref,
+                 double(usage.ru_maxrss) * 1024.0 / 1e6);
     std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s)\n", c.who,
                  c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
   }

@@ -13,7 +13,7 @@ namespace sulci {
 
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   validate(scenario_);
-  check_memory_fits(scenario_, physical_memory_bytes());
+  check_memory_fits(scenario_, available_memory_bytes());
   try {
     mesh_ = build_layer_mesh(scenario_.mesh);
   } catch (const std::invalid_argument& e) {

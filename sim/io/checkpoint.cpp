@@ -152,22 +152,28 @@ DynamicState get_state(Reader& r, unsigned version, const Scenario& scenario,
 
 std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state,
                               const DynamicState& last_good) {
-  std::string payload;
+  // One buffer, sized first: a checkpoint of a large lattice costs its own
+  // size once, not the copies of a growing string.
   const std::string json = to_json(scenario);
-  put(payload, std::uint64_t(json.size()));
-  payload += json;
-  put_state(payload, state);
-  // Version 3: the rollback target, so a resumed run rolls back where the
-  // uninterrupted one would.
-  put(payload, std::uint64_t(last_good.x.empty() ? 0 : 1));
-  if (!last_good.x.empty()) put_state(payload, last_good);
-
-  std::string out(kMagic, sizeof kMagic);
+  constexpr std::size_t header = sizeof kMagic + 4 + 4 + 8, fixed = 14 * 8;
+  const std::size_t arrays =
+      (state.x.size() + state.v.size() + last_good.x.size() + last_good.v.size()) * sizeof(double);
+  std::string out;
+  out.reserve(header + 8 + json.size() + 2 * fixed + 8 + arrays + 8);
+  out.append(kMagic, sizeof kMagic);
   put(out, std::uint32_t(kCheckpointVersion));
   put(out, std::uint32_t(0));
-  put(out, std::uint64_t(payload.size()));
-  out += payload;
-  put(out, fnv1a(payload.data(), payload.size()));
+  put(out, std::uint64_t(0));  // the payload's size, set below
+  put(out, std::uint64_t(json.size()));
+  out += json;
+  put_state(out, state);
+  // Version 3: the rollback target, so a resumed run rolls back where the
+  // uninterrupted one would.
+  put(out, std::uint64_t(last_good.x.empty() ? 0 : 1));
+  if (!last_good.x.empty()) put_state(out, last_good);
+  const std::uint64_t size = out.size() - header;
+  std::memcpy(out.data() + header - 8, &size, 8);
+  put(out, fnv1a(out.data() + header, size));
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -374,12 +375,15 @@ std::string scenario_key_help() {
 }
 
 double estimated_memory_bytes(const Scenario& s) {
-  // Per node: position, velocity, force, rest position (4 x 24 bytes); per
-  // tetrahedron: its 20-byte record plus per-batch energy; 10% slack.
-  const double nodes = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz);
-  const double tets = (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * double(s.mesh.nx) *
-                      double(s.mesh.ny) * double(s.mesh.nz - 1);
-  return 1.1 * (nodes * 96.0 + tets * 22.0);
+  // Peak resident memory measured on this build (sulci run, 20 steps and
+  // the final checkpoint; rect and hex meshes from 1.6e5 to 4e6
+  // tetrahedra, fitted to within 5 %): the program itself, the work of the
+  // force passes and the nodes' arrays per tetrahedron, and the contact
+  // lists and grids per surface node.
+  const double cells = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
+  const double tets = (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * cells;
+  const double surface = s.contact.enabled ? double(s.mesh.nx) * double(s.mesh.ny) : 0.0;
+  return 54.0e6 + 66.7 * tets + 2448.0 * surface;
 }
 
 }  // namespace sulci
@@ -398,6 +402,19 @@ void check_memory_fits(const Scenario& s, double available_bytes) {
 
 double physical_memory_bytes() {
   return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+}
+
+double available_memory_bytes() {
+  // MemAvailable: what can be had without swapping, page cache included.
+  std::string text;
+  if (read_whole_file("/proc/meminfo", &text)) {
+    const auto at = text.find("MemAvailable:");
+    if (at != std::string::npos) {
+      const double kb = std::strtod(text.c_str() + at + 13, nullptr);
+      if (kb > 0.0) return kb * 1024.0;
+    }
+  }
+  return double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
 }
 
 }  // namespace sulci

@@ -171,7 +171,8 @@ std::string to_json(const Scenario& s);
 /// The help text that lists every key with its default and allowed range.
 std::string scenario_key_help();
 
-/// Memory a run of this scenario needs, in bytes (an estimate from the mesh size).
+/// Resident memory a run of this scenario needs, in bytes: a fit to
+/// measured runs (within 20 %), from the mesh size and contact.
 double estimated_memory_bytes(const Scenario& s);
 
 /// Throws ScenarioError, quoting the estimate, when the run needs more than
@@ -180,5 +181,8 @@ void check_memory_fits(const Scenario& s, double available_bytes);
 
 /// Physical memory of this machine in bytes.
 double physical_memory_bytes();
+
+/// Memory a new run can have now in bytes (MemAvailable).
+double available_memory_bytes();
 
 }  // namespace sulci

@@ -193,6 +193,15 @@ check "a resumed run writes the same frames" diff -r frames_full/frames frames_p
 "$sulci" resume frames_none --steps 200 --frames 100 --quiet
 check "resume --frames draws frames for a run that had none" test -s frames_none/frames/frame_000002.png
 
+# The memory estimate a run is checked against lies within 20 % of the
+# peak resident memory the run then reports (128 x 128 x 17, contact on).
+"$sulci" run small.json --out mem --set mesh.nx=128 --set mesh.ny=128 --set mesh.nz=17 \
+  --set run.steps=40 --threads 2 2> mem.err
+est=$(grep -o 'about [0-9]* MB' mem.err | grep -o '[0-9]*')
+peak=$(grep -o 'peak memory [0-9]* MB' mem.err | grep -o '[0-9]*')
+check "the memory estimate ($est MB) is within 20 % of the peak resident memory ($peak MB)" \
+  awk -v e="$est" -v m="$peak" 'BEGIN { r = e / m; exit !(r > 0.8 && r < 1.2) }'
+
 # --force removes exactly what a run writes: no table or frame of the older
 # run stays, and a file of the user's is kept.
 "$sulci" run ramp.json --out forced --quiet --frames 50 --width 32 --height 24 --set run.steps=200
