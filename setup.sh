@@ -76,7 +76,7 @@ else
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz -j "$jobs"
   seconds=${SULCI_FUZZ_SECONDS:-60}
-  for target in scenario checkpoint; do
+  for target in scenario checkpoint sweep step_table; do
     corpus=$(mktemp -d)
     rm -f build/fuzz/${target}-*
     echo "setup: fuzzing the $target loader for $seconds s"

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,8 +56,19 @@ bool parse_side_list(const std::string& text, std::vector<double>* sides, std::s
       *error = "--sides: every side must be > 0 (in units of h)";
       return false;
     }
-  if (sides->empty()) *error = "--sides is empty";
-  return !sides->empty();
+  if (sides->empty()) {
+    *error = "--sides is empty";
+    return false;
+  }
+  // A side named twice is ambiguous (and would make the parabola divide by 0).
+  std::vector<double> sorted = *sides;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 1; k < sorted.size(); ++k)
+    if (sorted[k] == sorted[k - 1]) {
+      *error = "--sides names " + std::to_string(sorted[k]) + " twice; allowed: each side once";
+      return false;
+    }
+  return true;
 }
 
 int scan_command(const ScanOptions& o) {

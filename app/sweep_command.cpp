@@ -1,5 +1,6 @@
 #include "app/sweep_command.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -7,6 +8,8 @@
 
 #include "app/output_folder.h"
 #include "common/atomic_file.h"
+#include "sim/io/energy_log.h"
+#include "sim/protocol/protocol_runner.h"
 #include "sim/protocol/sweep_spec.h"
 
 namespace sulci {
@@ -143,12 +146,26 @@ int collect_command(const CollectOptions& o) {
     const std::string out_dir = o.dir + "/jobs/" + job + "/out/";
     std::string results, status = "missing";
     const bool found = read_whole_file(out_dir + file, &results);
-    const auto rows = found ? lines_of(results) : std::vector<std::string>{};
+    auto rows = found ? lines_of(results) : std::vector<std::string>{};
+    // Only rows as a run writes them (finite numbers, steps rising) are results.
+    StepTable table(o.stages ? ProtocolRunner::csv_header() : EnergyLog::header());
+    std::string why;
+    const bool sound = !found || table.parse(results, INT64_MAX, &why);
     // The job's own word for how it ended (written by sulci run).
     std::string said;
     if (rows.size() >= 2) {
-      status = read_whole_file(out_dir + "status.txt", &said) ? lines_of(said).at(0) : "unknown";
-      if (status == "running") status = "running-or-killed";
+      const auto words = read_whole_file(out_dir + "status.txt", &said)
+                             ? lines_of(said)
+                             : std::vector<std::string>{};
+      status = "unknown";
+      for (const char* known : {"finished", "fault", "interrupted", "unwritten"})
+        if (!words.empty() && words[0] == known) status = known;
+      if (!words.empty() && words[0] == "running") status = "running-or-killed";
+    }
+    if (!sound) {
+      status = "unreadable";
+      rows.clear();
+      std::fprintf(stderr, "%s: %s%s %s\n", who, out_dir.c_str(), file.c_str(), why.c_str());
     }
     if (status != "finished") ++unfinished;
     if (rows.size() < 2) {

@@ -35,6 +35,10 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
   std::sort(sorted.begin(), sorted.end());
   const double aspect = scan_aspect(base);
   SideScanResult r;
+  for (std::size_t k = 1; k < sorted.size(); ++k)
+    if (sorted[k] == sorted[k - 1])
+      throw ScenarioError("scan side " + std::to_string(sorted[k]) +
+                          " is named twice; allowed: each side once");
   for (double side : sorted) {
     if (!(side > 0.0) || !std::isfinite(side))
       throw ScenarioError("scan side " + std::to_string(side) +
@@ -63,10 +67,20 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
   r.best_side = r.points[lo].side_x;
   r.best_energy_ratio = ratio(lo);
   r.interior = lo > 0 && lo + 1 < r.points.size();
-  if (r.interior)
-    r.best_side =
-        parabola_vertex(r.points[lo - 1].side_x, ratio(lo - 1), r.points[lo].side_x, ratio(lo),
-                        r.points[lo + 1].side_x, ratio(lo + 1), &r.best_energy_ratio);
+  if (r.interior) {
+    double y = 0.0;
+    const double x = parabola_vertex(r.points[lo - 1].side_x, ratio(lo - 1), r.points[lo].side_x,
+                                     ratio(lo), r.points[lo + 1].side_x, ratio(lo + 1), &y);
+    // Only a finite vertex between the outer two points is an optimum; else
+    // the lowest point stands.
+    if (std::isfinite(x) && std::isfinite(y) && x >= r.points[lo - 1].side_x &&
+        x <= r.points[lo + 1].side_x) {
+      r.best_side = x;
+      r.best_energy_ratio = y;
+    } else {
+      r.interior = false;
+    }
+  }
   return r;
 }
 

@@ -202,6 +202,8 @@ peak=$(grep -o 'peak memory [0-9]* MB' mem.err | grep -o '[0-9]*')
 check "the memory estimate ($est MB) is within 20 % of the peak resident memory ($peak MB)" \
   awk -v e="$est" -v m="$peak" 'BEGIN { r = e / m; exit !(r > 0.8 && r < 1.2) }'
 
+expect_error 2 "twice" "$sulci" scan small.json --sides 2,2.5,2 --out scan_twice
+
 # --force removes exactly what a run writes: no table or frame of the older
 # run stays, and a file of the user's is kept.
 "$sulci" run ramp.json --out forced --quiet --frames 50 --width 32 --height 24 --set run.steps=200

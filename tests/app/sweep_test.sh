@@ -57,6 +57,11 @@ set -e
 grep -q '^job_0002,.*,interrupted,' "$work/late.csv" || fail "job 2 not reported interrupted: $(cat "$work/late.csv")"
 [ "$(grep -c ',finished,' "$work/late.csv")" = 3 ] || fail "3 finished rows"
 
+# A job whose results were edited into non-numbers is reported unreadable.
+sed -i '3s/,[^,]*$/,nan/' "$work/sweep/jobs/job_0003/out/energy.csv"
+"$SULCI" collect "$work/sweep" --out "$work/edited.csv" 2>/dev/null || true
+grep -q '^job_0003,.*,unreadable$' "$work/edited.csv" || fail "job 3 not reported unreadable: $(cat "$work/edited.csv")"
+
 # Paths with spaces, quotes and $ are safe in jobs.txt and slurm.sbatch.
 odd="$work/it's a \$HOME \"sweep\""
 "$SULCI" sweep "$work/spec.json" --out "$odd" 2> "$work/odd.log" || fail "sweep into an odd path: $(cat "$work/odd.log")"

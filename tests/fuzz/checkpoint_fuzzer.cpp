@@ -18,8 +18,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto nodes = std::size_t(c.scenario.mesh.nx * c.scenario.mesh.ny * c.scenario.mesh.nz);
   if (c.state.x.size() != 3 * nodes || c.state.v.size() != 3 * nodes) std::abort();
   // The embedded JSON is re-written canonically, so compare after one more pass.
-  const std::string again = sulci::encode_checkpoint(c.scenario, c.state);
-  if (sulci::encode_checkpoint(sulci::decode_checkpoint(again, "again").scenario, c.state) != again)
+  if (!c.last_good.x.empty() &&
+      (c.last_good.x.size() != 3 * nodes || c.last_good.step > c.state.step))
     std::abort();
+  const std::string again = sulci::encode_checkpoint(c.scenario, c.state, c.last_good);
+  const sulci::Checkpoint d = sulci::decode_checkpoint(again, "again");
+  if (sulci::encode_checkpoint(d.scenario, d.state, d.last_good) != again) std::abort();
   return 0;
 }

@@ -37,6 +37,11 @@ TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
   }
   EXPECT_THROW(run_side_scan(s, {}), ScenarioError);
   EXPECT_THROW(run_side_scan(s, {2.0, -1.0}), ScenarioError);
+  EXPECT_THROW(run_side_scan(s, {2.0, 2.5, 2.0}), ScenarioError) << "a side named twice";
+  // Whatever the energies, the reported optimum is finite and within the scan.
+  EXPECT_TRUE(std::isfinite(r.best_side) && std::isfinite(r.best_energy_ratio));
+  EXPECT_GE(r.best_side, 2.0);
+  EXPECT_LE(r.best_side, 3.0);
 }
 
 }  // namespace
