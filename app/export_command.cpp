@@ -18,6 +18,9 @@ int export_command(const std::string& checkpoint, const std::string& vtu_path) {
     std::fprintf(stderr, "sulci export: wrote %s (%zu tetrahedra)\n", vtu_path.c_str(),
                  sim.mesh().tets.size());
     return 0;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "sulci export: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sulci export: %s\n", e.what());
     return 2;

@@ -82,7 +82,7 @@ expect_error 2 "needs a mold" "$sulci" run ramp.json --out bad_mold --set protoc
 check "export writes a VTU grid with one cell per tetrahedron" grep -q 'NumberOfCells="960"' state.vtu
 printf 'junk' > junk.ckpt
 expect_error 2 "not a Sulci checkpoint" "$sulci" export junk.ckpt --vtu x.vtu
-expect_error 2 "cannot" "$sulci" export ramp_full/state.ckpt --vtu /nonexistent-dir/x.vtu
+expect_error 4 "cannot" "$sulci" export ramp_full/state.ckpt --vtu /nonexistent-dir/x.vtu
 
 # Analysis of a saved state: every file, numbers in them.
 "$sulci" analyse full/state.ckpt --out analysed 2>/dev/null
@@ -203,6 +203,17 @@ check "the memory estimate ($est MB) is within 20 % of the peak resident memory 
   awk -v e="$est" -v m="$peak" 'BEGIN { r = e / m; exit !(r > 0.8 && r < 1.2) }'
 
 expect_error 2 "twice" "$sulci" scan small.json --sides 2,2.5,2 --out scan_twice
+
+# Special files given as outputs are refused and left in place.
+mkfifo out.fifo
+ln -s frame.png out.link
+expect_error 4 "a FIFO" "$sulci" render full/state.ckpt --out out.fifo --width 32 --height 24
+expect_error 4 "a symbolic link" "$sulci" export full/state.ckpt --vtu out.link
+check "the FIFO is still a FIFO" test -p out.fifo
+check "the link is still a link" test -L out.link
+# The largest side the help allows does render.
+"$sulci" render full/state.ckpt --out wide.png --width 16384 --height 2 > /dev/null 2>&1
+check "a 16384 px wide frame renders" test "$(head -c 4 wide.png | tail -c 3)" = "PNG"
 
 # --force removes exactly what a run writes: no table or frame of the older
 # run stays, and a file of the user's is kept.
