@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <regex>
 
 #include "common/atomic_file.h"
 
@@ -28,6 +27,15 @@ void remove_stale_temporaries(const std::string& dir, const FolderContents& cont
 }
 
 namespace {
+
+// frame_NNNNNN.png, the names of a run's frames.
+bool is_frame_name(const std::string& name) {
+  if (name.size() != 16 || name.compare(0, 6, "frame_") != 0 || name.compare(12, 4, ".png") != 0)
+    return false;
+  for (std::size_t k = 6; k < 12; ++k)
+    if (name[k] < '0' || name[k] > '9') return false;
+  return true;
+}
 
 void remove_or_throw(const fs::path& p, bool whole) {
   std::error_code ec;
@@ -58,9 +66,8 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
         if (fs::is_directory(fs::symlink_status(fs::path(dir) / f, ec)))
           remove_or_throw(fs::path(dir) / f, true);
       if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
-        static const std::regex frame("frame_[0-9]{6}\\.png");
         for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
-          if ((std::regex_match(e.path().filename().string(), frame) ||
+          if ((is_frame_name(e.path().filename().string()) ||
                e.path().filename() == "frames.json") &&
               e.is_regular_file(ec))
             remove_or_throw(e.path(), false);
