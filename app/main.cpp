@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
       return sulci::run_command(run);
     }
     if (resume_cmd->parsed()) {
-      if (resume.frames_every < -1) {
-        std::fprintf(stderr, "sulci resume: --frames must be >= 0\n");
+      if (resume.frames_every < -1 || resume.steps < -1) {
+        std::fprintf(stderr, "sulci resume: --frames and --steps must be >= 0\n");
         return 2;
       }
       return sulci::resume_command(resume);

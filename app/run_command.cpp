@@ -34,6 +34,12 @@ void on_signal(int sig) {
 // The signals that end a run with a final checkpoint; exit code 128 + signal.
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 
+// From the first moment of a run or resume: a stop signal is noted and
+// acted on after the next step, with a final checkpoint.
+void catch_stop_signals() {
+  for (const int sig : kStopSignals) std::signal(sig, on_signal);
+}
+
 const char* signal_name(int sig) {
   switch (sig) {
     case SIGINT:
@@ -79,10 +85,10 @@ struct RunContext {
 int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
                 const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
-  // The handlers stay until the final files are written, so a second
-  // signal cannot cut that write short.
-  g_signal.store(0);
-  for (const int sig : kStopSignals) std::signal(sig, on_signal);
+  // The handlers (installed as the command starts, so a signal during
+  // set-up is not lost either) stay until the final files are written, so
+  // a second signal cannot cut that write short.
+  catch_stop_signals();
   const Scenario& scenario = sim.scenario();
   const auto& m = sim.mesh();
   if (!c.quiet)
@@ -285,6 +291,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
 }  // namespace
 
 int run_command(const RunOptions& o) {
+  catch_stop_signals();
   Scenario scenario;
   try {
     scenario = load_scenario_file(o.scenario_path);
@@ -318,6 +325,7 @@ int run_command(const RunOptions& o) {
 }
 
 int resume_command(const ResumeOptions& o) {
+  catch_stop_signals();
   const char* who = "sulci resume";
   if (!set_threads(o.threads, who)) return 2;
   Checkpoint c;
@@ -325,6 +333,10 @@ int resume_command(const ResumeOptions& o) {
   try {
     c = load_checkpoint(o.dir + "/state.ckpt");
     checkpointed = c.scenario;
+    if (o.steps >= 0 && o.steps < c.state.step)
+      throw ScenarioError("--steps " + std::to_string(o.steps) + " is below the step the run has " +
+                          "reached (" + std::to_string(c.state.step) + "); allowed: at least " +
+                          std::to_string(c.state.step));
     if (o.steps >= 0) apply_override(c.scenario, "run.steps=" + std::to_string(o.steps));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());

@@ -153,7 +153,7 @@ int collect_command(const CollectOptions& o) {
     const bool sound = !found || table.parse(results, INT64_MAX, &why);
     // The job's own word for how it ended (written by sulci run).
     std::string said;
-    if (rows.size() >= 2) {
+    if (rows.size() >= 2 || (o.stages && !found && fs::exists(out_dir + "energy.csv"))) {
       const auto words = read_whole_file(out_dir + "status.txt", &said)
                              ? lines_of(said)
                              : std::vector<std::string>{};

@@ -54,6 +54,9 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
 }
 
 bool read_whole_file(const std::string& path, std::string* bytes) {
+  // Regular files only: a FIFO or a device would block or never end.
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::ostringstream text;

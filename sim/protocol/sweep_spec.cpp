@@ -1,5 +1,6 @@
 #include "sim/protocol/sweep_spec.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -85,6 +86,13 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
       throw ScenarioError(origin + ": vary \"" + name + "\" must be a non-empty list of values");
     plan.varied.push_back(name);
     keys.push_back(split_keys(name));
+    // A key varied by two entries would take two values at once.
+    for (std::size_t d = 0; d + 1 < keys.size(); ++d)
+      for (const auto& k : keys.back())
+        if (std::find(keys[d].begin(), keys[d].end(), k) != keys[d].end())
+          throw ScenarioError(origin + ": \"" + k +
+                              "\" is varied twice; allowed: each key in one "
+                              "entry of \"vary\"");
     values.emplace_back(list.begin(), list.end());
     total *= list.size();
     if (total > kMaxSweepJobs)

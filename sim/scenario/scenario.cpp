@@ -60,6 +60,8 @@ void assign(ScenarioField& f, const json& j) {
     if (!j.is_number_integer()) fail(f, shown, "not an integer");
     const std::int64_t v = j.get<std::int64_t>();
     check_range(f, double(v), shown);
+    // Exactly, not through double: 2^53 + 1 is above a bound of 2^53.
+    if (v > std::int64_t(f.max) || v < std::int64_t(f.min)) fail(f, shown);
     **p = v;
   } else if (auto* d = std::get_if<double*>(&f.value)) {
     if (!j.is_number()) fail(f, shown, "not a number");
@@ -154,7 +156,7 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("mesh.ny", "nodes (rows for hex) along y (periodic, even)", &s.mesh.ny, 4, 4096),
       number("mesh.nz", "node layers through the thickness; h = (nz-1) a", &s.mesh.nz, 2, 1024),
       number("mesh.a", "lattice spacing (vertical; in-plane too unless a side is set)", &s.mesh.a,
-             0, 1e6, true),
+             1e-6, 1e6),
       number("mesh.side_x", "periodic box along x in units of h (0: nx a)", &s.mesh.side_x, 0, 1e4),
       number("mesh.side_y", "periodic box along y in units of h (0: ny a; hex: ny a sqrt(3)/2)",
              &s.mesh.side_y, 0, 1e4),
@@ -282,7 +284,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& origin)
   Scenario s;
   auto fields = scenario_fields(s);
   for (auto& [section, body] : root.items()) {
-    if (known_keys(fields, section).empty())
+    if (section.empty() || known_keys(fields, section).empty())
       throw ScenarioError(origin + ": unknown section \"" + section +
                           "\"; known sections: mesh, material, load, dynamics, perturbation, "
                           "contact, protocol, mold, run, output");
@@ -348,7 +350,14 @@ void apply_override(Scenario& s, const std::string& assignment) {
 void apply_overrides(Scenario& s, const std::vector<std::string>& assignments) {
   // Every value first, then the checks that span keys: the order of the
   // assignments never decides whether the whole is accepted.
-  for (const std::string& a : assignments) assign_override(s, a);
+  std::vector<std::string> keys;
+  for (const std::string& a : assignments) {
+    const std::string key = a.substr(0, a.find('='));
+    if (std::find(keys.begin(), keys.end(), key) != keys.end())
+      throw ScenarioError("--set " + key + " is given twice; allowed: each key once");
+    keys.push_back(key);
+    assign_override(s, a);
+  }
   validate(s);
 }
 

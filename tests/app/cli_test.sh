@@ -246,5 +246,18 @@ splice header && head -1 full/energy.csv > header/energy.csv
 expect_error 2 "does not match state.ckpt" "$sulci" resume header --steps 900
 check "a refused resume leaves the folder as it was" cmp -s full/energy.csv other/energy.csv
 
+# Cases from a hostile review: each refused with the key and the range.
+expect_error 2 "mesh.a" "$sulci" run small.json --out tiny_a --set mesh.a=5e-324
+echo '{"": {}, "run": {"steps": 10}}' > empty_section.json
+expect_error 2 "unknown section" "$sulci" run empty_section.json --out empty_section
+expect_error 2 "perturbation.seed" "$sulci" run small.json --out seed --set perturbation.seed=9007199254740993
+expect_error 2 "twice" "$sulci" run small.json --out twice --set mesh.nx=18 --set mesh.nx=20
+expect_error 2 "below the step" "$sulci" resume full --steps 100
+expect_error 2 "must be >= 0" "$sulci" resume full --steps -5
+splice fifo && rm fifo/state.ckpt && mkfifo fifo/state.ckpt
+expect_error 2 "cannot open" timeout 20 "$sulci" resume fifo
+echo '{"vary": {"material.K": [5, 6], "material.K,material.mu": [2, 3]}}' > twice_spec.json
+expect_error 2 "varied twice" "$sulci" sweep twice_spec.json --out twice_sweep
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
