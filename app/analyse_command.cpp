@@ -1,6 +1,7 @@
 #include "app/analyse_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -21,6 +22,12 @@ int analyse_command(const AnalyseOptions& o) {
     std::fprintf(stderr, "%s: --map-scale = %d is invalid: allowed 1 to 64\n", who, o.map_scale);
     return 2;
   }
+  // -1 (the default) is mid-box; a given value must be a finite one in the box.
+  if (!std::isfinite(o.profile_y) || (o.profile_y < 0 && o.profile_y != -1.0)) {
+    std::fprintf(stderr, "%s: --profile-y = %g is invalid: allowed 0 to the box's width in h\n",
+                 who, o.profile_y);
+    return 2;
+  }
   try {
     const Checkpoint c = load_checkpoint(o.checkpoint);
     Simulation sim(c.scenario);
@@ -28,6 +35,12 @@ int analyse_command(const AnalyseOptions& o) {
     const Diagnostics d = measure_state(sim);
     const TetMesh& m = sim.mesh();
     const double h = (m.nz - 1) * m.a;
+    if (o.profile_y * h > m.box_y) {
+      std::fprintf(stderr,
+                   "%s: --profile-y = %g is invalid: allowed 0 to %g (the box's width in h)\n", who,
+                   o.profile_y, m.box_y / h);
+      return 2;
+    }
     prepare_output_folder(
         o.out_dir, o.force,
         {{"analysis.json", "profile.csv", "energy_map.csv", "energy_map.png", "energy_depth.csv"},

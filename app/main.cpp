@@ -1,6 +1,7 @@
 // sulci: the headless command line of the surface-sulci simulator.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 
 #include "app/analyse_command.h"
 #include "app/export_command.h"
@@ -53,10 +54,12 @@ int main(int argc, char** argv) {
   CLI::App* resume_cmd = app.add_subcommand(
       "resume", "Continue an interrupted run from DIR/state.ckpt, appending to DIR/energy.csv");
   resume_cmd->add_option("dir", resume.dir, "Output folder of an earlier sulci run")->required();
-  resume_cmd->add_option("--steps", resume.steps, "New total run.steps (default: the scenario's)");
+  CLI::Option* resume_steps = resume_cmd->add_option(
+      "--steps", resume.steps, "New total run.steps (default: the scenario's)");
   resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)");
-  resume_cmd->add_option("--frames", resume.frames_every,
-                         "A frame every N steps (default: as the run drew them; 0: none)");
+  CLI::Option* resume_frames =
+      resume_cmd->add_option("--frames", resume.frames_every,
+                             "A frame every N steps (default: as the run drew them; 0: none)");
   resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
 
   std::string ckpt, png;
@@ -145,7 +148,9 @@ int main(int argc, char** argv) {
       return sulci::run_command(run);
     }
     if (resume_cmd->parsed()) {
-      if (resume.frames_every < -1 || resume.steps < -1) {
+      // -1 is how "not given" is held, never a value a user may give.
+      if ((resume_frames->count() && resume.frames_every < 0) ||
+          (resume_steps->count() && resume.steps < 0)) {
         std::fprintf(stderr, "sulci resume: --frames and --steps must be >= 0\n");
         return 2;
       }
@@ -186,6 +191,14 @@ int main(int argc, char** argv) {
   }
   try {
     return run_parsed();
+  } catch (const std::bad_alloc&) {
+    // Past the memory check (other programs took memory since): named as
+    // too large a problem, like the check's own refusal.
+    std::fprintf(stderr,
+                 "sulci: out of memory: the problem needs more memory than is available now; "
+                 "allowed: a mesh whose estimate (printed at the start of a run) fits in "
+                 "MemAvailable\n");
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sulci: unexpected error: %s\n", e.what());
     return 5;

@@ -2,11 +2,32 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "common/atomic_file.h"
 
 namespace sulci {
+
+std::int64_t frame_index_of(const std::string& name) {
+  // frame_ + 6 to 12 digits + .png, as printed by %06lld.
+  const std::size_t digits = name.size() - 10;
+  if (name.size() < 16 || name.size() > 22 || name.compare(0, 6, "frame_") != 0 ||
+      name.compare(name.size() - 4, 4, ".png") != 0)
+    return -1;
+  std::int64_t index = 0;
+  for (std::size_t k = 6; k < 6 + digits; ++k) {
+    if (name[k] < '0' || name[k] > '9') return -1;
+    index = index * 10 + (name[k] - '0');
+  }
+  return name == frame_file_name(index) ? index : -1;  // one name per index
+}
+
+std::string frame_file_name(std::int64_t index) {
+  char name[40];
+  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(index));
+  return name;
+}
 
 namespace fs = std::filesystem;
 
@@ -27,15 +48,6 @@ void remove_stale_temporaries(const std::string& dir, const FolderContents& cont
 }
 
 namespace {
-
-// frame_NNNNNN.png, the names of a run's frames.
-bool is_frame_name(const std::string& name) {
-  if (name.size() != 16 || name.compare(0, 6, "frame_") != 0 || name.compare(12, 4, ".png") != 0)
-    return false;
-  for (std::size_t k = 6; k < 12; ++k)
-    if (name[k] < '0' || name[k] > '9') return false;
-  return true;
-}
 
 void remove_or_throw(const fs::path& p, bool whole) {
   std::error_code ec;
@@ -67,7 +79,7 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
           remove_or_throw(fs::path(dir) / f, true);
       if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
         for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
-          if ((is_frame_name(e.path().filename().string()) ||
+          if ((frame_index_of(e.path().filename().string()) >= 0 ||
                e.path().filename() == "frames.json") &&
               e.is_regular_file(ec))
             remove_or_throw(e.path(), false);

@@ -3,6 +3,7 @@
 /// Preparing the folder a command writes into: created if missing, never
 /// silently overwritten, checked for writability before any work starts.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@ struct FolderContents {
   std::vector<std::string> folders;  ///< subfolders the command writes whole
   bool frames = false;               ///< frames/frame_NNNNNN.png and frames/frames.json
 };
+
+/// The index of a frame file's name (frame_NNNNNN.png, 6 to 12 digits), or
+/// -1 for any other name.
+std::int64_t frame_index_of(const std::string& name);
+
+/// The name of frame `index` (frame_NNNNNN.png, at least six digits).
+std::string frame_file_name(std::int64_t index);
 
 /// What `sulci run` writes.
 FolderContents run_folder_contents();

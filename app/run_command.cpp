@@ -14,7 +14,9 @@
 #include "app/frame_record.h"
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
+#include "app/run_records.h"
 #include "common/atomic_file.h"
+#include "common/png_image.h"
 #include "sim/analysis/sulcus_analysis.h"
 #include "sim/analysis/surface_snapshot_builder.h"
 #include "sim/dynamics/simulation.h"
@@ -62,7 +64,8 @@ std::string status_text(const Diagnostics& d) {
 
 bool set_threads(int threads, const char* who) {
   if (threads < 0 || threads > 1024) {
-    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024\n", who, threads);
+    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
+                 who, threads);
     return false;
   }
   if (threads > 0) omp_set_num_threads(threads);
@@ -83,7 +86,7 @@ struct RunContext {
 // energy.csv, protocol.csv and state.ckpt at the end (and the tables every
 // few seconds).
 int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
-                const RunContext& c) {
+                FrameLedger& ledger, const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
   // The handlers (installed as the command starts, so a signal during
   // set-up is not lost either) stay until the final files are written, so
@@ -114,15 +117,16 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   // Frame k shows step k * frames_every, so a resumed run numbers them as
   // the uninterrupted one; frames/frames.json keeps how they are drawn.
   auto write_frame = [&] {
-    char name[64];
     frame_index = sim.step_count() / c.frames_every;
-    std::snprintf(name, sizeof name, "/frames/frame_%06lld.png",
-                  static_cast<long long>(frame_index));
+    const std::string name = "/frames/" + frame_file_name(frame_index);
     try {
-      write_png(c.out_dir + name, frames->render(make_surface_snapshot(sim)));
+      const std::string png = encode_png(frames->render(make_surface_snapshot(sim)));
+      write_file_atomically(c.out_dir + name, png);
+      ledger.add(frame_index, png);
       FrameRecord record{c.frames_every, c.frame};
       record.options.frame_height = frames->framed_height();
-      write_file_atomically(c.out_dir + "/frames/frames.json", frame_record_json(record));
+      ledger.set_record(frame_record_json(record), c.frames_every);
+      write_file_atomically(c.out_dir + "/frames/frames.json", ledger.record_text());
     } catch (const std::exception& e) {  // an unwritable file or a frame GL cannot draw
       std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
     }
@@ -153,7 +157,10 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   auto write_checkpoint = [&]() {
     try {
       // The state is always a good one: faults roll back before they are kept.
-      save_checkpoint(ckpt_path, sim);
+      // With the fingerprints of the tables and frames as they stand, so
+      // resume can tell the run's own folder from an edited one.
+      save_checkpoint(ckpt_path, sim,
+                      run_records(log, staged ? &stages : nullptr, &ledger, sim.step_count()));
       return true;
     } catch (const OutputError& e) {
       std::fprintf(stderr, "\n%s: %s\n", c.who, e.what());
@@ -320,7 +327,8 @@ int run_command(const RunOptions& o) {
   EnergyLog log;
   StepTable stages(ProtocolRunner::csv_header());
   log.add(measure_state(*sim));
-  return execute_run(*sim, *protocol, log, stages,
+  FrameLedger ledger;
+  return execute_run(*sim, *protocol, log, stages, ledger,
                      {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
 }
 
@@ -352,7 +360,8 @@ int resume_command(const ResumeOptions& o) {
     return 2;
   }
   try {
-    const std::string ours = to_json(checkpointed), theirs = to_json(parse_scenario(json, "x"));
+    const std::string ours = to_json(checkpointed),
+                      theirs = to_json(parse_scenario(json, o.dir + "/scenario.json"));
     if (ours != theirs) {
       std::size_t at = 0;
       while (at < ours.size() && at < theirs.size() && ours[at] == theirs[at]) ++at;
@@ -364,7 +373,7 @@ int resume_command(const ResumeOptions& o) {
       return 2;
     }
   } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "%s: %s/scenario.json: %s\n", who, o.dir.c_str(), e.what());
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
   EnergyLog log;
@@ -385,7 +394,8 @@ int resume_command(const ResumeOptions& o) {
     return 2;
   }
   StepTable stages(ProtocolRunner::csv_header());
-  if (c.scenario.protocol.kind != ProtocolKind::kSteps) {
+  const bool staged = c.scenario.protocol.kind != ProtocolKind::kSteps;
+  if (staged) {
     std::string text;
     error = "cannot be read";
     if (!read_whole_file(o.dir + "/protocol.csv", &text) ||
@@ -417,20 +427,46 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: continuing %s from step %lld to %lld\n", who, o.dir.c_str(),
                  static_cast<long long>(c.state.step),
                  static_cast<long long>(c.scenario.run.steps));
-  // Frames go on as the run drew them, or as --frames asks.
+  // Frames go on as the run drew them, or stop with --frames 0; a run that
+  // drew none may start with --frames N.
   RunContext context{who, o.dir, o.quiet, 0, {}};
+  FrameLedger ledger;
   std::string record_text;
   if (read_whole_file(o.dir + "/frames/frames.json", &record_text)) {
     FrameRecord record;
-    if (!parse_frame_record(record_text, &record, &error)) {
+    if (!parse_frame_record(record_text, &record, &error) ||
+        !ledger.load(o.dir, record_text, record.every, c.state.step, &error)) {
       std::fprintf(stderr, "%s: %s/frames/frames.json %s\n", who, o.dir.c_str(), error.c_str());
       return 2;
     }
     context.frames_every = record.every;
     context.frame = record.options;
+    if (o.frames_every > 0 && o.frames_every != record.every) {
+      std::fprintf(stderr,
+                   "%s: --frames %lld differs from the run's frames, one every %lld steps "
+                   "(%s/frames/frames.json); allowed: %lld, or 0 to stop drawing them\n",
+                   who, static_cast<long long>(o.frames_every),
+                   static_cast<long long>(record.every), o.dir.c_str(),
+                   static_cast<long long>(record.every));
+      return 2;
+    }
   }
   if (o.frames_every >= 0) context.frames_every = o.frames_every;
-  return execute_run(*sim, *protocol, log, stages, context);
+  // The tables and frames must be the ones the checkpoint's run wrote, row
+  // for row and frame for frame (checkpoints of version 4 keep their digests).
+  if (c.has_records &&
+      !same_run_records(
+          c.records, run_records(log, staged ? &stages : nullptr, &ledger, c.state.step), &error)) {
+    std::fprintf(stderr, "%s: %s does not match state.ckpt: %s/%s\n", who, o.dir.c_str(),
+                 o.dir.c_str(), error.c_str());
+    return 2;
+  }
+  // The row a run adds where it reached run.steps, off the output cadence,
+  // is not one the longer run writes: drop it, so the folder ends as one run's.
+  if (c.scenario.run.steps > c.state.step && c.state.step % every != 0 &&
+      log.last_step() == c.state.step)
+    log.truncate_after(c.state.step - 1);
+  return execute_run(*sim, *protocol, log, stages, ledger, context);
 }
 
 }  // namespace sulci

@@ -88,7 +88,8 @@ int scan_command(const ScanOptions& o) {
     return 2;
   }
   if (o.threads < 0 || o.threads > 1024) {
-    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024\n", who, o.threads);
+    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
+                 who, o.threads);
     return 2;
   }
   if (o.threads > 0) omp_set_num_threads(o.threads);

@@ -72,6 +72,17 @@ int sweep_command(const SweepOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
+  // jobs.txt holds one job per line: a path with a line break (or another
+  // control character) would split a job in two.
+  std::error_code absolute_ec;
+  for (const unsigned char ch : fs::absolute(o.out_dir, absolute_ec).string())
+    if (ch < 0x20 || ch == 0x7f) {
+      std::fprintf(stderr,
+                   "%s: --out holds a control character (a line break or tab); jobs.txt has "
+                   "one job per line, so allowed are paths without them\n",
+                   who);
+      return 2;
+    }
   try {
     prepare_output_folder(o.out_dir, o.force,
                           {{"jobs.txt", "slurm.sbatch", "sweep.csv"}, {"jobs"}, false});

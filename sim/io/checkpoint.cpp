@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "common/atomic_file.h"
+#include "common/digest.h"
 
 namespace sulci {
 
@@ -13,12 +14,7 @@ namespace {
 constexpr char kMagic[8] = {'S', 'U', 'L', 'C', 'I', 'C', 'K', 'P'};
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 0x100000001b3ull;
-  }
-  return h;
+  return digest_bytes(std::string_view(data, n));
 }
 
 template <class T>
@@ -151,7 +147,10 @@ DynamicState get_state(Reader& r, unsigned version, const Scenario& scenario,
 }  // namespace
 
 std::string encode_checkpoint(const Scenario& scenario, const DynamicState& state,
-                              const DynamicState& last_good) {
+                              const DynamicState& last_good,
+                              const std::vector<RecordDigest>& records) {
+  if (records.size() > kMaxRecords)
+    throw CheckpointError("a checkpoint keeps at most " + std::to_string(kMaxRecords) + " records");
   // One buffer, sized first: a checkpoint of a large lattice costs its own
   // size once, not the copies of a growing string.
   const std::string json = to_json(scenario);
@@ -159,7 +158,8 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   const std::size_t arrays =
       (state.x.size() + state.v.size() + last_good.x.size() + last_good.v.size()) * sizeof(double);
   std::string out;
-  out.reserve(header + 8 + json.size() + 2 * fixed + 8 + arrays + 8);
+  out.reserve(header + 8 + json.size() + 2 * fixed + 8 + arrays + 8 +
+              records.size() * (24 + kMaxRecordName) + 8);
   out.append(kMagic, sizeof kMagic);
   put(out, std::uint32_t(kCheckpointVersion));
   put(out, std::uint32_t(0));
@@ -171,6 +171,18 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   // uninterrupted one would.
   put(out, std::uint64_t(last_good.x.empty() ? 0 : 1));
   if (!last_good.x.empty()) put_state(out, last_good);
+  // Version 4: what the files beside it held, so resume can tell an edited
+  // or spliced folder from the run's own.
+  put(out, std::uint64_t(records.size()));
+  for (const RecordDigest& record : records) {
+    if (record.name.empty() || record.name.size() > kMaxRecordName)
+      throw CheckpointError("a record name must have 1 to " + std::to_string(kMaxRecordName) +
+                            " bytes");
+    put(out, std::uint64_t(record.name.size()));
+    out += record.name;
+    put(out, record.count);
+    put(out, record.digest);
+  }
   const std::uint64_t size = out.size() - header;
   std::memcpy(out.data() + header - 8, &size, 8);
   put(out, fnv1a(out.data() + header, size));
@@ -215,12 +227,35 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& origin
                             std::to_string(c.last_good.step) + ") after its state (step " +
                             std::to_string(c.state.step) + ")");
   }
+  if (version >= 4) {
+    c.has_records = true;
+    const auto n = r.get<std::uint64_t>();
+    if (n > kMaxRecords)
+      throw CheckpointError(origin + " holds " + std::to_string(n) + " records; at most " +
+                            std::to_string(kMaxRecords) + " are written");
+    for (std::uint64_t i = 0; i < n; ++i) {
+      RecordDigest record;
+      const auto length = r.get<std::uint64_t>();
+      if (length == 0 || length > kMaxRecordName)
+        throw CheckpointError(origin + " holds a record name of " + std::to_string(length) +
+                              " bytes; allowed 1 to " + std::to_string(kMaxRecordName));
+      record.name = r.text(length);
+      for (const RecordDigest& seen : c.records)
+        if (seen.name == record.name)
+          throw CheckpointError(origin + " holds the record \"" + record.name + "\" twice");
+      record.count = r.get<std::uint64_t>();
+      record.digest = r.get<std::uint64_t>();
+      c.records.push_back(record);
+    }
+  }
   if (!r.at_end()) throw CheckpointError(origin + ": checkpoint payload has unread bytes");
   return c;
 }
 
-void save_checkpoint(const std::string& path, const Simulation& sim) {
-  write_file_atomically(path, encode_checkpoint(sim.scenario(), sim.state(), sim.last_good()));
+void save_checkpoint(const std::string& path, const Simulation& sim,
+                     const std::vector<RecordDigest>& records) {
+  write_file_atomically(path,
+                        encode_checkpoint(sim.scenario(), sim.state(), sim.last_good(), records));
 }
 
 Checkpoint load_checkpoint(const std::string& path) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "common/atomic_file.h"
+#include "common/digest.h"
 
 namespace sulci {
 
@@ -12,6 +13,12 @@ std::string StepTable::text() const {
   std::string out = header_ + "\n";
   for (const auto& r : rows_) out += r + "\n";
   return out;
+}
+
+std::uint64_t StepTable::digest() const {
+  std::uint64_t h = kDigestStart;
+  for (const auto& r : rows_) h = digest_bytes("\n", digest_bytes(r, h));
+  return h;
 }
 
 void StepTable::truncate_after(std::int64_t step) {

@@ -23,6 +23,8 @@ class StepTable {
   const std::vector<std::string>& rows() const { return rows_; }
   /// Drop the rows taken after `step` (a rollback went back before them).
   void truncate_after(std::int64_t step);
+  /// The digest of the rows (each with its end of line), for checkpoints.
+  std::uint64_t digest() const;
   /// The whole file's text.
   std::string text() const;
   /// Keep the rows of an existing file up to and including `up_to_step`.

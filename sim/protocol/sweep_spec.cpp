@@ -55,7 +55,8 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
   }
   auto apply = [&](Scenario& s, const std::string& key, const ordered_json& v) {
     try {
-      assign_override(s, key + "=" + assignment_text(v));
+      // Typed as in a scenario file: "60" is not the number 60.
+      assign_json_value(s, key, v.dump());
     } catch (const ScenarioError& e) {
       throw ScenarioError(origin + ": " + e.what());
     }

@@ -342,6 +342,19 @@ void assign_override(Scenario& s, const std::string& assignment) {
   assign(*f, value);
 }
 
+void assign_json_value(Scenario& s, const std::string& key, const std::string& json_value) {
+  auto fields = scenario_fields(s);
+  ScenarioField* f = find_field(fields, key);
+  if (!f) throw ScenarioError("unknown key \"" + key + "\"; known keys: " + known_keys(fields, ""));
+  json value;
+  try {
+    value = json::parse(json_value);
+  } catch (const json::exception&) {
+    fail(*f, json_value, "not a JSON value");
+  }
+  assign(*f, value);
+}
+
 void apply_override(Scenario& s, const std::string& assignment) {
   assign_override(s, assignment);
   validate(s);

@@ -156,6 +156,10 @@ Scenario load_scenario_file(const std::string& path);
 /// range but not the checks that span keys (see validate()).
 void assign_override(Scenario& s, const std::string& assignment);
 
+/// Set one key from a JSON value's text, of the type a scenario file must
+/// hold there ("60" is not the number 60); range checked, not validated.
+void assign_json_value(Scenario& s, const std::string& key, const std::string& json_value);
+
 /// Apply "section.key=value" and validate the whole scenario.
 void apply_override(Scenario& s, const std::string& assignment);
 

@@ -72,6 +72,7 @@ last_step=$(tail -1 ramp_full/protocol.csv | cut -d, -f1)
 "$sulci" resume ramp_part --quiet --steps 100000
 check "a ramp resumed mid-way writes the same protocol.csv" cmp -s ramp_full/protocol.csv ramp_part/protocol.csv
 check "a ramp resumed mid-way ends in the same state" cmp -s ramp_full/state.ckpt ramp_part/state.ckpt
+check "a ramp resumed mid-way writes the same energy.csv" cmp -s ramp_full/energy.csv ramp_part/energy.csv
 expect_error 2 "the ramp goes nowhere" "$sulci" run ramp.json --out bad_ramp --set protocol.target=0.8
 expect_error 2 "protocol.turn < load.lambda_x" "$sulci" run ramp.json --out bad_cycle --set protocol.kind=cycle \
   --set protocol.turn=0.9
@@ -245,6 +246,26 @@ expect_error 2 "not a finite number" "$sulci" resume edited --steps 900
 splice header && head -1 full/energy.csv > header/energy.csv
 expect_error 2 "does not match state.ckpt" "$sulci" resume header --steps 900
 check "a refused resume leaves the folder as it was" cmp -s full/energy.csv other/energy.csv
+# Rows that still parse, but are not the run's own: the checkpoint's digest
+# of its tables finds an edited digit and a deleted middle row.
+splice digit && sed -i '3s/,0\.\([0-9]\)/,0.\19/' digit/energy.csv
+check "the digit edit changed the file" sh -c '! cmp -s full/energy.csv digit/energy.csv'
+expect_error 2 "were edited or replaced" "$sulci" resume digit --steps 900
+splice middle && sed -i '5d' middle/energy.csv
+expect_error 2 "energy.csv holds 12 rows" "$sulci" resume middle --steps 900
+# ... and so does the frame ledger: a frame deleted, replaced by another,
+# frames.json edited or deleted, and a --frames that would renumber them.
+frames_splice() { rm -rf "$1" && cp -r frames_full "$1"; }
+frames_splice frame_gone && rm frame_gone/frames/frame_000002.png
+expect_error 2 "frames holds 6 frames" "$sulci" resume frame_gone --steps 400
+frames_splice frame_swapped && cp frame_swapped/frames/frame_000000.png frame_swapped/frames/frame_000003.png
+expect_error 2 "frames differs" "$sulci" resume frame_swapped --steps 400
+frames_splice record_edited && sed -i 's/96/97/' record_edited/frames/frames.json
+expect_error 2 "frames differs" "$sulci" resume record_edited --steps 400
+frames_splice record_gone && rm record_gone/frames/frames.json
+expect_error 2 "frames.json is missing" "$sulci" resume record_gone --steps 400
+frames_splice renumber
+expect_error 2 "allowed: 50, or 0" "$sulci" resume renumber --steps 400 --frames 20
 
 # Cases from a hostile review: each refused with the key and the range.
 expect_error 2 "mesh.a" "$sulci" run small.json --out tiny_a --set mesh.a=5e-324
@@ -258,6 +279,17 @@ splice fifo && rm fifo/state.ckpt && mkfifo fifo/state.ckpt
 expect_error 2 "cannot open" timeout 20 "$sulci" resume fifo
 echo '{"vary": {"material.K": [5, 6], "material.K,material.mu": [2, 3]}}' > twice_spec.json
 expect_error 2 "varied twice" "$sulci" sweep twice_spec.json --out twice_sweep
+
+# Values of the key's own type in a sweep spec, paths fit for jobs.txt,
+# and "not given" never a value a user may give.
+echo '{"set": {"run.steps": "60"}, "vary": {"material.K": [5, 6]}}' > string_int.json
+expect_error 2 'run.steps = "60" is invalid: not an integer' "$sulci" sweep string_int.json --out string_int
+echo '{"vary": {"material.K": [5, 6]}}' > spec_ok.json
+expect_error 2 "control character" "$sulci" sweep spec_ok.json --out "$(printf 'line\nbreak')"
+check "a refused sweep --out creates no folder" test ! -e "$(printf 'line\nbreak')"
+expect_error 2 "must be >= 0" "$sulci" resume full --frames -1
+expect_error 2 "--profile-y = nan is invalid" "$sulci" analyse full/state.ckpt --out prof --profile-y nan
+expect_error 2 "or 0 for all cores" "$sulci" run small.json --out th --threads -3
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

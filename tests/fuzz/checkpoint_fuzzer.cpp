@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!c.last_good.x.empty() &&
       (c.last_good.x.size() != 3 * nodes || c.last_good.step > c.state.step))
     std::abort();
-  const std::string again = sulci::encode_checkpoint(c.scenario, c.state, c.last_good);
+  const std::string again = sulci::encode_checkpoint(c.scenario, c.state, c.last_good, c.records);
   const sulci::Checkpoint d = sulci::decode_checkpoint(again, "again");
-  if (sulci::encode_checkpoint(d.scenario, d.state, d.last_good) != again) std::abort();
+  if (sulci::encode_checkpoint(d.scenario, d.state, d.last_good, d.records) != again) std::abort();
   return 0;
 }

@@ -124,6 +124,25 @@ TEST_F(CheckpointTest, TheRollbackTargetRoundTrips) {
   EXPECT_TRUE(decode_checkpoint(bytes, "test.ckpt").last_good.x.empty());
 }
 
+// The fingerprints of the files beside a checkpoint come back as written,
+// and a record named twice, or a name no writer makes, is refused.
+TEST_F(CheckpointTest, RecordsOfTheFilesBesideItRoundTrip) {
+  const std::vector<RecordDigest> records{{"energy.csv", 13, 0x1234567890abcdefull},
+                                          {"frames", 7, 42}};
+  const Checkpoint c =
+      decode_checkpoint(encode_checkpoint(sim.scenario(), sim.state(), {}, records), "test.ckpt");
+  EXPECT_TRUE(c.has_records);
+  EXPECT_EQ(c.records, records);
+  EXPECT_TRUE(decode_checkpoint(bytes, "test.ckpt").records.empty());
+  const std::vector<RecordDigest> twice{{"energy.csv", 1, 2}, {"energy.csv", 3, 4}};
+  EXPECT_NE(expect_refused(encode_checkpoint(sim.scenario(), sim.state(), {}, twice)).find("twice"),
+            std::string::npos);
+  EXPECT_THROW(encode_checkpoint(sim.scenario(), sim.state(), {}, {{"", 1, 2}}), CheckpointError);
+  EXPECT_THROW(encode_checkpoint(sim.scenario(), sim.state(), {},
+                                 std::vector<RecordDigest>(kMaxRecords + 1, {"a", 1, 2})),
+               CheckpointError);
+}
+
 TEST_F(CheckpointTest, FileRoundTripAndMissingFile) {
   const std::string path = ::testing::TempDir() + "/sulci_ckpt_test.ckpt";
   save_checkpoint(path, sim);
