@@ -38,7 +38,6 @@ Scenario interactive_scenario() {
   s.mesh.nx = s.mesh.ny = 64;
   s.mesh.nz = 9;
   s.perturbation.amplitude = 1e-2;
-  s.dynamics.kernel = ForceKernel::kAuto;  // the fast force pass wherever it applies
   return s;
 }
 
@@ -169,8 +168,6 @@ int run_gui(const GuiOptions& o) {
     };
     auto load_preset = [&](const Preset& p) {
       edit = p.scenario;
-      if (edit.dynamics.kernel == ForceKernel::kReference)
-        edit.dynamics.kernel = ForceKernel::kAuto;
       worker->commands().push(ApplyScenario{edit});
       push_stretch(edit.load.lambda_x, edit.load.lambda_y);
       worker->commands().push(ResetSimulation{});

@@ -120,7 +120,7 @@ double Simulation::reference_energy() const {
 }
 
 void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step) {
-  if (for_step && fast_ && !tally) {
+  if (for_step && steps_use_fast_pass() && !tally) {
     last_inverted_ = fast_->set_forces(state_.x.data(), force_.data());  // every node: no clearing
   } else {
     std::fill(force_.begin(), force_.end(), 0.0);
@@ -151,6 +151,22 @@ void Simulation::set_mold_depth(double fraction) {
 void Simulation::release_mold() {
   mold_.reset();
   state_.mold_pressed = false;
+}
+
+double Simulation::fast_force_error() {
+  if (!fast_) return 0.0;
+  std::vector<double> reference(force_.size(), 0.0), fast(force_.size(), 0.0);
+  add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(), reference.data(),
+                     nullptr, &batch_energy_);
+  fast_->set_forces(state_.x.data(), fast.data());
+  double worst2 = 0.0;
+  for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < fast.size(); n += 3) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+      d2 += (fast[n + k] - reference[n + k]) * (fast[n + k] - reference[n + k]);
+    worst2 = std::max(worst2, d2);
+  }
+  return std::sqrt(worst2);
 }
 
 const std::vector<double>& Simulation::evaluate_forces() {

@@ -52,7 +52,10 @@ struct DynamicState {
   std::int64_t protocol_stage = 0;
   std::int64_t protocol_stage_steps = 0;
   bool mold_pressed = false;
-  double mold_depth = 1.0;   ///< fraction of mold.depth the ridges are lowered to
+  double mold_depth = 1.0;  ///< fraction of mold.depth the ridges are lowered to
+  /// The stage's tolerance lies below the fast pass's force error: its steps
+  /// use the reference pass (set by the protocol, cleared at each stage).
+  bool precise_forces = false;
   std::vector<double> x, v;  ///< positions and velocities, xyz interleaved
 };
 
@@ -172,6 +175,16 @@ class Simulation {
   /// Whether the steps use the fast cube kernel (dynamics.kernel "fast",
   /// or "auto" on a rect mesh without viscosity).
   bool uses_fast_kernel() const { return fast_ != nullptr; }
+  /// Whether the steps now use the fast pass (it applies, and the state
+  /// does not ask for the reference one).
+  bool steps_use_fast_pass() const { return fast_ && !state_.precise_forces; }
+  /// Steps with the reference pass (on) or the scenario's choice (off).
+  void set_precise_forces(bool on) { state_.precise_forces = on; }
+  /// The largest difference, over the free nodes, between the fast pass's
+  /// and the reference pass's elastic force on a node in the current state
+  /// (0 without the fast pass). Serial in node order: the same bits on any
+  /// thread count.
+  double fast_force_error();
   /// The contact model, or null when contact is disabled.
   const ContactModel* contact() const { return contact_.get(); }
 

@@ -77,6 +77,7 @@ void put_state(std::string& payload, const DynamicState& state) {
   put(payload, std::int64_t(state.protocol_stage_steps));
   put(payload, std::int64_t(state.mold_pressed ? 1 : 0));
   put(payload, state.mold_depth);
+  put(payload, std::int64_t(state.precise_forces ? 1 : 0));
   put(payload, std::uint64_t(state.x.size()));
   payload.append(reinterpret_cast<const char*>(state.x.data()), state.x.size() * sizeof(double));
   payload.append(reinterpret_cast<const char*>(state.v.data()), state.v.size() * sizeof(double));
@@ -113,6 +114,13 @@ DynamicState get_state(Reader& r, unsigned version, const Scenario& scenario,
     st.mold_depth = r.get<double>();
     if (!(st.mold_depth >= 0.0 && st.mold_depth <= 1.0))
       throw CheckpointError(origin + " holds an invalid mold depth");
+  }
+  // Version 4 added whether a stage asked for the reference pass.
+  if (version >= 4) {
+    const auto precise = r.get<std::int64_t>();
+    if (precise != 0 && precise != 1)
+      throw CheckpointError(origin + " holds an invalid force-pass flag");
+    st.precise_forces = precise == 1;
   }
   if (!(st.dt_scale > 0.0 && st.dt_scale <= 1.0))
     throw CheckpointError(origin + " holds an invalid time-step scale " +
@@ -154,7 +162,7 @@ std::string encode_checkpoint(const Scenario& scenario, const DynamicState& stat
   // One buffer, sized first: a checkpoint of a large lattice costs its own
   // size once, not the copies of a growing string.
   const std::string json = to_json(scenario);
-  constexpr std::size_t header = sizeof kMagic + 4 + 4 + 8, fixed = 14 * 8;
+  constexpr std::size_t header = sizeof kMagic + 4 + 4 + 8, fixed = 15 * 8;
   const std::size_t arrays =
       (state.x.size() + state.v.size() + last_good.x.size() + last_good.v.size()) * sizeof(double);
   std::string out;

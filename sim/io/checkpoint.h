@@ -9,7 +9,8 @@
 /// FIRE state, the protocol's stage, steps in it and mold flag (version 2), then positions and
 /// velocities as float64; then (version 3) a u64 flag and, when it is 1,
 /// the last good state (the rollback target) in the same layout; then
-/// (version 4) a u64 count and, for each file written beside the
+/// (version 4, which also adds a force-pass flag after the mold depth of
+/// each state) a u64 count and, for each file written beside the
 /// checkpoint, a u64 name length, the name, a u64 count of its rows (or
 /// frames) and a u64 digest of them. Every number is checked on reading:
 /// finite, in range, and the mesh's size.

@@ -109,6 +109,7 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
 
 void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
   sim.set_protocol_progress(stage, 0);
+  sim.set_precise_forces(false);  // each stage starts on the scenario's pass
   if (stage >= std::int64_t(stages_.size())) {
     if (sim.mold()) sim.release_mold();
     return;
@@ -140,8 +141,22 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   if (s.mold)
     sim.set_mold_depth(
         std::min(1.0, 2.0 * double(steps) / double(std::max<std::int64_t>(1, s.cap))));
-  const bool relaxed =
-      !s.fixed && s.tolerance > 0.0 && residual < s.tolerance && steps >= s.min_steps;
+  // One definition of relaxed, the one protocol.csv reports: the largest
+  // nodal force of the state now, in double precision. The step's own
+  // residual (of the state before it, and single precision with the fast
+  // pass) only says when to check; with the fast pass the check (a
+  // reference force pass) runs every kConfirmEvery steps of the stage, so
+  // its cost stays small and its moments follow from the state alone.
+  const bool relaxing = !s.fixed && s.tolerance > 0.0;
+  // A tolerance the fast pass's own force error cannot resolve hands the
+  // stage to the reference pass; the error is measured as the stage starts
+  // and every kErrorCheckEvery steps (it grows as sulci form).
+  if (relaxing && sim.steps_use_fast_pass() && (steps - 1) % kErrorCheckEvery == 0 &&
+      sim.fast_force_error() > kErrorShare * s.tolerance)
+    sim.set_precise_forces(true);
+  const bool candidate = relaxing && residual <= s.tolerance && steps >= s.min_steps &&
+                         (!sim.steps_use_fast_pass() || steps % kConfirmEvery == 0);
+  const bool relaxed = candidate && sim.diagnostics().residual <= s.tolerance;
   if (!relaxed && steps < s.cap) return false;
   ProtocolPoint p;
   p.stage = stage;

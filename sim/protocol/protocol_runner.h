@@ -57,6 +57,15 @@ class ProtocolRunner {
   /// stage starts from the current state (a protocol begun in the window).
   enum class Start { kResume, kNow };
 
+  /// With the fast force pass, a stage's relaxation is checked in double
+  /// precision at most every this many of its steps.
+  static constexpr std::int64_t kConfirmEvery = 16;
+  /// How often a stage measures the fast pass's force error, and the share
+  /// of its tolerance that error may take before the stage switches to the
+  /// reference pass.
+  static constexpr std::int64_t kErrorCheckEvery = 256;
+  static constexpr double kErrorShare = 0.25;
+
   /// Runs sim.scenario()'s protocol.
   explicit ProtocolRunner(Simulation& sim, Start start = Start::kResume);
 

@@ -49,8 +49,9 @@ struct DynamicsSpec {
   Integrator integrator = Integrator::kDamped;  ///< the supplement's damped dynamics, or FIRE 2.0
   /// "reference": the double-precision element loop; "fast": the
   /// single-precision cube kernel for the steps (rect mesh, eta = 0);
-  /// "auto": "fast" where it applies, else "reference" (the window's choice).
-  ForceKernel kernel = ForceKernel::kReference;
+  /// "auto" (the default): "fast" where it applies, else "reference". The
+  /// reference pass is for checking the fast one.
+  ForceKernel kernel = ForceKernel::kAuto;
   double dt_factor = 1.0;  ///< dt = dt_factor * 0.1 a / sqrt(K)
   double gamma = 1.0;      ///< damping gamma in units of the node mass m = a^3 (per unit time)
 };

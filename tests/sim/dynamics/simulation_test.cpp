@@ -52,8 +52,12 @@ TEST(Simulation, HomogeneousStateIsInEquilibriumWithTheAnalyticEnergy) {
     }
 }
 
+// Residuals of 1e-8 are below the fast pass's single-precision force error
+// (about 1e-5): these integrator tests step with the reference pass, as a
+// protocol stage does by itself at such a tolerance (ProtocolRunner tests).
 TEST(Simulation, LayerReleasedFromNonEquilibriumRelaxesToReferenceEnergy) {
   Scenario s = small_layer(8, 8, 5, 0.8, 0.2);
+  s.dynamics.kernel = ForceKernel::kReference;
   Simulation sim(s);
   // Start away from equilibrium: the whole layer too thick, the surface rough.
   DynamicState st = sim.state();
@@ -85,71 +89,87 @@ std::vector<double> run_from(const Scenario& s, const DynamicState& start, int s
   return sim.state().x;
 }
 
+// The symmetry holds to round-off: double precision in the reference pass,
+// single precision in the fast one (the default).
+struct KernelBound {
+  ForceKernel kernel;
+  double bound;
+};
+constexpr KernelBound kKernelBounds[] = {{ForceKernel::kReference, 1e-10},
+                                         {ForceKernel::kFast, 1e-5}};
+
 TEST(Simulation, PerturbationShiftedByWholeCellsGivesTheShiftedResult) {
-  const int nx = 8, ny = 6, nz = 4, si = 2, sj = 4;  // an even shift maps the split onto itself
-  const Scenario s = small_layer(nx, ny, nz, 0.6, 0.05);
-  Simulation a(s);
-  const DynamicState sa = a.state();
-  DynamicState sb = sa;
-  const TetMesh& m = a.mesh();
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int from = m.node_index((i - si + nx) % nx, (j - sj + ny) % ny, k);
-        const int to = m.node_index(i, j, k);
-        sb.x[3 * to + 0] = sa.x[3 * from + 0] + si - (i < si ? m.box_x : 0.0);
-        sb.x[3 * to + 1] = sa.x[3 * from + 1] + sj - (j < sj ? m.box_y : 0.0);
-        sb.x[3 * to + 2] = sa.x[3 * from + 2];
-      }
-  const auto xa = run_from(s, sa, 300), xb = run_from(s, sb, 300);
-  double worst = 0.0, moved = 0.0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const int from = m.node_index((i - si + nx) % nx, (j - sj + ny) % ny, k);
-        const int to = m.node_index(i, j, k);
-        worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
-        worst =
-            std::max(worst, std::abs(xb[3 * to] - (xa[3 * from] + si - (i < si ? m.box_x : 0.0))));
-        moved = std::max(moved, std::abs(xa[3 * from + 2] - sa.x[3 * from + 2]));
-      }
-  EXPECT_GT(moved, 1e-4) << "the layer must have moved for the test to mean anything";
-  EXPECT_LT(worst, 1e-10);
+  for (const KernelBound kb : kKernelBounds) {
+    const int nx = 8, ny = 6, nz = 4, si = 2, sj = 4;  // an even shift maps the split onto itself
+    Scenario s = small_layer(nx, ny, nz, 0.6, 0.05);
+    s.dynamics.kernel = kb.kernel;
+    Simulation a(s);
+    const DynamicState sa = a.state();
+    DynamicState sb = sa;
+    const TetMesh& m = a.mesh();
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const int from = m.node_index((i - si + nx) % nx, (j - sj + ny) % ny, k);
+          const int to = m.node_index(i, j, k);
+          sb.x[3 * to + 0] = sa.x[3 * from + 0] + si - (i < si ? m.box_x : 0.0);
+          sb.x[3 * to + 1] = sa.x[3 * from + 1] + sj - (j < sj ? m.box_y : 0.0);
+          sb.x[3 * to + 2] = sa.x[3 * from + 2];
+        }
+    const auto xa = run_from(s, sa, 300), xb = run_from(s, sb, 300);
+    double worst = 0.0, moved = 0.0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const int from = m.node_index((i - si + nx) % nx, (j - sj + ny) % ny, k);
+          const int to = m.node_index(i, j, k);
+          worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
+          worst = std::max(worst,
+                           std::abs(xb[3 * to] - (xa[3 * from] + si - (i < si ? m.box_x : 0.0))));
+          moved = std::max(moved, std::abs(xa[3 * from + 2] - sa.x[3 * from + 2]));
+        }
+    EXPECT_GT(moved, 1e-4) << "the layer must have moved for the test to mean anything";
+    EXPECT_LT(worst, kb.bound) << mode_name(kb.kernel);
+  }
 }
 
 TEST(Simulation, MirroredPerturbationGivesTheMirroredResult) {
-  const int nx = 8, ny = 6, nz = 4;
-  const Scenario s = small_layer(nx, ny, nz, 0.6, 0.05);
-  Simulation a(s);
-  const TetMesh& m = a.mesh();
-  const DynamicState sa = a.state();
-  for (int axis = 0; axis < 2; ++axis) {
-    const int n_axis = axis == 0 ? nx : ny;
-    const double box = axis == 0 ? m.box_x : m.box_y;
-    auto mirror = [&](int i, int j, int k) {
-      return axis == 0 ? m.node_index((nx - i) % nx, j, k) : m.node_index(i, (ny - j) % ny, k);
-    };
-    DynamicState sb = sa;
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const int from = m.node_index(i, j, k), to = mirror(i, j, k);
-          const int c = axis == 0 ? i : j;
-          for (int d = 0; d < 3; ++d) sb.x[3 * to + d] = sa.x[3 * from + d];
-          sb.x[3 * to + axis] = (c == 0 ? 0.0 : box) - sa.x[3 * from + axis];
-        }
-    const auto xa = run_from(s, sa, 300), xb = run_from(s, sb, 300);
-    double worst = 0.0;
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const int from = m.node_index(i, j, k), to = mirror(i, j, k);
-          const int c = axis == 0 ? i : j;
-          worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
-          worst = std::max(
-              worst, std::abs(xb[3 * to + axis] - ((c == 0 ? 0.0 : box) - xa[3 * from + axis])));
-        }
-    EXPECT_LT(worst, 1e-10) << "axis " << axis << " (n = " << n_axis << ")";
+  for (const KernelBound kb : kKernelBounds) {
+    const int nx = 8, ny = 6, nz = 4;
+    Scenario s = small_layer(nx, ny, nz, 0.6, 0.05);
+    s.dynamics.kernel = kb.kernel;
+    Simulation a(s);
+    const TetMesh& m = a.mesh();
+    const DynamicState sa = a.state();
+    for (int axis = 0; axis < 2; ++axis) {
+      const int n_axis = axis == 0 ? nx : ny;
+      const double box = axis == 0 ? m.box_x : m.box_y;
+      auto mirror = [&](int i, int j, int k) {
+        return axis == 0 ? m.node_index((nx - i) % nx, j, k) : m.node_index(i, (ny - j) % ny, k);
+      };
+      DynamicState sb = sa;
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            const int from = m.node_index(i, j, k), to = mirror(i, j, k);
+            const int c = axis == 0 ? i : j;
+            for (int d = 0; d < 3; ++d) sb.x[3 * to + d] = sa.x[3 * from + d];
+            sb.x[3 * to + axis] = (c == 0 ? 0.0 : box) - sa.x[3 * from + axis];
+          }
+      const auto xa = run_from(s, sa, 300), xb = run_from(s, sb, 300);
+      double worst = 0.0;
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            const int from = m.node_index(i, j, k), to = mirror(i, j, k);
+            const int c = axis == 0 ? i : j;
+            worst = std::max(worst, std::abs(xb[3 * to + 2] - xa[3 * from + 2]));
+            worst = std::max(
+                worst, std::abs(xb[3 * to + axis] - ((c == 0 ? 0.0 : box) - xa[3 * from + axis])));
+          }
+      EXPECT_LT(worst, kb.bound) << mode_name(kb.kernel) << " axis " << axis << " (n = " << n_axis
+                                 << ")";
+    }
   }
 }
 
@@ -336,6 +356,7 @@ namespace {
 std::pair<std::int64_t, double> steps_to_relax(Integrator integrator, double tol) {
   Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
   s.dynamics.integrator = integrator;
+  s.dynamics.kernel = ForceKernel::kReference;  // a tolerance below the fast pass's error
   Simulation sim(s);
   DynamicState st = sim.state();
   for (std::size_t n = 0; n < st.x.size(); n += 3) st.x[n + 2] *= 1.1;

@@ -98,6 +98,35 @@ TEST(ProtocolStages, RampsOfTooManyStagesAreRefusedBeforeAnyIsBuilt) {
   EXPECT_EQ(protocol_stages(ramp_scenario(0.54, 0.75, 0.21 / 1000, 1.0)).size(), 1001u);
 }
 
+// One definition of relaxed: a stage ends relaxed exactly when the
+// double-precision residual it reports is within its tolerance. On the
+// default fast pass, a tolerance its force error resolves keeps the stage on
+// the fast pass; one it cannot resolve hands the stage to the reference pass.
+TEST(ProtocolRunner, RelaxedMeansTheReportedDoubleResidualIsWithinTheTolerance) {
+  for (const double tol : {1e-3, 1e-7}) {
+    Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.2);
+    ASSERT_EQ(s.dynamics.kernel, ForceKernel::kAuto) << "the default is the fast pass";
+    s.protocol.kind = ProtocolKind::kRelax;
+    s.protocol.tolerance = tol;
+    s.protocol.max_steps = 40000;
+    s.run.steps = 1000000;
+    Simulation sim(s);
+    ASSERT_TRUE(sim.uses_fast_kernel());
+    ProtocolRunner p(sim);
+    bool switched = false;
+    while (!p.done(sim)) {
+      p.after_step(sim, sim.advance(1));
+      switched = switched || sim.state().precise_forces;
+    }
+    ASSERT_EQ(p.points().size(), 1u);
+    const ProtocolPoint& pt = p.points()[0];
+    EXPECT_TRUE(pt.relaxed) << tol;
+    EXPECT_LE(pt.state.residual, tol);
+    EXPECT_LT(pt.steps, 40000);
+    EXPECT_EQ(switched, tol < 1e-4) << "tolerance " << tol;
+  }
+}
+
 TEST(ProtocolRunner, RampRelaxesAFlatLayerAboveTheBiotPointAtEachIncrement) {
   Simulation sim(ramp_scenario(0.8, 0.7, 0.02, 0.5));
   ProtocolRunner p(sim);
