@@ -53,7 +53,7 @@ elif [ "$mode" = run ]; then
   fi
   out="out/default-$(date +%Y%m%d-%H%M%S)"
   echo "setup: no display for the window; running assets/scenarios/default.json headless into $out/"
-  echo "setup: (a frame every 500 steps; about 4 minutes on 2 cores)"
+  echo "setup: (a frame every 500 steps; about 30 seconds on 2 cores)"
   ./build/release/app/sulci run assets/scenarios/default.json --out "$out" --frames 500
   echo "setup: the last frame is $(ls "$out"/frames/*.png | tail -n 1)"
 elif [ "$mode" = test ]; then

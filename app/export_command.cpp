@@ -10,6 +10,8 @@ namespace sulci {
 
 int export_command(const std::string& checkpoint, const std::string& vtu_path) {
   try {
+    // Not over the checkpoint itself, nor any other file that is not a VTU.
+    check_replaceable(vtu_path, "<?xml version=\"1.0\"?>\n<VTKFile", "a VTK file");
     const Checkpoint c = load_checkpoint(checkpoint);
     Simulation sim(c.scenario);
     sim.restore(c.state);

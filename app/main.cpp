@@ -1,5 +1,6 @@
 // sulci: the headless command line of the surface-sulci simulator.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <new>
 
@@ -13,6 +14,8 @@
 #include "app/scan_command.h"
 #include "app/sweep_command.h"
 #include "sim/scenario/scenario.h"
+
+constexpr std::int64_t kMaxFramesEvery = 1000000000000;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -140,18 +143,23 @@ int main(int argc, char** argv) {
   auto run_parsed = [&]() -> int {
     std::string error;
     if (run_cmd->parsed()) {
-      if (run.frames_every < 0 || !run_frames.resolve(&run.frame, &error)) {
-        std::fprintf(stderr, "sulci run: %s\n",
-                     error.empty() ? "--frames must be >= 0" : error.c_str());
+      // Steps between frames: as many as run.steps may hold, at most.
+      if (run.frames_every < 0 || run.frames_every > kMaxFramesEvery ||
+          !run_frames.resolve(&run.frame, &error)) {
+        std::fprintf(
+            stderr, "sulci run: %s\n",
+            error.empty() ? "--frames is invalid: allowed 0 (none) to 1e12 steps" : error.c_str());
         return 2;
       }
       return sulci::run_command(run);
     }
     if (resume_cmd->parsed()) {
       // -1 is how "not given" is held, never a value a user may give.
-      if ((resume_frames->count() && resume.frames_every < 0) ||
+      if ((resume_frames->count() &&
+           (resume.frames_every < 0 || resume.frames_every > kMaxFramesEvery)) ||
           (resume_steps->count() && resume.steps < 0)) {
-        std::fprintf(stderr, "sulci resume: --frames and --steps must be >= 0\n");
+        std::fprintf(stderr,
+                     "sulci resume: --frames and --steps must be >= 0 (--frames at most 1e12)\n");
         return 2;
       }
       return sulci::resume_command(resume);
@@ -181,7 +189,8 @@ int main(int argc, char** argv) {
       "scenario key, an option, a file that cannot be read "
       "or a folder that cannot be written); 3 stopped by repeated numerical faults (the last good "
       "state is saved); 4 a result file could not be written; 128 + N stopped by signal N after "
-      "a final checkpoint (SIGHUP 129, SIGINT 130, SIGQUIT 131, SIGTERM 143); 5 an unexpected "
+      "a final checkpoint (SIGHUP 129, SIGINT 130, SIGQUIT 131, SIGPIPE 141 when the output pipe "
+      "closes, SIGTERM 143); 5 an unexpected "
       "error (a bug: the message says where).");
   try {
     app.parse(argc, argv);

@@ -12,6 +12,13 @@ int render_command(const std::string& checkpoint, const std::string& out_png,
                    const FrameOptions& options) {
   Checkpoint c;
   try {
+    // Not over the checkpoint itself, nor any other file that is not a PNG.
+    check_replaceable(out_png, "\x89PNG\r\n\x1a\n", "a PNG image");
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "sulci render: %s\n", e.what());
+    return 4;
+  }
+  try {
     c = load_checkpoint(checkpoint);
   } catch (const CheckpointError& e) {
     std::fprintf(stderr, "sulci render: %s\n", e.what());

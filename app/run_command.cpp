@@ -2,6 +2,7 @@
 
 #include <omp.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <chrono>
@@ -34,7 +35,8 @@ void on_signal(int sig) {
 }
 
 // The signals that end a run with a final checkpoint; exit code 128 + signal.
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+// SIGPIPE too: the reader of the run's output went away (`... | head`).
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
 
 // From the first moment of a run or resume: a stop signal is noted and
 // acted on after the next step, with a final checkpoint.
@@ -50,6 +52,8 @@ const char* signal_name(int sig) {
       return "SIGTERM";
     case SIGHUP:
       return "SIGHUP";
+    case SIGPIPE:
+      return "SIGPIPE";
     default:
       return "SIGQUIT";
   }
@@ -105,6 +109,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   // Frames: one renderer and camera for the whole run, frames numbered in order.
   std::unique_ptr<FrameRenderer> frames;
   std::int64_t frame_index = 0;
+  int frame_failures = 0;  // a frame not written ends the run with exit code 4
   if (c.frames_every > 0) {
     try {
       std::filesystem::create_directories(c.out_dir + "/frames");
@@ -129,6 +134,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       write_file_atomically(c.out_dir + "/frames/frames.json", ledger.record_text());
     } catch (const std::exception& e) {  // an unwritable file or a frame GL cannot draw
       std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
+      ++frame_failures;
     }
   };
   if (frames && sim.step_count() % c.frames_every == 0) write_frame();
@@ -178,6 +184,12 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     }
   };
 
+  // A fresh run keeps its starting state at once, so a run killed before
+  // its first periodic checkpoint resumes too.
+  if (!std::filesystem::exists(ckpt_path)) {
+    write_csv(false);
+    write_checkpoint();
+  }
   std::size_t faults_reported = 0, faults_seen = sim.faults().size();
   while (sim.step_count() < scenario.run.steps && !protocol.done(sim)) {
     double residual = 0.0;
@@ -267,7 +279,9 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
 
   write_csv(true);
   if (!write_checkpoint()) ++write_failures;
-  for (const int sig : kStopSignals) std::signal(sig, SIG_DFL);
+  // A closed output pipe is not a reason to lose the last messages' files:
+  // writes to it fail quietly from here on.
+  for (const int sig : kStopSignals) std::signal(sig, sig == SIGPIPE ? SIG_IGN : SIG_DFL);
   if (!c.quiet) {
     const double done = double(sim.step_count() - first_step);
     rusage usage{};
@@ -281,7 +295,9 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s)\n", c.who,
                  c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
   }
-  if (write_failures && exit_code == 0) exit_code = 4;
+  if ((write_failures || frame_failures) && exit_code == 0) exit_code = 4;
+  if (frame_failures && !c.quiet)
+    std::fprintf(stderr, "%s: %d frames could not be written\n", c.who, frame_failures);
   const char* status = exit_code == 0   ? "finished"
                        : exit_code == 3 ? "fault"
                        : exit_code == 4 ? "unwritten"
@@ -336,6 +352,34 @@ int resume_command(const ResumeOptions& o) {
   catch_stop_signals();
   const char* who = "sulci resume";
   if (!set_threads(o.threads, who)) return 2;
+  // A run's own files are regular files: a link or a special file in their
+  // place is not read, and would not be written at the end.
+  {
+    std::vector<std::string> names = run_folder_contents().files;
+    names.push_back("frames");
+    names.push_back("frames/frames.json");
+    for (const std::string& name : names) {
+      struct stat st;
+      const std::string path = o.dir + "/" + name;
+      if (::lstat(path.c_str(), &st) != 0) continue;
+      const bool folder = name == "frames";
+      if (folder ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode)) {
+        std::fprintf(stderr,
+                     "%s: %s is %s, not one of the run's own %s; allowed: the %s a run writes\n",
+                     who, path.c_str(), S_ISLNK(st.st_mode) ? "a symbolic link" : "a special file",
+                     folder ? "folders" : "files", folder ? "folder" : "regular file");
+        return 2;
+      }
+    }
+  }
+  if (!std::filesystem::exists(o.dir + "/state.ckpt") &&
+      std::filesystem::exists(o.dir + "/scenario.json")) {
+    std::fprintf(stderr,
+                 "%s: %s holds no state.ckpt: the run stopped before it kept its first state; "
+                 "start it again with sulci run %s/scenario.json --out %s --force\n",
+                 who, o.dir.c_str(), o.dir.c_str(), o.dir.c_str());
+    return 2;
+  }
   Checkpoint c;
   Scenario checkpointed;
   try {

@@ -83,6 +83,17 @@ int scan_command(const ScanOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
+  // The scan sets each point's sides from --sides; the scenario's sides,
+  // when both are given, only set their aspect. One alone would be dropped.
+  if ((base.mesh.side_x > 0.0) != (base.mesh.side_y > 0.0)) {
+    std::fprintf(stderr,
+                 "%s: mesh.side_%s = %g is not used by a scan: --sides sets each point's sides; "
+                 "allowed: neither side (square cells, or the hex cell's own aspect), or both "
+                 "(their ratio sets the aspect)\n",
+                 who, base.mesh.side_x > 0.0 ? "x" : "y",
+                 base.mesh.side_x > 0.0 ? base.mesh.side_x : base.mesh.side_y);
+    return 2;
+  }
   if (!parse_side_list(o.sides, &sides, &error)) {
     std::fprintf(stderr, "%s: %s\n", who, error.c_str());
     return 2;

@@ -1,5 +1,6 @@
 #include "app/sweep_command.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "sim/io/energy_log.h"
 #include "sim/protocol/protocol_runner.h"
 #include "sim/protocol/sweep_spec.h"
+#include "sim/scenario/scenario.h"
 
 namespace sulci {
 
@@ -22,6 +24,49 @@ std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (const char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
   return q + "'";
+}
+
+// Whether a job's folder is the one its sweep.csv row describes: its
+// scenario holds the row's values, and the run's copy of the scenario (when
+// it ran) is that scenario, up to run.steps (a resume may raise it).
+bool job_matches(const std::string& job_dir, const std::vector<std::string>& varied,
+                 const std::vector<std::string>& cells, std::string* why) {
+  std::string text;
+  Scenario job;
+  try {
+    if (!read_whole_file(job_dir + "/scenario.json", &text)) {
+      *why = job_dir + "/scenario.json cannot be read";
+      return false;
+    }
+    job = parse_scenario(text, job_dir + "/scenario.json");
+    for (std::size_t c = 1; c < varied.size(); ++c) {
+      std::size_t start = 0;
+      while (start <= varied[c].size()) {
+        // Keys varied together are listed as "a;b" (cell() turns commas).
+        const std::size_t comma = std::min(varied[c].find(';', start), varied[c].size());
+        const std::string key = varied[c].substr(start, comma - start);
+        Scenario as_listed = job;
+        assign_override(as_listed, key + "=" + cells[c]);
+        if (to_json(as_listed) != to_json(job)) {
+          *why = "sweep.csv lists " + key + " = " + cells[c] + ", its scenario.json holds another";
+          return false;
+        }
+        start = comma + 1;
+      }
+    }
+    if (read_whole_file(job_dir + "/out/scenario.json", &text)) {
+      Scenario ran = parse_scenario(text, job_dir + "/out/scenario.json");
+      ran.run.steps = job.run.steps;
+      if (to_json(ran) != to_json(job)) {
+        *why = "out/ holds the results of another scenario than the job's";
+        return false;
+      }
+    }
+  } catch (const ScenarioError& e) {
+    *why = e.what();
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -122,12 +167,15 @@ int sweep_command(const SweepOptions& o) {
           << "\n# One line of jobs.txt per array task.\n"
           << "sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << shell_quote(dir + "/jobs.txt") << " | bash\n";
     write_file_atomically(dir + "/slurm.sbatch", slurm.str());
+    // The commands as words a shell takes back exactly, to copy and paste.
+    const std::string jobs_txt = shell_quote(dir + "/jobs.txt"),
+                      sbatch = shell_quote(dir + "/slurm.sbatch"), folder = shell_quote(dir),
+                      results = shell_quote(dir + "/results.csv");
     std::fprintf(stderr,
-                 "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s/jobs.txt   (or "
-                 "sbatch %s/slurm.sbatch)\n"
-                 "  then:       sulci collect %s --out %s/results.csv\n",
-                 who, plan.jobs.size(), dir.c_str(), 2, dir.c_str(), dir.c_str(), dir.c_str(),
-                 dir.c_str());
+                 "%s: %zu jobs in %s/jobs/\n  run them:   parallel -j %d < %s   (or sbatch %s)\n"
+                 "  then:       sulci collect %s --out %s\n",
+                 who, plan.jobs.size(), dir.c_str(), 2, jobs_txt.c_str(), sbatch.c_str(),
+                 folder.c_str(), results.c_str());
   } catch (const OutputError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
@@ -149,12 +197,47 @@ int collect_command(const CollectOptions& o) {
     std::fprintf(stderr, "%s: %s/sweep.csv is not a sweep table\n", who, o.dir.c_str());
     return 2;
   }
+  // The table goes beside the sweep, never over its files or its jobs'
+  // results, and replaces only an earlier table of collect's.
+  try {
+    std::error_code ec;
+    const fs::path target = fs::weakly_canonical(o.out, ec);
+    const fs::path sweep = fs::weakly_canonical(fs::path(o.dir), ec);
+    const std::string within = fs::relative(target, sweep, ec).string();
+    for (const char* own : {"sweep.csv", "jobs.txt", "slurm.sbatch"})
+      if (within == own)
+        throw OutputError("--out " + o.out + " is the sweep's own " + own + "; it is not replaced");
+    if (within == "jobs" || within.rfind("jobs/", 0) == 0)
+      throw OutputError("--out " + o.out +
+                        " lies in the sweep's jobs/ folder, among its results; write elsewhere");
+    check_replaceable(o.out, "job,", "a table written by sulci collect");
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  const auto varied = cells_of(plan[0]);
   const std::string file = o.stages ? "protocol.csv" : "energy.csv";
   std::string header, out;
   int unfinished = 0;
   for (std::size_t r = 1; r < plan.size(); ++r) {
-    const std::string job = cells_of(plan[r]).at(0);
+    const auto cells = cells_of(plan[r]);
+    const std::string job = cells.at(0);
+    // Names as sweep writes them: a table edited to name other paths is refused.
+    if (job.size() < 5 || job.compare(0, 4, "job_") != 0 ||
+        job.find_first_not_of("0123456789", 4) != std::string::npos ||
+        cells.size() != varied.size()) {
+      std::fprintf(stderr, "%s: %s/sweep.csv line %zu is not a row sweep writes\n", who,
+                   o.dir.c_str(), r + 1);
+      return 2;
+    }
     const std::string out_dir = o.dir + "/jobs/" + job + "/out/";
+    std::string mismatch;
+    if (!job_matches(o.dir + "/jobs/" + job, varied, cells, &mismatch)) {
+      std::fprintf(stderr, "%s: %s: %s\n", who, job.c_str(), mismatch.c_str());
+      ++unfinished;
+      out += plan[r] + ",mismatched\n";
+      continue;
+    }
     std::string results, status = "missing";
     const bool found = read_whole_file(out_dir + file, &results);
     auto rows = found ? lines_of(results) : std::vector<std::string>{};

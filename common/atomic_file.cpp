@@ -53,6 +53,18 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("rename");
 }
 
+void check_replaceable(const std::string& path, std::string_view signature,
+                       const std::string& kind) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return;
+  std::ifstream in(path, std::ios::binary);
+  std::string head(signature.size(), '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  if (!in || head != signature)
+    throw OutputError("\"" + path + "\" exists and is not " + kind +
+                      "; it is not replaced (remove it, or write elsewhere)");
+}
+
 bool read_whole_file(const std::string& path, std::string* bytes) {
   // Regular files only: a FIFO or a device would block or never end.
   struct stat st;

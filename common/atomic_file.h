@@ -20,6 +20,13 @@ class OutputError : public std::runtime_error {
 /// any, is left untouched).
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
+/// A command replaces only files of the kind it writes: throws OutputError
+/// if `path` is an existing regular file that does not start with
+/// `signature` (`kind` names what it would have to be). A new path passes;
+/// special files are refused by write_file_atomically itself.
+void check_replaceable(const std::string& path, std::string_view signature,
+                       const std::string& kind);
+
 /// Read a whole file; false if it cannot be opened or read.
 bool read_whole_file(const std::string& path, std::string* bytes);
 

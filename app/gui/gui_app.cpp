@@ -66,7 +66,9 @@ int run_gui(const GuiOptions& o) {
     return 2;
   }
   if (o.width < 320 || o.height < 240 || o.width > 8192 || o.height > 8192) {
-    std::fprintf(stderr, "sulci: --size %d x %d is invalid: allowed 320 x 240 to 8192 x 8192\n",
+    std::fprintf(stderr,
+                 "sulci: --window-width %d, --window-height %d is invalid: allowed 320 x 240 to "
+                 "8192 x 8192\n",
                  o.width, o.height);
     return 2;
   }

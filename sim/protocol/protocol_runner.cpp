@@ -25,11 +25,13 @@ void add_ramp(std::vector<ProtocolStage>& out, double from, double to, const Pro
   // The work a scenario may ask for is bounded before any of it is done.
   const double stages = std::abs(to - from) / p.increment;
   if (!(stages <= double(kMaxProtocolStages)))
-    throw ScenarioError("protocol.increment = " + std::to_string(p.increment) + " makes " +
-                        std::to_string(stages) + " stages from lambda_x " + std::to_string(from) +
-                        " to " + std::to_string(to) + "; allowed: at most " +
-                        std::to_string(kMaxProtocolStages) + " stages, an increment of at least " +
-                        std::to_string(std::abs(to - from) / double(kMaxProtocolStages)));
+    throw ScenarioError(
+        "protocol.increment = " + format_number(p.increment) + " makes " +
+        (stages < 1e15 ? format_number(std::ceil(stages)) : std::string("over 1e15")) +
+        " stages from lambda_x " + format_number(from) + " to " + format_number(to) +
+        "; allowed: at most " + std::to_string(kMaxProtocolStages) +
+        " stages, an increment of at least " +
+        format_number(std::abs(to - from) / double(kMaxProtocolStages)));
   double l = from;
   while (std::abs(to - l) > 1e-12) {
     l = std::abs(to - l) <= p.increment * (1 + 1e-9) ? to : l + std::copysign(p.increment, to - l);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "sim/protocol/protocol_runner.h"
 #include "sim/scenario/strict_json.h"
 
 namespace sulci {
@@ -87,6 +88,17 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
       throw ScenarioError(origin + ": vary \"" + name + "\" must be a non-empty list of values");
     plan.varied.push_back(name);
     keys.push_back(split_keys(name));
+    // A key named twice in one entry, or both set and varied, is ambiguous.
+    for (std::size_t a = 0; a < keys.back().size(); ++a) {
+      const std::string& k = keys.back()[a];
+      if (std::find(keys.back().begin() + std::ptrdiff_t(a) + 1, keys.back().end(), k) !=
+          keys.back().end())
+        throw ScenarioError(origin + ": \"" + k + "\" is named twice in vary \"" + name +
+                            "\"; allowed: each key once");
+      if (root.contains("set") && root["set"].contains(k))
+        throw ScenarioError(origin + ": \"" + k +
+                            "\" is both in \"set\" and varied; allowed: one of the two");
+    }
     // A key varied by two entries would take two values at once.
     for (std::size_t d = 0; d + 1 < keys.size(); ++d)
       for (const auto& k : keys.back())
@@ -117,6 +129,12 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
       job.values.push_back(assignment_text(v));
     }
     check(job.scenario, job.name);
+    // The protocol's stages too, as sulci run would build them.
+    try {
+      protocol_stages(job.scenario);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(origin + ": " + job.name + ": " + e.what());
+    }
     plan.jobs.push_back(std::move(job));
   }
   return plan;

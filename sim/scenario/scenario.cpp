@@ -8,16 +8,12 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "common/atomic_file.h"
 #include "sim/scenario/strict_json.h"
 
 namespace sulci {
-
-namespace {
-
-using nlohmann::json;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string format_number(double v) {
   std::ostringstream s;
@@ -25,6 +21,11 @@ std::string format_number(double v) {
   s << v;
   return s.str();
 }
+
+namespace {
+
+using nlohmann::json;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string range_text(const ScenarioField& f) {
   if (std::holds_alternative<bool*>(f.value)) return "true or false";
@@ -57,6 +58,14 @@ void check_range(const ScenarioField& f, double v, const std::string& shown) {
 void assign(ScenarioField& f, const json& j) {
   const std::string shown = j.dump();
   if (auto* p = std::get_if<std::int64_t*>(&f.value)) {
+    // An integral float (1e12, 16.0) is the integer it names; 7.5 is not one.
+    if (j.is_number_float()) {
+      const double d = j.get<double>();
+      if (!std::isfinite(d) || d != std::floor(d)) fail(f, shown, "not an integer");
+      check_range(f, d, shown);
+      **p = std::int64_t(d);
+      return;
+    }
     if (!j.is_number_integer()) fail(f, shown, "not an integer");
     const std::int64_t v = j.get<std::int64_t>();
     check_range(f, double(v), shown);
@@ -69,7 +78,7 @@ void assign(ScenarioField& f, const json& j) {
     check_range(f, v, shown);
     **d = v;
   } else if (auto* b = std::get_if<bool*>(&f.value)) {
-    if (!j.is_boolean()) fail(f, shown, "not a boolean");
+    if (!j.is_boolean()) fail(f, shown, "not true or false");
     **b = j.get<bool>();
   } else {
     const ModeRef& m = std::get<ModeRef>(f.value);
@@ -163,8 +172,8 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("material.mu", "shear modulus", &s.material.mu, 0, 1e9, true),
       number("material.K", "bulk modulus", &s.material.K, 0, 1e9, true),
       number("material.eta", "elemental viscosity", &s.material.eta, 0, 1e9),
-      number("load.lambda_x", "lateral stretch along x", &s.load.lambda_x, 0, 4, true),
-      number("load.lambda_y", "lateral stretch along y", &s.load.lambda_y, 0, 4, true),
+      number("load.lambda_x", "lateral stretch along x", &s.load.lambda_x, 0.1, 4),
+      number("load.lambda_y", "lateral stretch along y", &s.load.lambda_y, 0.1, 4),
       choice("dynamics.integrator",
              "energy minimiser: the supplement's damped dynamics, or FIRE 2.0 (ignores gamma)",
              &s.dynamics.integrator),
@@ -193,10 +202,9 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              &s.protocol.tolerance, 0, 1e9, true),
       number("protocol.max_steps", "step cap of each relaxation stage", &s.protocol.max_steps, 1,
              1e12),
-      number("protocol.target", "final lambda_x of a ramp or cycle", &s.protocol.target, 0, 4,
-             true),
+      number("protocol.target", "final lambda_x of a ramp or cycle", &s.protocol.target, 0.1, 4),
       number("protocol.turn", "lambda_x where a cycle turns from loading to unloading",
-             &s.protocol.turn, 0, 4, true),
+             &s.protocol.turn, 0.1, 4),
       number("protocol.increment", "change of lambda_x per ramp stage", &s.protocol.increment, 0, 1,
              true),
       number("protocol.strain_ratio", "eps_y/eps_x held by a ramp or cycle (1 isotropic)",
@@ -246,6 +254,19 @@ void validate(const Scenario& s_in) {
     }
   }
   const bool hex = s.mesh.kind == MeshKind::kHex;
+  // A set side stretches the lattice in-plane: elements far from cubes are
+  // not a resolution of the layer, so the spacing stays within 0.2 a to 5 a.
+  for (const auto& [key, side, n] : {std::tuple{"mesh.side_x", s.mesh.side_x, s.mesh.nx},
+                                     std::tuple{"mesh.side_y", s.mesh.side_y, s.mesh.ny}}) {
+    if (side == 0.0) continue;
+    const double h = double(s.mesh.nz - 1), lo = 0.2 * double(n) / h, hi = 5.0 * double(n) / h;
+    if (side < lo || side > hi)
+      throw ScenarioError(std::string(key) + " = " + format_number(side) +
+                          " is invalid for this mesh: it makes an in-plane spacing of " +
+                          format_number(side * h / double(n)) + " a; allowed: 0 (n a), or " +
+                          format_number(lo) + " to " + format_number(hi) +
+                          " (spacings of 0.2 a to 5 a)");
+  }
   for (const auto& [key, n] : {std::pair{"mesh.nx", s.mesh.nx}, std::pair{"mesh.ny", s.mesh.ny}}) {
     if (n % 2 && !(hex && std::string(key) == "mesh.nx"))
       throw ScenarioError(
@@ -336,7 +357,8 @@ void assign_override(Scenario& s, const std::string& assignment) {
     try {
       value = json::parse(text);
     } catch (const json::exception&) {
-      fail(*f, "\"" + text + "\"", "not a finite number");
+      fail(*f, "\"" + text + "\"",
+           std::holds_alternative<bool*>(f->value) ? "not true or false" : "not a finite number");
     }
   }
   assign(*f, value);

@@ -173,6 +173,9 @@ void validate(const Scenario& s);
 /// The scenario as JSON text with every key, so a run can be repeated exactly.
 std::string to_json(const Scenario& s);
 
+/// A number as the scenario's messages print it (12 significant digits).
+std::string format_number(double v);
+
 /// The help text that lists every key with its default and allowed range.
 std::string scenario_key_help();
 

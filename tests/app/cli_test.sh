@@ -41,7 +41,7 @@ check "resumed energy.csv equals the uninterrupted one" cmp -s full/energy.csv p
 check "resumed checkpoint equals the uninterrupted one" cmp -s full/state.ckpt part/state.ckpt
 
 # SIGINT writes a final checkpoint; resuming it reproduces the uninterrupted run.
-"$sulci" run small.json --out long_full --quiet --set run.steps=4000
+"$sulci" run small.json --out long_full --quiet --set run.steps=40000
 "$sulci" run small.json --out long --quiet --set run.steps=1000000 --frames 100000000 --width 64 --height 48 &
 pid=$!
 # The first frame is written once the run is under way (and handles signals).
@@ -52,7 +52,7 @@ wait $pid
 rc=$?
 check "SIGINT exits with 130 (got $rc)" test $rc -eq 130
 check "SIGINT leaves a checkpoint" test -s long/state.ckpt
-"$sulci" resume long --quiet --steps 4000
+"$sulci" resume long --quiet --steps 40000
 check "interrupted then resumed equals uninterrupted" cmp -s long_full/energy.csv long/energy.csv
 
 # A protocol run: a ramp writes protocol.csv with monotone lambda in the
@@ -152,12 +152,12 @@ fi
 # Every stop signal ends a run with a final checkpoint and exit code
 # 128 + N; SIGKILL (no handler) leaves the last periodic checkpoint. Each
 # interrupted run, resumed, ends with the uninterrupted run's files.
-"$sulci" run small.json --out sig_full --quiet --set run.steps=3000 --set output.checkpoint_every=200
+"$sulci" run small.json --out sig_full --quiet --set run.steps=20000 --set output.checkpoint_every=200
 for sig in TERM:143 HUP:129 QUIT:131 KILL:137; do
   name=${sig%%:*}
   want=${sig##*:}
   rm -rf "sig_$name"
-  "$sulci" run small.json --out "sig_$name" --quiet --set run.steps=3000 \
+  "$sulci" run small.json --out "sig_$name" --quiet --set run.steps=20000 \
     --set output.checkpoint_every=200 &
   pid=$!
   for _ in $(seq 600); do [ -s "sig_$name/state.ckpt" ] && break; sleep 0.05; done
@@ -276,7 +276,7 @@ expect_error 2 "twice" "$sulci" run small.json --out twice --set mesh.nx=18 --se
 expect_error 2 "below the step" "$sulci" resume full --steps 100
 expect_error 2 "must be >= 0" "$sulci" resume full --steps -5
 splice fifo && rm fifo/state.ckpt && mkfifo fifo/state.ckpt
-expect_error 2 "cannot open" timeout 20 "$sulci" resume fifo
+expect_error 2 "is a special file" timeout 20 "$sulci" resume fifo
 echo '{"vary": {"material.K": [5, 6], "material.K,material.mu": [2, 3]}}' > twice_spec.json
 expect_error 2 "varied twice" "$sulci" sweep twice_spec.json --out twice_sweep
 
@@ -290,6 +290,55 @@ check "a refused sweep --out creates no folder" test ! -e "$(printf 'line\nbreak
 expect_error 2 "must be >= 0" "$sulci" resume full --frames -1
 expect_error 2 "--profile-y = nan is invalid" "$sulci" analyse full/state.ckpt --out prof --profile-y nan
 expect_error 2 "or 0 for all cores" "$sulci" run small.json --out th --threads -3
+
+# From the second hostile review. A command replaces only files of the
+# kind it writes: not its own input, not a run's tables, not a sweep's files.
+expect_error 4 "is not a PNG image" "$sulci" render full/state.ckpt --out full/state.ckpt --width 32 --height 24
+expect_error 4 "is not a VTK file" "$sulci" export full/state.ckpt --vtu full/energy.csv
+check "the checkpoint and the table are kept" cmp -s full/energy.csv other/energy.csv
+"$sulci" sweep spec_ok.json --out own_sweep 2>/dev/null
+expect_error 2 "the sweep's own sweep.csv" "$sulci" collect own_sweep --out own_sweep/sweep.csv
+expect_error 2 "among its results" "$sulci" collect own_sweep --out own_sweep/jobs/job_0001/out/energy.csv
+# A job's results are its own: another job's copied in are not collected.
+"$sulci" run own_sweep/jobs/job_0001/scenario.json --out own_sweep/jobs/job_0001/out --quiet --set run.steps=20 2>/dev/null
+"$sulci" run own_sweep/jobs/job_0002/scenario.json --out own_sweep/jobs/job_0002/out --quiet --set run.steps=20 2>/dev/null
+rm -rf own_sweep/jobs/job_0002/out && cp -r own_sweep/jobs/job_0001/out own_sweep/jobs/job_0002/out
+"$sulci" collect own_sweep --out own.csv 2>err.txt
+check "a job holding another's results is marked mismatched" grep -q "^job_0002,6,mismatched" own.csv
+# A run's files that are links are refused before any step is taken.
+splice linked && mv linked/energy.csv linked_energy.csv && ln -s ../linked_energy.csv linked/energy.csv
+expect_error 2 "is a symbolic link" "$sulci" resume linked --steps 900
+# A run whose output pipe closes stops with a checkpoint and exit code 141.
+rm -rf piped
+{ "$sulci" run small.json --out piped --set run.steps=200000 2>&1; echo "rc=$?" > piped_rc.txt; } | head -c 1 > /dev/null
+check "a closed output pipe ends the run with 141" grep -q "rc=141" piped_rc.txt
+check "and a checkpoint" test -s piped/state.ckpt
+# A run keeps its starting state at once: killed before any periodic
+# checkpoint, it resumes to the uninterrupted run's files.
+"$sulci" run small.json --out early --quiet --set output.checkpoint_every=0 --set output.checkpoint_seconds=0 &
+early=$!
+sleep 0.3
+kill -KILL $early 2>/dev/null
+wait $early 2>/dev/null
+check "a run killed before its first periodic checkpoint has a checkpoint" test -s early/state.ckpt
+"$sulci" resume early --quiet 2>/dev/null
+"$sulci" run small.json --out early_full --quiet --set output.checkpoint_every=0 --set output.checkpoint_seconds=0
+check "and resumes to the uninterrupted run's energy.csv" cmp -s early_full/energy.csv early/energy.csv
+# Ambiguous sweeps, dropped scan sides, numbers out of any sense.
+echo '{"set": {"material.K": 5}, "vary": {"material.K": [2, 3]}}' > set_and_vary.json
+expect_error 2 "both in \"set\" and varied" "$sulci" sweep set_and_vary.json --out set_and_vary
+echo '{"vary": {"material.K,material.K": [2, 3]}}' > named_twice.json
+expect_error 2 "named twice" "$sulci" sweep named_twice.json --out named_twice
+echo '{"vary": {"protocol.kind": ["steps", "cycle"], "protocol.turn": [0.9]}}' > bad_job.json
+expect_error 2 "job_0002" "$sulci" sweep bad_job.json --out bad_job
+expect_error 2 "mesh.side_x = 5 is not used by a scan" "$sulci" scan small.json --sides 2,3 --set mesh.side_x=5 --out scan_side
+expect_error 2 "allowed 0 (none) to 1e12" "$sulci" run small.json --out big_frames --frames 99999999999999999999
+expect_error 2 "makes over 1e15 stages" "$sulci" run ramp.json --out tiny_increment --set protocol.increment=1e-300
+expect_error 2 "load.lambda_x = 1e-09 is invalid" "$sulci" run small.json --out tiny_lambda --set load.lambda_x=1e-9
+expect_error 2 "spacings of 0.2 a to 5 a" "$sulci" run small.json --out tiny_side --set mesh.side_x=1e-300
+expect_error 2 "not true or false" "$sulci" run small.json --out yes --set contact.enabled=yes
+"$sulci" run small.json --out integral --quiet --set mesh.nx=16.0 --set run.steps=1e1
+check "an integral float is the integer it names" grep -q '"nx": 16' integral/scenario.json
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work"
 cat > kill.json <<'JSON'
 { "mesh": {"nx": 16, "ny": 16, "nz": 5}, "load": {"lambda_x": 0.6, "lambda_y": 0.6},
-  "perturbation": {"amplitude": 0.05}, "run": {"steps": 2500}, "output": {"every": 50,
+  "perturbation": {"amplitude": 0.05}, "run": {"steps": 15000}, "output": {"every": 50,
   "checkpoint_every": 100, "checkpoint_seconds": 0.05} }
 JSON
 "$sulci" run kill.json --out full --quiet
