@@ -150,11 +150,15 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   // reference force pass) runs every kConfirmEvery steps of the stage, so
   // its cost stays small and its moments follow from the state alone.
   const bool relaxing = !s.fixed && s.tolerance > 0.0;
-  // A tolerance the fast pass's own force error cannot resolve hands the
-  // stage to the reference pass; the error is measured as the stage starts
-  // and every kErrorCheckEvery steps (it grows as sulci form).
-  if (relaxing && sim.steps_use_fast_pass() && (steps - 1) % kErrorCheckEvery == 0 &&
-      sim.fast_force_error() > kErrorShare * s.tolerance)
+  // A tolerance the fast pass's own force error (a few 1e-5 mu a^2, more
+  // while sulci collapse) may not resolve hands the stage to the reference
+  // pass once that error exceeds a share of it; measured as the stage
+  // starts and every kErrorCheckEvery steps. Looser tolerances stay on the
+  // fast pass: their relaxation is confirmed in double precision anyway.
+  const Scenario& sc = sim.scenario();
+  const double force_unit = sc.material.mu * sc.mesh.a * sc.mesh.a;
+  if (relaxing && s.tolerance < kFastTolerance * force_unit && sim.steps_use_fast_pass() &&
+      (steps - 1) % kErrorCheckEvery == 0 && sim.fast_force_error() > kErrorShare * s.tolerance)
     sim.set_precise_forces(true);
   const bool candidate = relaxing && residual <= s.tolerance && steps >= s.min_steps &&
                          (!sim.steps_use_fast_pass() || steps % kConfirmEvery == 0);

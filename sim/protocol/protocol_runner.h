@@ -65,6 +65,8 @@ class ProtocolRunner {
   /// reference pass.
   static constexpr std::int64_t kErrorCheckEvery = 256;
   static constexpr double kErrorShare = 0.25;
+  /// Tolerances below this many mu a^2 are the ones that may switch.
+  static constexpr double kFastTolerance = 1e-4;
 
   /// Runs sim.scenario()'s protocol.
   explicit ProtocolRunner(Simulation& sim, Start start = Start::kResume);

@@ -51,8 +51,8 @@ TEST(Scenario, KeysAreReadFromTheirSections) {
 }
 
 TEST(Scenario, EachInvalidValueNamesKeyValueAndRange) {
-  expect_error(R"({"load": {"lambda_x": 0}})", {"load.lambda_x", "= 0", "(0, 4]"});
-  expect_error(R"({"load": {"lambda_y": -0.5}})", {"load.lambda_y", "-0.5", "(0, 4]"});
+  expect_error(R"({"load": {"lambda_x": 0}})", {"load.lambda_x", "= 0", "[0.1, 4]"});
+  expect_error(R"({"load": {"lambda_y": -0.5}})", {"load.lambda_y", "-0.5", "[0.1, 4]"});
   expect_error(R"({"material": {"K": 0}})", {"material.K", "= 0", "(0,"});
   expect_error(R"({"material": {"K": -3}})", {"material.K", "-3"});
   expect_error(R"({"material": {"mu": "soft"}})", {"material.mu", "not a number"});
