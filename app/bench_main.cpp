@@ -219,6 +219,10 @@ int main(int argc, char** argv) {
   sulci::Simulation fast(sf);
   sulci::CubeKernel kernel(fast.mesh());
   kernel.set_shapes(fast.grown_shapes(), fast.material());
+  // The same with the supplement's internal viscosity (eta = 0.5 mu t).
+  sulci::Scenario sv = s, svf = sf;
+  sv.material.eta = svf.material.eta = 0.5;
+  sulci::Simulation viscous(sv), viscous_fast(svf);
   std::vector<double> f(fast.state().x.size());
   const double tets = double(sim.mesh().tets.size());
   std::printf(
@@ -238,12 +242,18 @@ int main(int argc, char** argv) {
       }
     });
     const double fast_step = median_seconds(repeats, [&] { fast.advance(steps); });
+    const double viscous_step = median_seconds(repeats, [&] { viscous.advance(steps); });
+    const double viscous_fast_step = median_seconds(repeats, [&] { viscous_fast.advance(steps); });
     std::printf("%-34s %8d %14.2f\n", "force pass, reference (double)", threads,
                 force / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "force pass, fast cube kernel", threads,
                 fast_force / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "whole step, reference", threads, step / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "whole step, fast", threads, fast_step / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, reference, eta 0.5", threads,
+                viscous_step / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, fast, eta 0.5", threads,
+                viscous_fast_step / steps / tets * 1e9);
   }
   std::printf("fast kernel's own storage: %.1f bytes per tetrahedron\n", kernel.bytes_per_tet());
   return 0;

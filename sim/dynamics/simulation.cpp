@@ -34,11 +34,11 @@ void Simulation::apply_parameters() {
   units_ = physical_units(scenario_);
   params_.material = {scenario_.material.mu, scenario_.material.K};
   params_.eta = scenario_.material.eta;
-  const bool fast_applies = scenario_.mesh.kind == MeshKind::kRect && scenario_.material.eta == 0.0;
+  const bool fast_applies = scenario_.mesh.kind == MeshKind::kRect;
   const ForceKernel kernel = scenario_.dynamics.kernel;
   if (kernel == ForceKernel::kFast || (kernel == ForceKernel::kAuto && fast_applies)) {
     if (!fast_) fast_ = std::make_unique<CubeKernel>(mesh_);
-    if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material);
+    if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material, params_.eta);
   } else {
     fast_.reset();
   }
@@ -93,7 +93,7 @@ void Simulation::set_stretch(double lambda_x, double lambda_y) {
   state_.lambda_x = lambda_x;
   state_.lambda_y = lambda_y;
   shapes_ = grow_shapes(mesh_, Eigen::Vector3d(1.0 / lambda_x, 1.0 / lambda_y, 1.0));
-  if (fast_) fast_->set_shapes(shapes_, params_.material);
+  if (fast_) fast_->set_shapes(shapes_, params_.material, params_.eta);
 }
 
 void Simulation::reset_homogeneous(bool perturb) {
@@ -121,7 +121,8 @@ double Simulation::reference_energy() const {
 
 void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally, bool for_step) {
   if (for_step && steps_use_fast_pass() && !tally) {
-    last_inverted_ = fast_->set_forces(state_.x.data(), force_.data());  // every node: no clearing
+    // Every node is reached: no clearing.
+    last_inverted_ = fast_->set_forces(state_.x.data(), force_.data(), state_.v.data());
   } else {
     std::fill(force_.begin(), force_.end(), 0.0);
     last_inverted_ = add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(),
@@ -158,7 +159,7 @@ double Simulation::fast_force_error() {
   std::vector<double> reference(force_.size(), 0.0), fast(force_.size(), 0.0);
   add_elastic_forces(mesh_, shapes_, params_, state_.x.data(), state_.v.data(), reference.data(),
                      nullptr, &batch_energy_);
-  fast_->set_forces(state_.x.data(), fast.data());
+  fast_->set_forces(state_.x.data(), fast.data(), state_.v.data());
   double worst2 = 0.0;
   for (std::size_t n = 3 * std::size_t(mesh_.first_free_node()); n < fast.size(); n += 3) {
     double d2 = 0.0;

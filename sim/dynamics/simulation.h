@@ -181,7 +181,7 @@ class Simulation {
   /// Steps with the reference pass (on) or the scenario's choice (off).
   void set_precise_forces(bool on) { state_.precise_forces = on; }
   /// The largest difference, over the free nodes, between the fast pass's
-  /// and the reference pass's elastic force on a node in the current state
+  /// and the reference pass's elastic (and viscous) force on a node now
   /// (0 without the fast pass). Serial in node order: the same bits on any
   /// thread count.
   double fast_force_error();

@@ -57,9 +57,13 @@ void store(float* p, vf v) {
 }
 
 // The five tetrahedra of kLanes cubes: forces added to force[corner][xyz];
-// lanes where `live` is 0 get none. Returns -1 per lane for each inverted element.
+// lanes where `live` is 0 get none. Returns -1 per lane for each inverted
+// element. Viscous: also the stress eta sym(Fdot F^-1) of the corner
+// velocities' edges `vel` (the reference pass's tet_viscous).
+template <bool Viscous>
 vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* volume, float mu,
-                 float K, const vf (*rel)[3], vi live, vf (*force)[3]) {
+                 float K, float eta, const vf (*rel)[3], const vf (*vel)[3], vi live,
+                 vf (*force)[3]) {
   vi bad = vi{};
   const vf zero = vf{}, one = zero + 1.0f;
   for (int t = 0; t < 5; ++t) {
@@ -101,9 +105,32 @@ vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* v
     const vf bterm = (K * (Js - 1.0f) - a * I1 * (1.0f / 3.0f)) * (y2 * y);
     // P = a F + bterm cof; H = -V P Dm^-T; inverted and dead lanes get none.
     const vf scale = ok ? zero - volume[t] : zero;
+    // Viscous: P += sigma cof, sigma = eta sym(l), l = Fdot F^-1 = Fdot cof^T / J.
+    vf Pv[3][3] = {};
+    if constexpr (Viscous) {
+      vf Fd[3][3];
+      for (int r = 0; r < 3; ++r) {
+        const vf e1 = vel[v[1]][r] - vel[v[0]][r], e2 = vel[v[2]][r] - vel[v[0]][r],
+                 e3 = vel[v[3]][r] - vel[v[0]][r];
+        for (int k = 0; k < 3; ++k)
+          Fd[r][k] = e1 * D[0 * 3 + k] + e2 * D[1 * 3 + k] + e3 * D[2 * 3 + k];
+      }
+      const vf inv_J = y2 * y;
+      vf l[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          l[r][c] = (Fd[r][0] * cof[c][0] + Fd[r][1] * cof[c][1] + Fd[r][2] * cof[c][2]) * inv_J;
+      vf sigma[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) sigma[r][c] = (0.5f * eta) * (l[r][c] + l[c][r]);
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k)
+          Pv[r][k] = sigma[r][0] * cof[0][k] + sigma[r][1] * cof[1][k] + sigma[r][2] * cof[2][k];
+    }
     for (int r = 0; r < 3; ++r) {
-      const vf P0 = a * F[r][0] + bterm * cof[r][0], P1 = a * F[r][1] + bterm * cof[r][1],
-               P2 = a * F[r][2] + bterm * cof[r][2];
+      const vf P0 = a * F[r][0] + bterm * cof[r][0] + Pv[r][0],
+               P1 = a * F[r][1] + bterm * cof[r][1] + Pv[r][1],
+               P2 = a * F[r][2] + bterm * cof[r][2] + Pv[r][2];
       const vf H0 = scale * (P0 * D[0] + P1 * D[1] + P2 * D[2]);
       const vf H1 = scale * (P0 * D[3] + P1 * D[4] + P2 * D[5]);
       const vf H2 = scale * (P0 * D[6] + P1 * D[7] + P2 * D[8]);
@@ -138,13 +165,16 @@ int cube_vector_width() {
   return kLanes;
 }
 
-double cube_buffer_bytes(const CubeLattice& lattice) {
+double cube_buffer_bytes(const CubeLattice& lattice, bool viscous) {
   const SlabPlan p = slab_plan(lattice);
-  return 2.0 * 3 * double(p.max_rows) * lattice.nz * p.row_length * sizeof(float);
+  return (viscous ? 3.0 : 2.0) * 3 * double(p.max_rows) * lattice.nz * p.row_length * sizeof(float);
 }
 
-std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x, double* f,
-                             ForceMode mode) {
+namespace {
+
+template <bool Viscous>
+std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
+                         const double* vel, double* f, ForceMode mode) {
   const int nx = m.nx, ny = m.ny, nz = m.nz, half = nx / 2;
   const SlabPlan plan = slab_plan(m);
   const int groups = plan.groups, L = plan.row_length, slabs = plan.slabs, max_rows = plan.max_rows;
@@ -167,7 +197,7 @@ std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const do
 #pragma omp parallel reduction(+ : inverted)
   {
     const std::size_t buffer = 3 * std::size_t(max_rows) * nz * L;
-    std::vector<float> pos(buffer, 0.0f), frc(buffer, 0.0f);
+    std::vector<float> pos(buffer, 0.0f), frc(buffer, 0.0f), vbuf(Viscous ? buffer : 0, 0.0f);
     for (int phase = 0; phase < 2; ++phase) {
 #pragma omp for schedule(static)
       for (int sl = phase; sl < slabs; sl += 2) {
@@ -189,6 +219,19 @@ std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const do
             X[nx] = X[0];
             Y[nx] = Y[0];
             Z[nx] = Z[0];
+            if constexpr (Viscous) {
+              const double* vr = vel + 3 * (std::size_t(k) * ny + j) * nx;
+              float* VX = vbuf.data() + std::size_t(jj * nz + k) * L;
+              float *VY = VX + plane, *VZ = VX + 2 * plane;
+              for (int i = 0; i < nx; ++i) {
+                VX[i] = float(vr[3 * i]);
+                VY[i] = float(vr[3 * i + 1]);
+                VZ[i] = float(vr[3 * i + 2]);
+              }
+              VX[nx] = VX[0];
+              VY[nx] = VY[0];
+              VZ[nx] = VZ[0];
+            }
           }
         }
         std::fill(frc.begin(), frc.begin() + std::ptrdiff_t(3 * plane), 0.0f);
@@ -216,10 +259,20 @@ std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const do
                   const vf base = rel[0][r];
                   for (int c = 0; c < 8; ++c) rel[c][r] = (rel[c][r] - base) + offset[c][r];
                 }
+                vf velocity[Viscous ? 8 : 1][3];
+                if constexpr (Viscous)
+                  for (int p = 0; p < 4; ++p)
+                    for (int r = 0; r < 3; ++r) {
+                      const float* src = vbuf.data() + r * plane + q[p] + col;
+                      const vf lo = load(src), hi = load(src + kLanes);
+                      velocity[2 * p][r] = even_lanes(lo, hi, Lanes{});
+                      velocity[2 * p + 1][r] = odd_lanes(lo, hi, Lanes{});
+                    }
                 const vi live = lane < (half - g * kLanes);
                 vf force[8][3] = {};
-                const vi bad = tets_of_cubes(s.local[parity], s.dm_inv[parity], s.volume[parity],
-                                             s.mu, s.K, rel, live, force);
+                const vi bad =
+                    tets_of_cubes<Viscous>(s.local[parity], s.dm_inv[parity], s.volume[parity],
+                                           s.mu, s.K, s.eta, rel, velocity, live, force);
                 for (int l = 0; l < kLanes; ++l) inverted -= bad[l];
                 for (int p = 0; p < 4; ++p)
                   for (int r = 0; r < 3; ++r) {
@@ -264,6 +317,14 @@ std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const do
     }
   }
   return inverted;
+}
+
+}  // namespace
+
+std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
+                             const double* v, double* f, ForceMode mode) {
+  return s.eta > 0.0f && v ? cube_forces<true>(m, s, x, v, f, mode)
+                           : cube_forces<false>(m, s, x, nullptr, f, mode);
 }
 
 }  // namespace sulci

@@ -22,21 +22,24 @@ struct CubeShapes {
   float dm_inv[2][5][9] = {};
   float volume[2][5] = {};
   float mu = 1.0f, K = 30.0f;
+  float eta = 0.0f;  ///< elemental viscosity (the supplement's internal viscous stress)
 };
 
 /// Whether the pass adds to f or overwrites it (every node is reached, so
 /// overwriting saves clearing f first).
 enum class ForceMode { kAdd, kAssign };
 
-/// Adds the elastic forces at positions x to f (or stores them); returns
-/// the number of inverted elements (which get no force).
+/// Adds the elastic forces at positions x to f (or stores them), and with
+/// shapes.eta > 0 the viscous forces of velocities v; returns the number of
+/// inverted elements (which get no force).
 std::int64_t add_cube_forces(const CubeLattice& lattice, const CubeShapes& shapes, const double* x,
-                             double* f, ForceMode mode = ForceMode::kAdd);
+                             const double* v, double* f, ForceMode mode = ForceMode::kAdd);
 
 /// Float lanes per vector in this build (16 with AVX-512, else 8).
 int cube_vector_width();
 
-/// Bytes of the per-thread slab buffers add_cube_forces uses.
-double cube_buffer_bytes(const CubeLattice& lattice);
+/// Bytes of the per-thread slab buffers add_cube_forces uses (more with
+/// viscosity, which copies the velocities too).
+double cube_buffer_bytes(const CubeLattice& lattice, bool viscous = false);
 
 }  // namespace sulci

@@ -36,7 +36,7 @@ CubeKernel::CubeKernel(const TetMesh& mesh) : mesh_(mesh) {
   }
 }
 
-void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& material) {
+void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& material, double eta) {
   for (int p = 0; p < 2; ++p)
     for (int t = 0; t < 5; ++t) {
       const int s = p * 5 + t;  // build_rect_lattice's shape numbering
@@ -47,20 +47,21 @@ void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& materia
     }
   shapes_.mu = float(material.mu);
   shapes_.K = float(material.K);
+  shapes_.eta = float(eta);
 }
 
 double CubeKernel::bytes_per_tet() const {
   // Corners come from (i, j, k) and only the 2 x 5 shapes are kept; each of
   // two threads keeps its slab buffers, a few rows of the layer.
-  return 2.0 * cube_buffer_bytes(lattice_) / double(mesh_.tets.size());
+  return 2.0 * cube_buffer_bytes(lattice_, shapes_.eta > 0.0f) / double(mesh_.tets.size());
 }
 
-std::int64_t CubeKernel::add_forces(const double* x, double* f) const {
-  return add_cube_forces(lattice_, shapes_, x, f);
+std::int64_t CubeKernel::add_forces(const double* x, double* f, const double* v) const {
+  return add_cube_forces(lattice_, shapes_, x, v, f);
 }
 
-std::int64_t CubeKernel::set_forces(const double* x, double* f) const {
-  return add_cube_forces(lattice_, shapes_, x, f, ForceMode::kAssign);
+std::int64_t CubeKernel::set_forces(const double* x, double* f, const double* v) const {
+  return add_cube_forces(lattice_, shapes_, x, v, f, ForceMode::kAssign);
 }
 
 }  // namespace sulci

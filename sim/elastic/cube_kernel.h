@@ -13,7 +13,8 @@
 /// order for any thread count.
 ///
 /// Forces only: energies and diagnostics keep the double-precision
-/// reference pass (sim/elastic/elastic_forces.h). No viscosity (eta must be 0).
+/// reference pass (sim/elastic/elastic_forces.h). With eta > 0 the viscous
+/// stress of the velocities is added, as in the reference pass.
 
 #include <array>
 #include <cstdint>
@@ -31,15 +32,17 @@ class CubeKernel {
   /// std::invalid_argument for any other layout).
   explicit CubeKernel(const TetMesh& mesh);
 
-  /// Take the grown shapes and material (after every change of stretch or material).
-  void set_shapes(const GrownShapes& shapes, const NeoHookean& material);
+  /// Take the grown shapes, material and viscosity (after every change of
+  /// stretch or material).
+  void set_shapes(const GrownShapes& shapes, const NeoHookean& material, double eta = 0.0);
 
-  /// Adds the elastic forces at positions x to f; returns the number of
-  /// inverted elements (which get no force).
-  std::int64_t add_forces(const double* x, double* f) const;
+  /// Adds the elastic forces at positions x to f, and the viscous ones of
+  /// velocities v when eta > 0 (v may be null without viscosity); returns
+  /// the number of inverted elements (which get no force).
+  std::int64_t add_forces(const double* x, double* f, const double* v = nullptr) const;
 
   /// As add_forces, but overwrites f (no need to clear it first).
-  std::int64_t set_forces(const double* x, double* f) const;
+  std::int64_t set_forces(const double* x, double* f, const double* v = nullptr) const;
 
   /// Bytes the kernel keeps per tetrahedron.
   double bytes_per_tet() const;

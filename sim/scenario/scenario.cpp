@@ -180,7 +180,7 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       choice(
           "dynamics.kernel",
           "force pass of the steps: double-precision reference, the single-precision cube kernel "
-          "(rect mesh, no viscosity; energies stay double), or auto (fast where it applies)",
+          "(rect mesh; energies stay double), or auto (fast where it applies)",
           &s.dynamics.kernel),
       number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor,
              0, 10, true),
@@ -279,10 +279,10 @@ void validate(const Scenario& s_in) {
         "mesh.nx = " + std::to_string(s.mesh.nx) +
         " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
         "across the seam; allowed: a multiple of 3 in [6, 4095]");
-  if (s.dynamics.kernel == ForceKernel::kFast && (hex || s.material.eta > 0.0))
-    throw ScenarioError("dynamics.kernel = \"fast\" is invalid with " +
-                        std::string(hex ? "mesh.kind = \"hex\"" : "material.eta > 0") +
-                        "; allowed: the rect mesh without viscosity, or \"reference\"");
+  if (s.dynamics.kernel == ForceKernel::kFast && hex)
+    throw ScenarioError(
+        "dynamics.kernel = \"fast\" is invalid with mesh.kind = \"hex\" (no fast pass yet); "
+        "allowed: \"auto\" or \"reference\"");
   if (s.protocol.kind == ProtocolKind::kMold && s.mold.pattern == MoldPattern::kNone)
     throw ScenarioError(
         "protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");

@@ -48,7 +48,7 @@ struct LoadSpec {
 struct DynamicsSpec {
   Integrator integrator = Integrator::kDamped;  ///< the supplement's damped dynamics, or FIRE 2.0
   /// "reference": the double-precision element loop; "fast": the
-  /// single-precision cube kernel for the steps (rect mesh, eta = 0);
+  /// single-precision cube kernel for the steps (rect mesh, with or without viscosity);
   /// "auto" (the default): "fast" where it applies, else "reference". The
   /// reference pass is for checking the fast one.
   ForceKernel kernel = ForceKernel::kAuto;

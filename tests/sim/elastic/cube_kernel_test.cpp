@@ -110,25 +110,70 @@ TEST(CubeKernel, RefusedWhereItDoesNotApply) {
   Scenario v = testing::small_layer(8, 8, 4, 0.8, 0.0);
   v.dynamics.kernel = ForceKernel::kFast;
   v.material.eta = 0.1;
-  EXPECT_THROW(validate(v), ScenarioError);
+  EXPECT_NO_THROW(validate(v)) << "viscosity has its fast pass";
   EXPECT_THROW(CubeKernel(build_hex_prism_lattice(9, 6, 3, 1.0)), std::invalid_argument);
 }
 
 TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
   Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.0);
-  s.dynamics.kernel = ForceKernel::kAuto;
+  ASSERT_EQ(s.dynamics.kernel, ForceKernel::kAuto) << "auto is the default";
   Simulation rect(s);
   EXPECT_TRUE(rect.uses_fast_kernel());
   s.material.eta = 0.1;
-  rect.update_parameters(s);  // viscosity on: the reference pass
-  EXPECT_FALSE(rect.uses_fast_kernel());
+  rect.update_parameters(s);  // viscosity on: still the fast pass
+  EXPECT_TRUE(rect.uses_fast_kernel());
   Scenario h = testing::small_layer(9, 6, 4, 0.8, 0.0);
   h.mesh.kind = MeshKind::kHex;
-  h.dynamics.kernel = ForceKernel::kAuto;
   EXPECT_FALSE(Simulation(h).uses_fast_kernel());
   s.dynamics.kernel = ForceKernel::kReference;
-  s.material.eta = 0.0;
   EXPECT_FALSE(Simulation(s).uses_fast_kernel());
+}
+
+// The viscous stress eta sym(Fdot F^-1) of random velocities on a rough
+// layer: the fast pass's elastic plus viscous forces against the
+// reference pass's, to the same single-precision tolerance.
+TEST(CubeKernel, ViscousForcesMatchTheReferencePass) {
+  for (const Layout& lay : kLayouts)
+    for (const double eta : {0.05, 2.0}) {
+      Case c = rough_layer(lay.nx, lay.ny, lay.nz, 0.6, 0.7, 0.2, lay.box_x, lay.box_y);
+      std::vector<double> v(c.x.size(), 0.0);
+      SplitMix64 rng(11);
+      for (std::size_t n = 3 * std::size_t(c.mesh.first_free_node()); n < v.size(); ++n)
+        v[n] = rng.symmetric();
+      const NeoHookean mat{1.0, 30.0};
+      std::vector<double> ref(c.x.size(), 0.0), elastic(c.x.size(), 0.0), fast(c.x.size(), 0.0);
+      add_elastic_forces(c.mesh, c.shapes, ElasticParams{mat, eta}, c.x.data(), v.data(),
+                         ref.data(), nullptr, nullptr);
+      add_elastic_forces(c.mesh, c.shapes, ElasticParams{mat, 0.0}, c.x.data(), nullptr,
+                         elastic.data(), nullptr, nullptr);
+      CubeKernel kernel(c.mesh);
+      kernel.set_shapes(c.shapes, mat, eta);
+      kernel.add_forces(c.x.data(), fast.data(), v.data());
+      double scale = 0.0, viscous = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < ref.size(); ++i) {
+        scale = std::max(scale, std::abs(ref[i]));
+        viscous = std::max(viscous, std::abs(ref[i] - elastic[i]));
+        worst = std::max(worst, std::abs(fast[i] - ref[i]));
+      }
+      EXPECT_GT(viscous, 0.01 * eta) << "the viscous part must be there to be checked";
+      EXPECT_LT(worst, 5e-6 * scale) << lay.nx << " x " << lay.ny << ", eta " << eta;
+    }
+}
+
+// A viscous run on the fast pass follows the reference one and is the same
+// bits on 1 and 2 threads.
+TEST(CubeKernel, ViscousFastRunsFollowTheReferenceAndAreDeterministic) {
+  Scenario s = testing::small_layer(16, 12, 5, 0.6, 0.05);
+  s.material.eta = 0.5;
+  Scenario r = s;
+  r.dynamics.kernel = ForceKernel::kReference;
+  const auto a = testing::run_with_threads(s, 1, 300).state.x,
+             b = testing::run_with_threads(s, 2, 300).state.x,
+             ref = testing::run_with_threads(r, 2, 300).state.x;
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - ref[i]));
+  EXPECT_LT(worst, 1e-4);
 }
 
 }  // namespace
