@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
                  "s.ckpt; quit\"");
   app.add_option("--benchmark-fps", gui.benchmark_seconds,
                  "Measure frames per second for this many seconds, then exit");
+  app.add_option("--benchmark-sulci", gui.benchmark_sulci_seconds,
+                 "Print the seconds from launch until the first sulcus is counted (giving up "
+                 "after this many seconds), then exit");
   app.add_option("--window-width", gui.width, "Window width (default 1280)");
   app.add_option("--window-height", gui.height, "Window height (default 720)");
   app.add_option("--sim-threads", gui.threads,
@@ -178,8 +181,11 @@ int main(int argc, char** argv) {
     if (analyse_cmd->parsed()) return sulci::analyse_command(analyse);
     if (scan_cmd->parsed()) return sulci::scan_command(scan);
     if (collect_cmd->parsed()) return sulci::collect_command(collect);
-    if (gui.benchmark_seconds < 0 || gui.threads < 0) {
-      std::fprintf(stderr, "sulci: --benchmark-fps and --sim-threads must be >= 0\n");
+    if (!(gui.benchmark_seconds >= 0) || !(gui.benchmark_sulci_seconds >= 0) ||
+        gui.benchmark_seconds > 1e6 || gui.benchmark_sulci_seconds > 1e6 || gui.threads < 0) {
+      std::fprintf(stderr,
+                   "sulci: --benchmark-fps and --benchmark-sulci must be 0 to 1e6 seconds, "
+                   "--sim-threads >= 0\n");
       return 2;
     }
     return sulci::run_gui(gui);

@@ -52,6 +52,7 @@ struct MessageLog {
 }  // namespace
 
 int run_gui(const GuiOptions& o) {
+  const auto launch = std::chrono::steady_clock::now();
   Scenario scenario = interactive_scenario();
   try {
     if (!o.scenario_path.empty()) scenario = load_scenario_file(o.scenario_path);
@@ -94,7 +95,8 @@ int run_gui(const GuiOptions& o) {
     return 2;
   }
   glfwMakeContextCurrent(window);
-  glfwSwapInterval(o.benchmark_seconds > 0 || !script.empty() ? 0 : 1);
+  glfwSwapInterval(o.benchmark_seconds > 0 || o.benchmark_sulci_seconds > 0 || !script.empty() ? 0
+                                                                                               : 1);
   GlApi gl;
   if (!load_gl_api(gl, glfw_proc, &error)) {
     std::fprintf(stderr, "sulci: the window's OpenGL lacks %s\n", error.c_str());
@@ -537,6 +539,23 @@ int run_gui(const GuiOptions& o) {
         fps = fps_frames / since;
         fps_frames = 0;
         fps_clock = now;
+      }
+      // Time to the first sulcus, from launch: what a lecture's audience waits.
+      if (o.benchmark_sulci_seconds > 0) {
+        const double seconds = std::chrono::duration<double>(now - launch).count();
+        const int counted = d.sulci.I + d.sulci.Y + d.sulci.networks;
+        if (counted > 0 || seconds > o.benchmark_sulci_seconds) {
+          if (counted > 0)
+            std::printf(
+                "sulci benchmark: first sulcus counted %.2f s after launch, at step %lld (%d I, "
+                "%d Y, %d networks; %d x %d x %d nodes, lambda %.3f)\n",
+                seconds, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y, d.sulci.networks,
+                snap.surface.nx, snap.surface.ny, int(snap.scenario.mesh.nz), d.lambda_x);
+          else
+            std::printf("sulci benchmark: no sulcus within %.1f s of launch (step %lld)\n", seconds,
+                        static_cast<long long>(d.step));
+          glfwSetWindowShouldClose(window, GLFW_TRUE);
+        }
       }
       if (o.benchmark_seconds > 0 &&
           std::chrono::duration<double>(now - start).count() > o.benchmark_seconds) {

@@ -11,6 +11,9 @@ struct GuiOptions {
   std::string scenario_path;     ///< empty: the built-in interactive scenario
   std::string script;            ///< see gui_script.h
   double benchmark_seconds = 0;  ///< > 0: measure frames per second, print, exit
+  /// > 0: print the seconds from launch until the window first counts a
+  /// sulcus, then exit (giving up after this many seconds).
+  double benchmark_sulci_seconds = 0;
   int width = 1280, height = 720;
   int threads = 0;  ///< simulation threads (0: all cores but one)
 };
