@@ -1,10 +1,14 @@
 #include "app/frame_options_cli.h"
 
+#include "app/cli_checks.h"
+
 namespace sulci {
 
 void FrameOptionsCli::add_to(CLI::App* app) {
-  app->add_option("--width", width, "Image width in pixels (1 to 16384; default 1280)");
-  app->add_option("--height", height, "Image height in pixels (1 to 16384; default 720)");
+  app->add_option("--width", width, "Image width in pixels (1 to 16384; default 1280)")
+      ->check(decimal_integer());
+  app->add_option("--height", height, "Image height in pixels (1 to 16384; default 720)")
+      ->check(decimal_integer());
   app->add_option("--view", view, "Camera preset: oblique (as the paper's Fig. 1) or top");
   app->add_option("--field", field,
                   "Colour field: stress (largest compressive stress), height, energy, contact");

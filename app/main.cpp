@@ -2,9 +2,11 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
 
 #include "app/analyse_command.h"
+#include "app/cli_checks.h"
 #include "app/export_command.h"
 #include "app/frame_options_cli.h"
 #include "app/gui/gui_app.h"
@@ -18,6 +20,16 @@
 constexpr std::int64_t kMaxFramesEvery = 1000000000000;
 
 int main(int argc, char** argv) {
+  // OpenMP reads its thread count from the environment before any --threads:
+  // bound it as --threads is bounded (a huge one would exhaust the stacks).
+  if (const char* env = std::getenv("OMP_NUM_THREADS")) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (end == env || *end != '\0' || n < 1 || n > 1024) {
+      std::fprintf(stderr, "sulci: OMP_NUM_THREADS = \"%s\" is invalid: allowed 1 to 1024\n", env);
+      return 2;
+    }
+  }
   CLI::App app{
       "Sulci: simulates surface sulci, the cusped folds of a soft elastic layer squeezed sideways\n"
       "(Tallinen, Biggins & Mahadevan, PRL 2013)."};
@@ -34,10 +46,13 @@ int main(int argc, char** argv) {
   app.add_option("--benchmark-sulci", gui.benchmark_sulci_seconds,
                  "Print the seconds from launch until the first sulcus is counted (giving up "
                  "after this many seconds), then exit");
-  app.add_option("--window-width", gui.width, "Window width (default 1280)");
-  app.add_option("--window-height", gui.height, "Window height (default 720)");
+  app.add_option("--window-width", gui.width, "Window width (default 1280)")
+      ->check(sulci::decimal_integer());
+  app.add_option("--window-height", gui.height, "Window height (default 720)")
+      ->check(sulci::decimal_integer());
   app.add_option("--sim-threads", gui.threads,
-                 "Simulation threads in the window (default: all cores but one)");
+                 "Simulation threads in the window (default: all cores but one)")
+      ->check(sulci::decimal_integer());
 
   sulci::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand(
@@ -47,12 +62,15 @@ int main(int argc, char** argv) {
       ->required();
   run_cmd->add_option("--set", run.overrides,
                       "Override a scenario key: section.key=value (repeatable)");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
+      ->check(sulci::decimal_integer());
   run_cmd->add_flag("--force", run.force, "Write into an output folder that already holds files");
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   sulci::FrameOptionsCli run_frames;
-  run_cmd->add_option("--frames", run.frames_every,
-                      "Also write DIR/frames/frame_NNNNNN.png every N steps");
+  run_cmd
+      ->add_option("--frames", run.frames_every,
+                   "Also write DIR/frames/frame_NNNNNN.png every N steps")
+      ->check(sulci::decimal_integer());
   run_frames.add_to(run_cmd);
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
 
@@ -60,12 +78,17 @@ int main(int argc, char** argv) {
   CLI::App* resume_cmd = app.add_subcommand(
       "resume", "Continue an interrupted run from DIR/state.ckpt, appending to DIR/energy.csv");
   resume_cmd->add_option("dir", resume.dir, "Output folder of an earlier sulci run")->required();
-  CLI::Option* resume_steps = resume_cmd->add_option(
-      "--steps", resume.steps, "New total run.steps (default: the scenario's)");
-  resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)");
+  CLI::Option* resume_steps =
+      resume_cmd
+          ->add_option("--steps", resume.steps, "New total run.steps (default: the scenario's)")
+          ->check(sulci::decimal_integer());
+  resume_cmd->add_option("--threads", resume.threads, "Worker threads (default: all cores)")
+      ->check(sulci::decimal_integer());
   CLI::Option* resume_frames =
-      resume_cmd->add_option("--frames", resume.frames_every,
-                             "A frame every N steps (default: as the run drew them; 0: none)");
+      resume_cmd
+          ->add_option("--frames", resume.frames_every,
+                       "A frame every N steps (default: as the run drew them; 0: none)")
+          ->check(sulci::decimal_integer());
   resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
 
   std::string ckpt, png;
@@ -82,7 +105,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("movie", "Encode a run's frames (DIR/frames) into a video with ffmpeg");
   movie_cmd->add_option("dir", movie_dir, "Output folder of sulci run --frames")->required();
   movie_cmd->add_option("--out", movie_out, "Video file to write, e.g. movie.mp4")->required();
-  movie_cmd->add_option("--fps", fps, "Frames per second (default 30)");
+  movie_cmd->add_option("--fps", fps, "Frames per second (default 30)")
+      ->check(sulci::decimal_integer());
 
   std::string export_ckpt, export_vtu;
   CLI::App* export_cmd = app.add_subcommand(
@@ -97,10 +121,13 @@ int main(int argc, char** argv) {
   analyse_cmd->add_option("state", analyse.checkpoint, "Checkpoint written by sulci run")
       ->required();
   analyse_cmd->add_option("--out", analyse.out_dir, "Output folder")->required();
-  analyse_cmd->add_option("--profile-y", analyse.profile_y,
-                          "Reference y of the profile line in units of h (default: mid-box)");
-  analyse_cmd->add_option("--map-scale", analyse.map_scale,
-                          "Pixels per column cell in energy_map.png (1 to 64; default 4)");
+  CLI::Option* profile_y =
+      analyse_cmd->add_option("--profile-y", analyse.profile_y,
+                              "Reference y of the profile line in units of h (default: mid-box)");
+  analyse_cmd
+      ->add_option("--map-scale", analyse.map_scale,
+                   "Pixels per column cell in energy_map.png (1 to 64; default 4)")
+      ->check(sulci::decimal_integer());
   analyse_cmd->add_flag("--force", analyse.force,
                         "Write into an output folder that already holds files");
 
@@ -112,8 +139,10 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--out", sweep.out_dir, "Folder for jobs/, jobs.txt, slurm.sbatch, sweep.csv")
       ->required();
-  sweep_cmd->add_option("--threads-per-job", sweep.threads_per_job,
-                        "Threads each job's run uses (default 1)");
+  sweep_cmd
+      ->add_option("--threads-per-job", sweep.threads_per_job,
+                   "Threads each job's run uses (default 1)")
+      ->check(sulci::decimal_integer());
   sweep_cmd->add_flag("--force", sweep.force, "Write into a folder that already holds files");
   sweep_cmd->footer(
       "Spec: {\"base\": \"scenario.json\", \"set\": {\"run.steps\": 3000},\n"
@@ -132,7 +161,8 @@ int main(int argc, char** argv) {
       ->required();
   scan_cmd->add_option("--set", scan.overrides,
                        "Override a scenario key: section.key=value (repeatable)");
-  scan_cmd->add_option("--threads", scan.threads, "Worker threads (default: all cores)");
+  scan_cmd->add_option("--threads", scan.threads, "Worker threads (default: all cores)")
+      ->check(sulci::decimal_integer());
   scan_cmd->add_flag("--force", scan.force, "Write into an output folder that already holds files");
 
   sulci::CollectOptions collect;
@@ -178,7 +208,17 @@ int main(int argc, char** argv) {
     if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
     if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
     if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
-    if (analyse_cmd->parsed()) return sulci::analyse_command(analyse);
+    if (analyse_cmd->parsed()) {
+      // -1 holds "not given" (mid-box), never a value to give.
+      if (profile_y->count() && !(analyse.profile_y >= 0)) {
+        std::fprintf(stderr,
+                     "sulci analyse: --profile-y = %g is invalid: allowed 0 to the box's "
+                     "width in h\n",
+                     analyse.profile_y);
+        return 2;
+      }
+      return sulci::analyse_command(analyse);
+    }
     if (scan_cmd->parsed()) return sulci::scan_command(scan);
     if (collect_cmd->parsed()) return sulci::collect_command(collect);
     if (!(gui.benchmark_seconds >= 0) || !(gui.benchmark_sulci_seconds >= 0) ||

@@ -1,11 +1,14 @@
 #include "app/movie_command.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <vector>
+
+#include "common/atomic_file.h"
 
 namespace sulci {
 
@@ -39,6 +42,23 @@ int movie_command(const std::string& run_dir, const std::string& out, int fps) {
     std::fprintf(stderr, "sulci movie: --fps = %d is invalid: allowed 1 to 240\n", fps);
     return 2;
   }
+  // The video goes to a new path or over an earlier video: never over a
+  // run's files, a link, a FIFO or a device, nor read by ffmpeg as an option.
+  {
+    struct stat st;
+    if (::lstat(out.c_str(), &st) == 0) {
+      std::string head;
+      const bool video = S_ISREG(st.st_mode) && read_whole_file(out, &head) && head.size() > 8 &&
+                         head.compare(4, 4, "ftyp") == 0;
+      if (!video) {
+        std::fprintf(stderr,
+                     "sulci movie: \"%s\" exists and is not an MP4 video; it is not replaced "
+                     "(remove it, or write elsewhere)\n",
+                     out.c_str());
+        return 4;
+      }
+    }
+  }
   if (!on_path("ffmpeg")) {
     std::fprintf(stderr,
                  "sulci movie: ffmpeg is not installed; install it with\n"
@@ -51,7 +71,7 @@ int movie_command(const std::string& run_dir, const std::string& out, int fps) {
   std::vector<std::string> args = {
       "ffmpeg",   "-loglevel", "error", "-y",      "-framerate",
       rate,       "-i",        pattern, "-vf",     "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-      "-pix_fmt", "yuv420p",   "-c:v",  "libx264", out};
+      "-pix_fmt", "yuv420p",   "-c:v",  "libx264", out.rfind('-', 0) == 0 ? "./" + out : out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,8 +1,12 @@
 #include "app/output_folder.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "common/atomic_file.h"
@@ -60,6 +64,21 @@ void remove_or_throw(const fs::path& p, bool whole) {
 
 }  // namespace
 
+void hold_output_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0)
+    throw OutputError("cannot open output folder \"" + dir + "\": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw OutputError("output folder \"" + dir +
+                      "\" is being written by another sulci process; wait for it to end, or "
+                      "choose another --out");
+  }
+  // The descriptor stays open, and the lock held, until the process exits.
+}
+
 void prepare_output_folder(const std::string& dir, bool force, const FolderContents& contents) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
@@ -77,6 +96,11 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
       for (const std::string& f : contents.folders)
         if (fs::is_directory(fs::symlink_status(fs::path(dir) / f, ec)))
           remove_or_throw(fs::path(dir) / f, true);
+      // A link in place of frames/ points elsewhere: nothing there is ours.
+      if (contents.frames && fs::is_symlink(fs::symlink_status(fs::path(dir) / "frames", ec)))
+        throw OutputError("\"" + dir +
+                          "/frames\" is a symbolic link; --force removes only a run's own "
+                          "files, so remove the link first");
       if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
         for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
           if ((frame_index_of(e.path().filename().string()) >= 0 ||

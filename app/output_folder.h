@@ -32,6 +32,12 @@ FolderContents run_folder_contents();
 /// nothing else. Throws OutputError naming the folder and the reason.
 void prepare_output_folder(const std::string& dir, bool force, const FolderContents& contents);
 
+/// Hold `dir` (created if missing) for this process until it exits: an
+/// advisory lock on the folder itself, so a second run or resume into the
+/// same folder is refused instead of mixing its files with the first's.
+/// Throws OutputError naming the folder when another process holds it.
+void hold_output_folder(const std::string& dir);
+
 /// Remove the temporaries (NAME.tmp.PID) of `contents`' files that a killed
 /// run left in `dir`.
 void remove_stale_temporaries(const std::string& dir, const FolderContents& contents);

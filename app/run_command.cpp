@@ -41,7 +41,14 @@ constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
 // From the first moment of a run or resume: a stop signal is noted and
 // acted on after the next step, with a final checkpoint.
 void catch_stop_signals() {
-  for (const int sig : kStopSignals) std::signal(sig, on_signal);
+  for (const int sig : kStopSignals) {
+    // SIGHUP ignored when the program started (nohup) stays ignored.
+    // SIGINT and SIGQUIT are caught even then: a script's background jobs
+    // start with them ignored, and a user who sends one means to stop.
+    struct sigaction now {};
+    if (sig == SIGHUP && sigaction(sig, nullptr, &now) == 0 && now.sa_handler == SIG_IGN) continue;
+    std::signal(sig, on_signal);
+  }
 }
 
 const char* signal_name(int sig) {
@@ -334,6 +341,7 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   try {
+    hold_output_folder(o.out_dir);
     prepare_output_folder(o.out_dir, o.force, run_folder_contents());
     write_file_atomically(o.out_dir + "/scenario.json", to_json(scenario));
   } catch (const OutputError& e) {
@@ -372,6 +380,16 @@ int resume_command(const ResumeOptions& o) {
       }
     }
   }
+  if (!std::filesystem::is_directory(o.dir)) {
+    std::fprintf(stderr, "%s: \"%s\" is not a run's output folder\n", who, o.dir.c_str());
+    return 2;
+  }
+  try {
+    hold_output_folder(o.dir);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
   if (!std::filesystem::exists(o.dir + "/state.ckpt") &&
       std::filesystem::exists(o.dir + "/scenario.json")) {
     std::fprintf(stderr,
@@ -404,8 +422,11 @@ int resume_command(const ResumeOptions& o) {
     return 2;
   }
   try {
-    const std::string ours = to_json(checkpointed),
-                      theirs = to_json(parse_scenario(json, o.dir + "/scenario.json"));
+    // run.steps only says where to stop: a resume --steps that was refused
+    // or killed before its first checkpoint may have left another one.
+    Scenario listed = parse_scenario(json, o.dir + "/scenario.json");
+    listed.run.steps = checkpointed.run.steps;
+    const std::string ours = to_json(checkpointed), theirs = to_json(listed);
     if (ours != theirs) {
       std::size_t at = 0;
       while (at < ours.size() && at < theirs.size() && ours[at] == theirs[at]) ++at;
@@ -462,7 +483,6 @@ int resume_command(const ResumeOptions& o) {
     sim = std::make_unique<Simulation>(c.scenario);
     sim->restore(c.state, &c.last_good);
     protocol = std::make_unique<ProtocolRunner>(*sim);
-    write_file_atomically(o.dir + "/scenario.json", to_json(c.scenario));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
@@ -510,6 +530,13 @@ int resume_command(const ResumeOptions& o) {
   if (c.scenario.run.steps > c.state.step && c.state.step % every != 0 &&
       log.last_step() == c.state.step)
     log.truncate_after(c.state.step - 1);
+  // Only now, every check passed: the scenario the run goes on with.
+  try {
+    write_file_atomically(o.dir + "/scenario.json", to_json(c.scenario));
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
   return execute_run(*sim, *protocol, log, stages, ledger, context);
 }
 

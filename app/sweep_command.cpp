@@ -54,7 +54,14 @@ bool job_matches(const std::string& job_dir, const std::vector<std::string>& var
         start = comma + 1;
       }
     }
-    if (read_whole_file(job_dir + "/out/scenario.json", &text)) {
+    // Results without the scenario that made them cannot be tied to the job.
+    const bool has_results = std::filesystem::exists(job_dir + "/out/energy.csv") ||
+                             std::filesystem::exists(job_dir + "/out/protocol.csv");
+    if (has_results && !read_whole_file(job_dir + "/out/scenario.json", &text)) {
+      *why = "out/ holds results but no readable out/scenario.json to tie them to the job";
+      return false;
+    }
+    if (has_results) {
       Scenario ran = parse_scenario(text, job_dir + "/out/scenario.json");
       ran.run.steps = job.run.steps;
       if (to_json(ran) != to_json(job)) {

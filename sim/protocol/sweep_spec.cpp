@@ -107,6 +107,14 @@ SweepPlan expand_sweep(const std::string& json_text, const std::string& origin,
                               "\" is varied twice; allowed: each key in one "
                               "entry of \"vary\"");
     values.emplace_back(list.begin(), list.end());
+    // The same value twice would make two identical jobs.
+    for (std::size_t a = 0; a < values.back().size(); ++a)
+      for (std::size_t b = a + 1; b < values.back().size(); ++b)
+        if (values.back()[a] == values.back()[b] ||
+            (values.back()[a].is_number() && values.back()[b].is_number() &&
+             values.back()[a].get<double>() == values.back()[b].get<double>()))
+          throw ScenarioError(origin + ": vary \"" + name + "\" lists " + values.back()[a].dump() +
+                              " twice; allowed: each value once");
     total *= list.size();
     if (total > kMaxSweepJobs)
       throw ScenarioError(origin + ": the sweep expands into more than " +

@@ -340,5 +340,45 @@ expect_error 2 "not true or false" "$sulci" run small.json --out yes --set conta
 "$sulci" run small.json --out integral --quiet --set mesh.nx=16.0 --set run.steps=1e1
 check "an integral float is the integer it names" grep -q '"nx": 16' integral/scenario.json
 
+# From the third hostile review.
+# A refused resume changes nothing, scenario.json included.
+frames_splice refused_frames && cp refused_frames/scenario.json refused_scenario.json
+expect_error 2 "allowed: 50, or 0" "$sulci" resume refused_frames --steps 35000 --frames 7
+check "a refused resume leaves scenario.json as it was" cmp -s refused_scenario.json refused_frames/scenario.json
+# One process per output folder.
+rm -rf locked
+"$sulci" run small.json --out locked --quiet --set run.steps=1000000 &
+holder=$!
+for _ in $(seq 100); do [ -s locked/state.ckpt ] && break; sleep 0.05; done
+expect_error 2 "being written by another sulci process" "$sulci" run small.json --out locked --force --quiet
+expect_error 2 "being written by another sulci process" "$sulci" resume locked --quiet
+kill -TERM $holder 2>/dev/null
+wait $holder 2>/dev/null
+# A signal ignored at start (nohup) stays ignored.
+nohup "$sulci" run small.json --out nohupped --quiet --set run.steps=30000 > /dev/null 2>&1 &
+ignored=$!
+sleep 0.5
+kill -HUP $ignored 2>/dev/null
+wait $ignored
+check "SIGHUP under nohup is ignored (the run finishes)" grep -q finished nohupped/status.txt
+# --force never reaches through a frames link.
+mkdir -p outside && touch outside/frame_000001.png && mkdir -p linked_frames && touch linked_frames/energy.csv
+ln -s ../outside linked_frames/frames
+expect_error 2 "frames\" is a symbolic link" "$sulci" run small.json --out linked_frames --force --frames 100
+check "the linked folder's files are kept" test -e outside/frame_000001.png
+# Numbers mean what they read as; the environment is bounded like --threads.
+expect_error 2 "leading zero" "$sulci" run small.json --out octal --frames 0100
+expect_error 2 "not a decimal integer" "$sulci" render full/state.ckpt --out hex.png --width 0x10 --height 10
+expect_error 2 "OMP_NUM_THREADS" env OMP_NUM_THREADS=100000 "$sulci" run small.json --out omp
+expect_error 2 "--profile-y = -1 is invalid" "$sulci" analyse full/state.ckpt --out prof_neg --profile-y -1
+echo '{"vary": {"material.K": [2, 2.0]}}' > same_value.json
+expect_error 2 "twice" "$sulci" sweep same_value.json --out same_value
+# Results that cannot be tied to their job are not collected.
+rm own_sweep/jobs/job_0002/out/scenario.json
+"$sulci" collect own_sweep --out own2.csv 2>/dev/null
+check "results without their scenario are marked mismatched" grep -q "^job_0002,6,mismatched" own2.csv
+# A movie goes only to a new path or over an earlier video.
+expect_error 4 "is not an MP4 video" "$sulci" movie frames_full --out frames_full/state.ckpt
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
