@@ -213,6 +213,7 @@ int main(int argc, char** argv) {
   s.mesh.nx = nx;
   s.mesh.ny = ny;
   s.mesh.nz = nz;
+  s.dynamics.kernel = sulci::ForceKernel::kReference;  // the default is the fast pass
   sulci::Simulation sim(s);
   sulci::Scenario sf = s;
   sf.dynamics.kernel = sulci::ForceKernel::kFast;
