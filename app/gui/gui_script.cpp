@@ -12,6 +12,11 @@ namespace {
 struct Arity {
   int min, max;
   int first_number;  ///< arguments from this index on must be numbers (max: none)
+  /// The numbers' allowed range, as the window's controls allow them;
+  /// `whole`: integers only.
+  double lo = -HUGE_VAL, hi = HUGE_VAL;
+  bool whole = false;
+  int ranged = 2;  ///< how many leading numbers the range applies to
 };
 
 bool is_number(const std::string& w) {
@@ -23,13 +28,26 @@ bool is_number(const std::string& w) {
 }  // namespace
 
 bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, std::string* error) {
+  // The stretches span the lambda slider (0.3 to 1), the counts are whole.
   static const std::map<std::string, Arity> arity = {
-      {"steps", {1, 1, 0}},      {"frames", {1, 1, 0}}, {"lambda", {1, 1, 0}},
-      {"lambdas", {2, 2, 0}},    {"field", {1, 1, 1}},  {"view", {1, 1, 1}},
-      {"tile", {1, 1, 1}},       {"preset", {1, 1, 0}}, {"ramp", {1, 2, 0}},
-      {"cycle", {2, 2, 0}},      {"wait", {0, 0, 0}},   {"mold", {1, 2, 1}},
-      {"release", {0, 0, 0}},    {"pause", {0, 0, 0}},  {"run", {0, 0, 0}},
-      {"screenshot", {1, 1, 1}}, {"save", {1, 1, 1}},   {"scenario", {1, 1, 1}},
+      {"steps", {1, 1, 0, 1, 1e9, true}},
+      {"frames", {1, 1, 0, 1, 1e6, true}},
+      {"lambda", {1, 1, 0, 0.3, 1.0}},
+      {"lambdas", {2, 2, 0, 0.3, 1.0}},
+      {"field", {1, 1, 1}},
+      {"view", {1, 1, 1}},
+      {"tile", {1, 1, 1}},
+      {"preset", {1, 1, 0, 0, 99, true}},
+      {"ramp", {1, 2, 0, 0.3, 1.0, false, 1}},  // ramp TARGET [INCREMENT]
+      {"cycle", {2, 2, 0, 0.3, 1.0}},
+      {"wait", {0, 0, 0}},
+      {"mold", {1, 2, 1}},
+      {"release", {0, 0, 0}},
+      {"pause", {0, 0, 0}},
+      {"run", {0, 0, 0}},
+      {"screenshot", {1, 1, 1}},
+      {"save", {1, 1, 1}},
+      {"scenario", {1, 1, 1}},
       {"quit", {0, 0, 0}}};
   std::stringstream all(text);
   std::string part;
@@ -50,12 +68,26 @@ bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, s
                (a.max > a.min ? " to " + std::to_string(a.max) : "") + " argument(s)";
       return false;
     }
-    for (int k = a.first_number; k < n; ++k)
-      if (!is_number(s.args[std::size_t(k)])) {
-        *error =
-            "--script: \"" + s.verb + "\" needs a number, not \"" + s.args[std::size_t(k)] + "\"";
+    for (int k = a.first_number; k < n; ++k) {
+      const std::string& w = s.args[std::size_t(k)];
+      if (!is_number(w)) {
+        *error = "--script: \"" + s.verb + "\" needs a number, not \"" + w + "\"";
         return false;
       }
+      const double v = std::strtod(w.c_str(), nullptr);
+      if (s.verb == "ramp" && k == 1 && !(v > 0.0 && v <= 1.0)) {
+        *error = "--script: ramp increment " + w + " is out of range: allowed (0, 1]";
+        return false;
+      }
+      if (k - a.first_number < a.ranged &&
+          (v < a.lo || v > a.hi || (a.whole && v != std::floor(v)))) {
+        std::ostringstream range;
+        range << "--script: " << s.verb << " " << w << " is out of range: allowed "
+              << (a.whole ? "whole numbers " : "") << a.lo << " to " << a.hi;
+        *error = range.str();
+        return false;
+      }
+    }
     if (s.verb == "mold" && s.args[0] != "square" && s.args[0] != "hex") {
       *error = "--script: mold takes square or hex, not \"" + s.args[0] + "\"";
       return false;

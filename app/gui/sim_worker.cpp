@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -155,7 +156,8 @@ void SimulationWorker::loop() {
     }
     for (SimCommand& c : commands_.drain()) {
       apply(c);
-      faults_seen = 0;
+      // Faults already reported stay reported; a new simulation has none.
+      faults_seen = std::min(faults_seen, sim_->faults().size());
       dirty = true;
     }
     const bool stepping = !paused || single_steps > 0;

@@ -380,5 +380,11 @@ check "results without their scenario are marked mismatched" grep -q "^job_0002,
 # A movie goes only to a new path or over an earlier video.
 expect_error 4 "is not an MP4 video" "$sulci" movie frames_full --out frames_full/state.ckpt
 
+# The window's script accepts what its controls allow, and says the range
+# before any window opens.
+expect_error 2 "lambda 0.05 is out of range: allowed 0.3 to 1" "$sulci" --script "lambda 0.05"
+expect_error 2 "steps -5 is out of range" "$sulci" --script "steps -5"
+expect_error 2 "ramp increment 0 is out of range" "$sulci" --script "ramp 0.7 0"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
