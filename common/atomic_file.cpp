@@ -13,7 +13,14 @@
 namespace sulci {
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  // NAME.tmp.PID beside the target; a name too long for that suffix (the
+  // limit is 255 bytes) gets a short temporary named by the PID alone.
+  const std::size_t slash = path.rfind('/');
+  const std::string name = path.substr(slash == std::string::npos ? 0 : slash + 1);
+  const std::string suffix = ".tmp." + std::to_string(getpid());
+  const std::string tmp = name.size() + suffix.size() <= 255
+                              ? path + suffix
+                              : path.substr(0, path.size() - name.size()) + ".sulci" + suffix;
   auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
     std::remove(tmp.c_str());

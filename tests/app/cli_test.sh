@@ -386,5 +386,10 @@ expect_error 2 "lambda 0.05 is out of range: allowed 0.3 to 1" "$sulci" --script
 expect_error 2 "steps -5 is out of range" "$sulci" --script "steps -5"
 expect_error 2 "ramp increment 0 is out of range" "$sulci" --script "ramp 0.7 0"
 
+# A name of 251 bytes (with .png, 255: the longest a folder holds) is written.
+long_name=$(printf 'n%.0s' $(seq 251)).png
+"$sulci" render full/state.ckpt --out "$long_name" --width 16 --height 16 2>/dev/null
+check "a 255-byte file name is written" test -s "$long_name"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
