@@ -56,6 +56,16 @@ void store(float* p, vf v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// G = (edges of p from corner v[0]) Dm^-1: the deformation gradient of
+// positions, its rate of velocities.
+inline void edge_gradient(const vf (*p)[3], const int* v, const float* D, vf (*G)[3]) {
+  for (int r = 0; r < 3; ++r) {
+    const vf e1 = p[v[1]][r] - p[v[0]][r], e2 = p[v[2]][r] - p[v[0]][r],
+             e3 = p[v[3]][r] - p[v[0]][r];
+    for (int k = 0; k < 3; ++k) G[r][k] = e1 * D[0 * 3 + k] + e2 * D[1 * 3 + k] + e3 * D[2 * 3 + k];
+  }
+}
+
 // The five tetrahedra of kLanes cubes: forces added to force[corner][xyz];
 // lanes where `live` is 0 get none. Returns -1 per lane for each inverted
 // element. Viscous: also the stress eta sym(Fdot F^-1) of the corner
@@ -71,12 +81,7 @@ vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* v
     const float* D = dm_inv[t];
     // F = Ds Dm^-1, Ds's columns the edges from corner v[0].
     vf F[3][3];
-    for (int r = 0; r < 3; ++r) {
-      const vf e1 = rel[v[1]][r] - rel[v[0]][r], e2 = rel[v[2]][r] - rel[v[0]][r],
-               e3 = rel[v[3]][r] - rel[v[0]][r];
-      for (int k = 0; k < 3; ++k)
-        F[r][k] = e1 * D[0 * 3 + k] + e2 * D[1 * 3 + k] + e3 * D[2 * 3 + k];
-    }
+    edge_gradient(rel, v, D, F);
     // Cofactor matrix J F^-T from the columns of F.
     vf cof[3][3];
     for (int k = 0; k < 3; ++k) {
@@ -109,12 +114,7 @@ vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* v
     vf Pv[3][3] = {};
     if constexpr (Viscous) {
       vf Fd[3][3];
-      for (int r = 0; r < 3; ++r) {
-        const vf e1 = vel[v[1]][r] - vel[v[0]][r], e2 = vel[v[2]][r] - vel[v[0]][r],
-                 e3 = vel[v[3]][r] - vel[v[0]][r];
-        for (int k = 0; k < 3; ++k)
-          Fd[r][k] = e1 * D[0 * 3 + k] + e2 * D[1 * 3 + k] + e3 * D[2 * 3 + k];
-      }
+      edge_gradient(vel, v, D, Fd);
       const vf inv_J = y2 * y;
       vf l[3][3];
       for (int r = 0; r < 3; ++r)
