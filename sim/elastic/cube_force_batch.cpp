@@ -56,6 +56,20 @@ void store(float* p, vf v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// The eight corners of kLanes cubes from a slab of float rows (xyz planes
+// `plane` apart): node rows q[0..3], even corners from the even columns at
+// `col`, odd ones from the odd columns.
+inline void load_corners(const float* slab, std::size_t plane, const std::size_t* q,
+                         std::size_t col, vf (*out)[3]) {
+  for (int p = 0; p < 4; ++p)
+    for (int r = 0; r < 3; ++r) {
+      const float* src = slab + r * plane + q[p] + col;
+      const vf lo = load(src), hi = load(src + kLanes);
+      out[2 * p][r] = even_lanes(lo, hi, Lanes{});
+      out[2 * p + 1][r] = odd_lanes(lo, hi, Lanes{});
+    }
+}
+
 // G = (edges of p from corner v[0]) Dm^-1: the deformation gradient of
 // positions, its rate of velocities.
 inline void edge_gradient(const vf (*p)[3], const int* v, const float* D, vf (*G)[3]) {
@@ -248,26 +262,13 @@ std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double
                 // are the even columns from `col`, their odd ones the odd.
                 const std::size_t col = std::size_t(i_first + 2 * g * kLanes);
                 vf rel[8][3];
-                for (int p = 0; p < 4; ++p)
-                  for (int r = 0; r < 3; ++r) {
-                    const float* src = pos.data() + r * plane + q[p] + col;
-                    const vf lo = load(src), hi = load(src + kLanes);
-                    rel[2 * p][r] = even_lanes(lo, hi, Lanes{});
-                    rel[2 * p + 1][r] = odd_lanes(lo, hi, Lanes{});
-                  }
+                load_corners(pos.data(), plane, q, col, rel);
                 for (int r = 0; r < 3; ++r) {
                   const vf base = rel[0][r];
                   for (int c = 0; c < 8; ++c) rel[c][r] = (rel[c][r] - base) + offset[c][r];
                 }
                 vf velocity[Viscous ? 8 : 1][3];
-                if constexpr (Viscous)
-                  for (int p = 0; p < 4; ++p)
-                    for (int r = 0; r < 3; ++r) {
-                      const float* src = vbuf.data() + r * plane + q[p] + col;
-                      const vf lo = load(src), hi = load(src + kLanes);
-                      velocity[2 * p][r] = even_lanes(lo, hi, Lanes{});
-                      velocity[2 * p + 1][r] = odd_lanes(lo, hi, Lanes{});
-                    }
+                if constexpr (Viscous) load_corners(vbuf.data(), plane, q, col, velocity);
                 const vi live = lane < (half - g * kLanes);
                 vf force[8][3] = {};
                 const vi bad =
