@@ -9,12 +9,14 @@ add_library(sim STATIC
   elastic/elastic_forces.cpp
   elastic/cube_kernel.cpp
   elastic/cube_force_batch.cpp
+  elastic/element_hessian.cpp
   contact/contact_model.cpp
   contact/feature_centre_grid.cpp
   contact/contact_pair_batch.cpp
   contact/surface_geometry.cpp
   contact/surface_intersections.cpp
   contact/mold_stamp.cpp
+  contact/contact_hessian.cpp
   dynamics/simulation.cpp
   analysis/sulcus_analysis.cpp
   analysis/surface_analysis.cpp

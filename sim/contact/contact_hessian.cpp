@@ -1,0 +1,104 @@
+#include "sim/contact/contact_hessian.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "sim/contact/surface_geometry.h"
+#include "sim/core/psd_projection.h"
+
+namespace sulci {
+
+namespace {
+
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+// The closest-point parameters that are free at this pair's minimum, each as
+// the change of the four corner weights it makes (weights of r = sum w_k x_k).
+struct FreeDirections {
+  int count = 0;
+  Eigen::Vector4d c[2];
+};
+
+FreeDirections free_directions(bool vertex_triangle, const double (&w)[4]) {
+  FreeDirections f;
+  auto add = [&](int from, int to) {
+    // Weight moves from corner `from` to corner `to` of the same feature.
+    Eigen::Vector4d c = Eigen::Vector4d::Zero();
+    c[from] = 1.0;
+    c[to] = -1.0;
+    f.c[f.count++] = c;
+  };
+  if (vertex_triangle) {
+    // Corners 1..3 carry -w_a, -w_b, -w_c: the nonzero ones span the
+    // closest feature (face, edge or vertex) and its free directions.
+    int on[3], n = 0;
+    for (int k = 1; k < 4; ++k)
+      if (w[k] != 0.0) on[n++] = k;
+    for (int k = 1; k < n; ++k) add(on[0], on[k]);
+  } else {
+    if (w[0] != 0.0 && w[1] != 0.0) add(0, 1);
+    if (w[2] != 0.0 && w[3] != 0.0) add(2, 3);
+  }
+  return f;
+}
+
+}  // namespace
+
+PairHessian pair_hessian(bool vertex_triangle, const Eigen::Vector3d (&x)[4],
+                         const ContactParams& params, bool project) {
+  PairHessian out;
+  PairBatchResult r;
+  const PenaltyParams penalty{params.stiffness, params.range};
+  evaluate_one_pair(vertex_triangle, x, &penalty, r);
+  const double d = r.distance[0];
+  out.distance = d;
+  if (!(d < params.range) || !(d > 0.0)) return out;
+  const double w[4] = {r.weight[0][0], r.weight[1][0], r.weight[2][0], r.weight[3][0]};
+  Eigen::Vector3d diff = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 4; ++k) diff += w[k] * x[k];
+  // f = |r|^2 / 2: f_x = w (x) r and f_xx = w w^T (x) I.
+  Vec12 gf;
+  Mat12 hf = Mat12::Zero();
+  for (int k = 0; k < 4; ++k) {
+    gf.segment<3>(3 * k) = w[k] * diff;
+    for (int l = 0; l < 4; ++l) hf.block<3, 3>(3 * k, 3 * l).diagonal().setConstant(w[k] * w[l]);
+  }
+  // Free parameters: e_m = sum_k c_mk x_k, f_tt = e_m . e_n and
+  // f_xt(k, m) = c_mk r + w_k e_m; eliminating them gives the exact Hessian.
+  const FreeDirections free = free_directions(vertex_triangle, w);
+  if (free.count > 0) {
+    Eigen::Matrix<double, 12, 2> fxt = Eigen::Matrix<double, 12, 2>::Zero();
+    Eigen::Matrix2d ftt = Eigen::Matrix2d::Identity();
+    Eigen::Vector3d e[2];
+    for (int m = 0; m < free.count; ++m) {
+      e[m].setZero();
+      for (int k = 0; k < 4; ++k) e[m] += free.c[m][k] * x[k];
+    }
+    for (int m = 0; m < free.count; ++m) {
+      for (int n = 0; n < free.count; ++n) ftt(m, n) = e[m].dot(e[n]);
+      for (int k = 0; k < 4; ++k) fxt.block<3, 1>(3 * k, m) = free.c[m][k] * diff + w[k] * e[m];
+    }
+    const int n = free.count;
+    // A degenerate (parallel or collapsed) feature has no unique closest
+    // point: its correction is left out rather than divided by zero.
+    const double scale = ftt.topLeftCorner(n, n).diagonal().prod();
+    const double det = ftt.topLeftCorner(n, n).determinant();
+    if (det > 1e-12 * scale)
+      hf -= fxt.leftCols(n) * ftt.topLeftCorner(n, n).inverse() * fxt.leftCols(n).transpose();
+  }
+  // E(d) with d = sqrt(2 f): grad d = f_x / d, hess d = (f_xx - grad d grad d^T) / d.
+  double magnitude;
+  out.energy = penalty_at(d, penalty, &magnitude);
+  const double slope = -magnitude;                                                  // dE/dd
+  const double curvature = 2.0 * params.stiffness / (params.range * params.range);  // d2E/dd2
+  const Vec12 gd = gf / d;
+  const Mat12 hd = (hf - gd * gd.transpose()) / d;
+  out.gradient = slope * gd;
+  out.hessian = curvature * gd * gd.transpose() + slope * hd;
+  out.hessian = 0.5 * (out.hessian + out.hessian.transpose());
+  if (project) out.hessian = project_psd<12>(out.hessian);
+  return out;
+}
+
+}  // namespace sulci

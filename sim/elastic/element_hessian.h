@@ -1,0 +1,28 @@
+#pragma once
+/// @file element_hessian.h
+/// Second derivatives of a tetrahedron's neo-Hookean energy with respect to
+/// its four vertices, for the Newton minimizer (sim/dynamics/newton_minimizer.h).
+
+#include <Eigen/Core>
+
+#include "sim/core/neo_hookean.h"
+
+namespace sulci {
+
+/// The 12 x 12 Hessian of a tetrahedron's energy vol W(Ds Dm^-1), rows and
+/// columns ordered vertex by vertex (x, y, z of vertex 0, then vertex 1 ...):
+/// the derivative of minus tet_elastic()'s forces. With `project`, the block
+/// is replaced by its nearest positive semi-definite matrix (negative
+/// eigenvalues set to zero). Its three translations carry zero eigenvalues,
+/// so the projection works in the 9-dimensional space orthogonal to them:
+/// the same result as a 12 x 12 eigen-decomposition at a quarter of the
+/// cost. An inverted element (J <= 0) gives zero.
+Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
+                                          double volume, const NeoHookean& material, bool project);
+
+/// dP/dF of the material as a 9 x 9 matrix over F's entries in column-major
+/// order (index i + 3 j for F_ij): the tangent of NeoHookean::first_piola.
+Eigen::Matrix<double, 9, 9> neo_hookean_tangent(const Eigen::Matrix3d& F,
+                                                const NeoHookean& material);
+
+}  // namespace sulci

@@ -1,0 +1,128 @@
+#include "sim/elastic/element_hessian.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "sim/core/psd_projection.h"
+#include "sim/core/random.h"
+#include "sim/elastic/elastic_forces.h"
+
+namespace sulci {
+namespace {
+
+using Mat12 = Eigen::Matrix<double, 12, 12>;
+
+// A reference shape grown as in a compressed layer and deformed near a
+// random affine map of it, vertices in the columns.
+struct Element {
+  Eigen::Matrix3d dm_inv;
+  double volume;
+  Eigen::Matrix<double, 3, 4> x;
+};
+
+Element random_element(SplitMix64& rng, double noise) {
+  Element e;
+  Eigen::Matrix3d X;
+  do {
+    for (int i = 0; i < 9; ++i) X(i) = rng.symmetric();
+  } while (X.determinant() < 0.2);
+  const Eigen::Vector3d g(1.0 / 0.54, 1.0 / 0.54, 1.0);
+  const Eigen::Matrix3d dm = g.asDiagonal() * X;
+  e.dm_inv = dm.inverse();
+  e.volume = dm.determinant() / 6.0;
+  Eigen::Matrix3d F;
+  do {
+    F = Eigen::Vector3d(0.54, 0.54, 3.0).asDiagonal();
+    for (int i = 0; i < 9; ++i) F(i) += noise * rng.symmetric();
+  } while (F.determinant() < 0.1);
+  const Eigen::Matrix3d ds = F * dm;
+  e.x.col(0).setZero();
+  for (int v = 1; v < 4; ++v) e.x.col(v) = ds.col(v - 1);
+  return e;
+}
+
+Eigen::Matrix3d edges(const Eigen::Matrix<double, 3, 4>& x) {
+  Eigen::Matrix3d ds;
+  for (int v = 1; v < 4; ++v) ds.col(v - 1) = x.col(v) - x.col(0);
+  return ds;
+}
+
+// Minus the forces, vertex by vertex.
+Eigen::Matrix<double, 12, 1> gradient(const Element& e, const Eigen::Matrix<double, 3, 4>& x,
+                                      const NeoHookean& m) {
+  const TetResult r = tet_elastic(edges(x), e.dm_inv, e.volume, m, false);
+  Eigen::Matrix<double, 12, 1> g;
+  for (int v = 0; v < 4; ++v) g.segment<3>(3 * v) = -r.force.col(v);
+  return g;
+}
+
+TEST(ElementHessian, MatchesCentralDifferencesOfTheForces) {
+  SplitMix64 rng(7);
+  const NeoHookean m{1.0, 30.0};
+  for (int trial = 0; trial < 40; ++trial) {
+    const Element e = random_element(rng, trial < 20 ? 0.1 : 0.4);
+    const Mat12 H = tet_hessian(edges(e.x), e.dm_inv, e.volume, m, false);
+    Mat12 fd;
+    const double h = 1e-6;
+    for (int c = 0; c < 12; ++c) {
+      Eigen::Matrix<double, 3, 4> xp = e.x, xm = e.x;
+      xp(c % 3, c / 3) += h;
+      xm(c % 3, c / 3) -= h;
+      fd.col(c) = (gradient(e, xp, m) - gradient(e, xm, m)) / (2 * h);
+    }
+    EXPECT_LT((H - fd).norm(), 1e-6 * H.norm()) << "trial " << trial;
+    EXPECT_LT((H - H.transpose()).norm(), 1e-12 * H.norm());
+  }
+}
+
+TEST(ElementHessian, ProjectedBlockIsTheNearestPsdOfTheTwelveByTwelve) {
+  SplitMix64 rng(11);
+  const NeoHookean m{1.0, 30.0};
+  int indefinite = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Element e = random_element(rng, 0.3);
+    const Mat12 H = tet_hessian(edges(e.x), e.dm_inv, e.volume, m, false);
+    const Mat12 P = tet_hessian(edges(e.x), e.dm_inv, e.volume, m, true);
+    const Eigen::SelfAdjointEigenSolver<Mat12> eig(H);
+    indefinite += eig.eigenvalues().minCoeff() < -1e-9 * H.norm();
+    // The 9-dimensional projection equals the full 12 x 12 one.
+    EXPECT_LT((P - project_psd<12>(H)).norm(), 1e-9 * H.norm()) << "trial " << trial;
+    const Eigen::SelfAdjointEigenSolver<Mat12> projected(P);
+    EXPECT_GE(projected.eigenvalues().minCoeff(), -1e-9 * H.norm());
+    // Translations stay free of energy.
+    for (int axis = 0; axis < 3; ++axis) {
+      Eigen::Matrix<double, 12, 1> t = Eigen::Matrix<double, 12, 1>::Zero();
+      for (int v = 0; v < 4; ++v) t(3 * v + axis) = 1.0;
+      EXPECT_LT((P * t).norm(), 1e-9 * P.norm());
+    }
+  }
+  // Compressed elements are indefinite (their rotations release stress):
+  // the projection is exercised, not skipped.
+  EXPECT_GT(indefinite, 10);
+}
+
+TEST(ElementHessian, TangentIsTheDerivativeOfTheFirstPiola) {
+  SplitMix64 rng(3);
+  const NeoHookean m{1.3, 12.0};
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 9; ++i) F(i) += 0.3 * rng.symmetric();
+  const Eigen::Matrix<double, 9, 9> A = neo_hookean_tangent(F, m);
+  const double h = 1e-6;
+  for (int c = 0; c < 9; ++c) {
+    Eigen::Matrix3d Fp = F, Fm = F;
+    Fp(c) += h;
+    Fm(c) -= h;
+    const Eigen::Matrix3d dP = (m.first_piola(Fp) - m.first_piola(Fm)) / (2 * h);
+    for (int r = 0; r < 9; ++r) EXPECT_NEAR(A(r, c), dP(r), 1e-6 * A.norm());
+  }
+}
+
+TEST(ElementHessian, InvertedElementGivesZero) {
+  Eigen::Matrix3d ds = Eigen::Matrix3d::Identity();
+  ds(2, 2) = -1.0;
+  EXPECT_EQ(tet_hessian(ds, Eigen::Matrix3d::Identity(), 1.0 / 6, NeoHookean{}, true).norm(), 0.0);
+}
+
+}  // namespace
+}  // namespace sulci
