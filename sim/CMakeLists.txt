@@ -18,6 +18,9 @@ add_library(sim STATIC
   contact/mold_stamp.cpp
   contact/contact_hessian.cpp
   dynamics/simulation.cpp
+  dynamics/block_sparse_matrix.cpp
+  dynamics/lattice_multigrid.cpp
+  dynamics/newton_minimizer.cpp
   analysis/sulcus_analysis.cpp
   analysis/surface_analysis.cpp
   analysis/surface_snapshot_builder.cpp

@@ -527,6 +527,7 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
           Hit& h = mine.emplace_back();
           const Candidate& q = candidate(index(j));
           for (int k = 0; k < 4; ++k) h.node[k] = q.node[k];
+          h.index = std::int32_t(index(j));
           h.energy = r.energy[l];
           for (int k = 0; k < 4; ++k)
             for (int d = 0; d < 3; ++d) h.force[k][d] = r.force[k][d][l];
@@ -561,6 +562,23 @@ void ContactModel::add_forces(const double* x, double* f, ContactTally* tally) {
         ++tally->contacts;
       }
   }
+}
+
+void ContactModel::pairs_in_range(const double* x, std::vector<PairInRange>& out) const {
+  out.clear();
+  const std::int32_t first = mesh_.first_surface_node();
+  const std::int64_t nvt = std::int64_t(vt_.size());
+  for (const std::vector<Hit>& run : hits_)
+    for (const Hit& h : run) {
+      const Candidate& q = candidate(h.index);
+      PairInRange& p = out.emplace_back();
+      p.vertex_triangle = h.index < nvt;
+      for (int k = 0; k < 4; ++k) {
+        p.node[k] = first + q.node[k];
+        p.corner[k] = Eigen::Map<const Vec3>(x + 3 * std::size_t(p.node[k])) +
+                      Vec3(q.period[k][0] * mesh_.box_x, q.period[k][1] * mesh_.box_y, 0.0);
+      }
+    }
 }
 
 }  // namespace sulci

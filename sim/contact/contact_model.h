@@ -76,6 +76,17 @@ class ContactModel {
   /// surface nodes in contact (see in_contact()).
   void add_forces(const double* x, double* f, ContactTally* tally);
 
+  /// A pair in range at the last evaluation: its kind, its corners' mesh
+  /// nodes and their positions unwrapped by the pair's periods.
+  struct PairInRange {
+    bool vertex_triangle;
+    std::int32_t node[4];
+    Eigen::Vector3d corner[4];
+  };
+  /// The pairs within range at positions x, which must be those of the last
+  /// add_forces() call, in the order their forces were added.
+  void pairs_in_range(const double* x, std::vector<PairInRange>& out) const;
+
   /// Per surface node (index n - first_surface_node), 1 if it took part in a
   /// contact in the last evaluation.
   const std::vector<std::uint8_t>& in_contact() const { return in_contact_; }
@@ -177,6 +188,7 @@ class ContactModel {
   struct Hit {
     Hit() {}               // left unset: every field is written when a pair is found in range
     std::int32_t node[4];  ///< the candidate's surface nodes
+    std::int32_t index;    ///< the candidate's
     double energy;
     double force[4][3];
   };

@@ -120,4 +120,18 @@ double MoldStamp::add_forces(const double* x, double* f) const {
   return energy;
 }
 
+void MoldStamp::hessian_blocks(const double* x, std::vector<double>& blocks) const {
+  const int first = mesh_.first_surface_node();
+  blocks.assign(9 * std::size_t(mesh_.num_nodes() - first), 0.0);
+  for (int n = first; n < mesh_.num_nodes(); ++n) {
+    const double* p = x + 3 * std::size_t(n);
+    Eigen::Vector2d grad;
+    if (!(p[2] - underside(p[0], p[1], &grad) > 0.0)) continue;
+    const Eigen::Vector3d g(-grad.x(), -grad.y(), 1.0);
+    double* b = blocks.data() + 9 * std::size_t(n - first);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) b[3 * r + c] = stiffness_ * g[r] * g[c];
+  }
+}
+
 }  // namespace sulci

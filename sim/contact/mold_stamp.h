@@ -56,6 +56,12 @@ class MoldStamp {
   /// returns its energy E. Serial in node order: the same bits on any thread count.
   double add_forces(const double* x, double* f) const;
 
+  /// Per surface node (n - first_surface_node), the 3 x 3 block k g g^T
+  /// (row-major) of the penalty's Gauss-Newton Hessian, g the gradient of
+  /// the gap z - z_s: exact on the flat part and along straight ridges, it
+  /// leaves out only the curvature of the gap around the ridges' ends.
+  void hessian_blocks(const double* x, std::vector<double>& blocks) const;
+
   /// How far the ridges are lowered, 0 (touching the flat top) to 1 (full depth).
   void set_pressed(double fraction) { pressed_ = fraction; }
   double pressed() const { return pressed_; }

@@ -250,6 +250,17 @@ double Simulation::integrate_fire() {
   return move_nodes(dt, [&](double vi, double fi) { return keep * (vi + fi * c) + mix * fi; });
 }
 
+double Simulation::integrate_newton() {
+  if (!newton_) newton_ = std::make_unique<NewtonMinimizer>(mesh_);
+  const EnergyTerms terms{&mesh_, &shapes_, params_.material, contact_.get(), mold_.get()};
+  last_newton_ = newton_->iterate(terms, state_.x);
+  // A static minimizer: no velocities, no clock.
+  std::fill(state_.v.begin(), state_.v.end(), 0.0);
+  state_.step += 1;
+  last_inverted_ = 0;
+  return last_newton_.residual;
+}
+
 double Simulation::integrate() {
   if (scenario_.dynamics.integrator == Integrator::kFire) return integrate_fire();
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
@@ -285,8 +296,12 @@ double Simulation::advance(std::int64_t n) {
   const std::int64_t target = state_.step + n;
   while (state_.step < target) {
     if (state_.step % kGoodStateEvery == 0 || last_good_.x.empty()) last_good_ = state_;
-    compute_forces(nullptr, nullptr, true);
-    residual = integrate();
+    if (scenario_.dynamics.integrator == Integrator::kNewton) {
+      residual = integrate_newton();
+    } else {
+      compute_forces(nullptr, nullptr, true);
+      residual = integrate();
+    }
     // integrate() reports the residual of the forces it used: a fault in them
     // means the step just taken is bad too.
     // After a rollback return at once: the caller sees the step count go

@@ -13,6 +13,7 @@
 #include "sim/contact/contact_model.h"
 #include "sim/contact/mold_stamp.h"
 #include "sim/dynamics/diagnostics.h"
+#include "sim/dynamics/newton_minimizer.h"
 #include "sim/elastic/cube_kernel.h"
 #include "sim/elastic/elastic_forces.h"
 #include "sim/mesh/tet_mesh.h"
@@ -177,7 +178,11 @@ class Simulation {
   bool uses_fast_kernel() const { return fast_ != nullptr; }
   /// Whether the steps now use the fast pass (it applies, and the state
   /// does not ask for the reference one).
-  bool steps_use_fast_pass() const { return fast_ && !state_.precise_forces; }
+  bool steps_use_fast_pass() const {
+    return fast_ && !state_.precise_forces && scenario_.dynamics.integrator != Integrator::kNewton;
+  }
+  /// The account of the last Newton iteration (dynamics.integrator "newton").
+  const NewtonReport& last_newton() const { return last_newton_; }
   /// Steps with the reference pass (on) or the scenario's choice (off).
   void set_precise_forces(bool on) { state_.precise_forces = on; }
   /// The largest difference, over the free nodes, between the fast pass's
@@ -199,6 +204,8 @@ class Simulation {
   double integrate();
   /// FIRE 2.0 (Guenole et al. 2020) with semi-implicit Euler steps.
   double integrate_fire();
+  /// One Newton iteration (sim/dynamics/newton_minimizer.h); the nodes end at rest.
+  double integrate_newton();
   /// Set each free velocity component to new_velocity(v, f), move the nodes
   /// by v dt, advance the clock; returns the residual of f.
   template <class VelocityUpdate>
@@ -216,8 +223,10 @@ class Simulation {
   DynamicState state_;
   std::vector<double> force_;
   std::vector<double> batch_energy_;
-  std::unique_ptr<ContactModel> contact_;  ///< refers to mesh_
-  std::unique_ptr<MoldStamp> mold_;        ///< refers to mesh_
+  std::unique_ptr<ContactModel> contact_;    ///< refers to mesh_
+  std::unique_ptr<MoldStamp> mold_;          ///< refers to mesh_
+  std::unique_ptr<NewtonMinimizer> newton_;  ///< made at its first iteration; refers to mesh_
+  NewtonReport last_newton_;
   std::unique_ptr<CubeKernel> fast_;  ///< dynamics.kernel = ForceKernel::kFast; refers to mesh_
   double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;

@@ -48,11 +48,13 @@ const Eigen::Matrix<double, 3, 4>& translation_free_basis() {
 
 }  // namespace
 
-Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
-                                          double volume, const NeoHookean& material, bool project) {
-  Eigen::Matrix<double, 12, 12> H = Eigen::Matrix<double, 12, 12>::Zero();
+void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, double volume,
+                  const NeoHookean& material, Eigen::Matrix<double, 12, 12>* exact,
+                  Eigen::Matrix<double, 12, 12>* projected) {
+  if (exact) exact->setZero();
+  if (projected) projected->setZero();
   const Eigen::Matrix3d F = ds * dm_inv;
-  if (!(F.determinant() > 0.0)) return H;
+  if (!(F.determinant() > 0.0)) return;
   const Eigen::Matrix<double, 9, 9> A = neo_hookean_tangent(F, material);
   // F_ij = sum_v x_vi D_vj with D's rows -sum(dm_inv rows), then dm_inv's
   // rows. In the basis q (3 x 4) of translation-free vertex weights the
@@ -69,13 +71,19 @@ Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen
       for (int j = 0; j < 3; ++j) B(i + 3 * j, 3 * m + i) = Dq(m, j);
   Eigen::Matrix<double, 9, 9> M = volume * (B.transpose() * A * B);
   M = 0.5 * (M + M.transpose());
-  if (project) M = project_psd<9>(M);
   // Back to vertex coordinates: H = Q M Q^T with Q = q^T (x) I3.
   Eigen::Matrix<double, 12, 9> Q = Eigen::Matrix<double, 12, 9>::Zero();
   for (int v = 0; v < 4; ++v)
     for (int m = 0; m < 3; ++m)
       for (int i = 0; i < 3; ++i) Q(3 * v + i, 3 * m + i) = q(m, v);
-  H = Q * M * Q.transpose();
+  if (exact) *exact = Q * M * Q.transpose();
+  if (projected) *projected = Q * project_psd<9>(M) * Q.transpose();
+}
+
+Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
+                                          double volume, const NeoHookean& material, bool project) {
+  Eigen::Matrix<double, 12, 12> H;
+  tet_hessians(ds, dm_inv, volume, material, project ? nullptr : &H, project ? &H : nullptr);
   return H;
 }
 

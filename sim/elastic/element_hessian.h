@@ -20,6 +20,12 @@ namespace sulci {
 Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
                                           double volume, const NeoHookean& material, bool project);
 
+/// Both at once: the exact block into `exact` and the projected one into
+/// `projected` (either may be null), sharing the tangent's work.
+void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, double volume,
+                  const NeoHookean& material, Eigen::Matrix<double, 12, 12>* exact,
+                  Eigen::Matrix<double, 12, 12>* projected);
+
 /// dP/dF of the material as a 9 x 9 matrix over F's entries in column-major
 /// order (index i + 3 j for F_ij): the tangent of NeoHookean::first_piola.
 Eigen::Matrix<double, 9, 9> neo_hookean_tangent(const Eigen::Matrix3d& F,

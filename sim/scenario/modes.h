@@ -14,7 +14,7 @@ namespace sulci {
 /// Element layout of the layer.
 enum class MeshKind { kRect, kHex };
 /// How the steps move the nodes.
-enum class Integrator { kDamped, kFire };
+enum class Integrator { kDamped, kFire, kNewton };
 /// Which force pass the steps use.
 enum class ForceKernel { kReference, kFast, kAuto };
 /// The ordered pattern a mold imprints.
@@ -31,7 +31,7 @@ struct ModeNames<MeshKind> {
 };
 template <>
 struct ModeNames<Integrator> {
-  static constexpr std::array<std::string_view, 2> names{"damped", "fire"};
+  static constexpr std::array<std::string_view, 3> names{"damped", "fire", "newton"};
 };
 template <>
 struct ModeNames<ForceKernel> {

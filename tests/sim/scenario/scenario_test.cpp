@@ -143,7 +143,8 @@ TEST(ScenarioModes, WordsRoundTripThroughFilesAndParsing) {
   for (const ProtocolKind k : {ProtocolKind::kSteps, ProtocolKind::kRelax, ProtocolKind::kRamp,
                                ProtocolKind::kCycle, ProtocolKind::kMold})
     EXPECT_EQ(parse_mode<ProtocolKind>(mode_name(k)), k);
-  EXPECT_FALSE(parse_mode<Integrator>("newton").has_value());
+  EXPECT_EQ(parse_mode<Integrator>("newton"), Integrator::kNewton);
+  EXPECT_FALSE(parse_mode<Integrator>("gauss").has_value());
   EXPECT_EQ(mode_name(ForceKernel::kAuto), "auto");
   Scenario s;
   s.mesh.kind = MeshKind::kHex;

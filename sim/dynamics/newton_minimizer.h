@@ -1,0 +1,121 @@
+#pragma once
+/// @file newton_minimizer.h
+/// Newton's method on the layer's total energy (elastic, self-contact and
+/// mold) at fixed stretch: dynamics.integrator = "newton". Each iteration
+/// assembles two Hessians: the exact one and one made of blocks projected
+/// to positive semi-definite (each tetrahedron's and each contact pair's
+/// 12 x 12 block; the mold's Gauss-Newton 3 x 3 ones serve both). The
+/// Newton direction comes from conjugate gradients preconditioned by
+/// lattice multigrid (sim/dynamics/lattice_multigrid.h) built on the
+/// projected matrix. CG runs on the exact Hessian first: near a minimum it
+/// is positive definite and gives quadratic convergence, which projected
+/// blocks cannot (a compressed element's rotations are indefinite, and
+/// projecting them stiffens the soft modes of the whole layer). Where CG
+/// meets negative curvature it stops with the descent direction it has
+/// (truncated Newton), or, at its first step, solves with the projected
+/// matrix instead. The iteration then backtracks along the direction on
+/// the energy, accepting no step that inverts an element or adds a surface
+/// self-intersection. The iteration keeps no
+/// state of its own: each one starts from the positions alone, so a
+/// checkpoint between iterations resumes bit-identically.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/contact/contact_model.h"
+#include "sim/contact/mold_stamp.h"
+#include "sim/dynamics/block_sparse_matrix.h"
+#include "sim/dynamics/lattice_multigrid.h"
+#include "sim/elastic/elastic_forces.h"
+#include "sim/mesh/tet_mesh.h"
+
+namespace sulci {
+
+/// What the energy is made of: the mesh with its grown shapes and
+/// material, and the contact model and mold where they are on (null otherwise).
+struct EnergyTerms {
+  const TetMesh* mesh = nullptr;
+  const GrownShapes* shapes = nullptr;
+  NeoHookean material;
+  ContactModel* contact = nullptr;
+  const MoldStamp* mold = nullptr;
+};
+
+/// One iteration's account.
+struct NewtonReport {
+  double energy_before = 0.0, energy = 0.0;
+  double residual_before = 0.0;  ///< largest nodal force as the iteration began
+  double residual = 0.0;         ///< ... and at its end (double precision)
+  int cg_iterations = 0;
+  int line_search_trials = 0;
+  double step = 0.0;       ///< accepted step length along the Newton direction (0: none)
+  int shifts = 0;          ///< diagonal shifts the line search needed
+  bool truncated = false;  ///< CG met negative curvature
+  bool projected = false;  ///< the direction came from the projected Hessian
+};
+
+class NewtonMinimizer {
+ public:
+  explicit NewtonMinimizer(const TetMesh& mesh);
+  ~NewtonMinimizer();
+
+  /// One Newton iteration from positions x (whole mesh, xyz interleaved; the
+  /// base nodes are left where they are). x is changed only to an accepted step.
+  NewtonReport iterate(const EnergyTerms& terms, std::vector<double>& x);
+
+  /// Energy, forces and the largest nodal force at x, in double precision.
+  struct Evaluation {
+    double energy = 0.0;
+    std::int64_t inverted = 0;
+    double residual = 0.0;
+    std::vector<double> force;  ///< whole mesh
+  };
+  void evaluate(const EnergyTerms& terms, const double* x, Evaluation& out);
+
+  /// The exact and the projected Hessian over the free nodes at x, where
+  /// the last evaluate() was made (the contact pairs in range come from
+  /// it), and the preconditioner built on the projected one.
+  void assemble(const EnergyTerms& terms, const double* x);
+  const BlockSparseMatrix& hessian() const { return exact_; }
+  const BlockSparseMatrix& projected_hessian() const { return projected_; }
+
+  /// How a solve ended.
+  struct Solve {
+    int iterations = 0;
+    bool negative_curvature = false;  ///< stopped at a direction p with p^T H p <= 0
+  };
+  /// Solve H s = rhs (free-node vectors; H the exact Hessian, or the
+  /// projected one) by preconditioned conjugate gradients to
+  /// |H s - rhs| <= rel_tol |rhs|.
+  Solve solve(bool projected, const double* rhs, double* s, double rel_tol, int max_iterations);
+
+  /// The most a node may move in one iteration, in lattice spacings a.
+  void set_max_move(double lattice_spacings) { max_move_ = lattice_spacings; }
+
+  /// Whether CG tries the exact Hessian first (the default) or goes
+  /// straight to the projected one (for comparison).
+  void set_exact_first(bool on) { exact_first_ = on; }
+
+  /// Multigrid levels of the preconditioner.
+  int levels() const { return multigrid_->levels(); }
+
+  /// At most this many CG iterations per solve, and line-search halvings.
+  static constexpr int kMaxCgIterations = 2000;
+  static constexpr int kMaxHalvings = 30;
+
+ private:
+  void build_pattern(const std::vector<ContactModel::PairInRange>& pairs);
+
+  const TetMesh& mesh_;
+  double max_move_ = 1.0;
+  bool exact_first_ = true;
+  std::vector<std::vector<std::int32_t>> element_columns_;  ///< per free node
+  BlockSparseMatrix exact_, projected_;
+  std::unique_ptr<LatticeMultigrid> multigrid_;
+  std::vector<ContactModel::PairInRange> pairs_;
+  std::vector<double> batch_energy_, mold_blocks_;
+  std::vector<double> r_, z_, p_, q_;  ///< CG work vectors
+};
+
+}  // namespace sulci
