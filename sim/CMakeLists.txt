@@ -6,6 +6,7 @@ add_library(sim STATIC
   mesh/tet_mesh.cpp
   mesh/layer_mesh.cpp
   mesh/hex_prism_mesh.cpp
+  mesh/state_refinement.cpp
   elastic/elastic_forces.cpp
   elastic/cube_kernel.cpp
   elastic/cube_force_batch.cpp
