@@ -11,6 +11,7 @@
 #include "app/frame_options_cli.h"
 #include "app/gui/gui_app.h"
 #include "app/movie_command.h"
+#include "app/refine_command.h"
 #include "app/render_command.h"
 #include "app/run_command.h"
 #include "app/scan_command.h"
@@ -62,6 +63,12 @@ int main(int argc, char** argv) {
       ->required();
   run_cmd->add_option("--set", run.overrides,
                       "Override a scenario key: section.key=value (repeatable)");
+  run_cmd
+      ->add_option("--from", run.from,
+                   "Start at step 0 from the positions (and stretch) of a saved state "
+                   "(STATE.ckpt) of the scenario's mesh, instead of the homogeneous state; "
+                   "the scenario gives everything else, its first stage its stretch")
+      ->type_name("STATE.ckpt");
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
       ->check(sulci::decimal_integer());
   run_cmd->add_flag("--force", run.force, "Write into an output folder that already holds files");
@@ -113,6 +120,32 @@ int main(int argc, char** argv) {
       "export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
   export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
   export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
+
+  sulci::RefineOptions refine;
+  CLI::App* refine_cmd = app.add_subcommand(
+      "refine",
+      "Carry a saved state (state.ckpt) onto a lattice with FACTOR times the nodes along x, y "
+      "and z in the same box, for sulci run --from");
+  refine_cmd->add_option("state", refine.checkpoint, "Checkpoint written by sulci run")->required();
+  refine_cmd->add_option("--out", refine.out, "Refined checkpoint to write")->required();
+  refine_cmd
+      ->add_option("--factor", refine.factor,
+                   "Nodes per old node spacing along each axis: 2, 3 or 4 (default 2)")
+      ->type_name("FACTOR");
+  refine_cmd->add_flag("--force", refine.force,
+                       "Replace an existing checkpoint at --out (never the input)");
+  refine_cmd->footer(
+      "The refined mesh has nx and ny times FACTOR, (nz - 1) FACTOR + 1 layers and a / FACTOR,\n"
+      "so the box and the thickness h stay; the sides (mesh.side_x, side_y in h) are kept.\n"
+      "Each new node takes the displacement of the old state interpolated in the element of\n"
+      "the old reference lattice that holds it. The new checkpoint stands at step 0, at rest,\n"
+      "at the state's stretch, its scenario the old one with the new mesh (keys in units of\n"
+      "a, as contact.range, now in the new a). A refined state with an inverted element or\n"
+      "surface triangles that meet is refused: on a rect lattice FACTOR 3 nests the new\n"
+      "elements in the old ones (the energy is kept), while 2 and 4 split them across the\n"
+      "old faces, which can turn elements of a sharp fold inside out. It prints the --set\n"
+      "keys of the new mesh, for a run from it:\n"
+      "  sulci run SCENARIO --from NEW.ckpt --set mesh.nx=... --out DIR");
 
   sulci::AnalyseOptions analyse;
   CLI::App* analyse_cmd = app.add_subcommand(
@@ -208,6 +241,7 @@ int main(int argc, char** argv) {
     if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
     if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
     if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
+    if (refine_cmd->parsed()) return sulci::refine_command(refine);
     if (analyse_cmd->parsed()) {
       // -1 holds "not given" (mid-box), never a value to give.
       if (profile_y->count() && !(analyse.profile_y >= 0)) {

@@ -36,7 +36,9 @@ std::string frame_file_name(std::int64_t index) {
 namespace fs = std::filesystem;
 
 FolderContents run_folder_contents() {
-  return {{"energy.csv", "protocol.csv", "scenario.json", "state.ckpt", "status.txt"}, {}, true};
+  return {{"energy.csv", "from.txt", "protocol.csv", "scenario.json", "state.ckpt", "status.txt"},
+          {},
+          true};
 }
 
 void remove_stale_temporaries(const std::string& dir, const FolderContents& contents) {

@@ -73,6 +73,17 @@ std::string status_text(const Diagnostics& d) {
   return buf;
 }
 
+// A mesh as --from's refusal names it: kind, node counts, spacing, box.
+std::string describe_mesh(const MeshSpec& m) {
+  // Appended piece by piece: GCC 12 sees a false overlap in "..." + string.
+  std::string text = "\"";
+  text += mode_name(m.kind);
+  text += "\" " + std::to_string(m.nx) + " x " + std::to_string(m.ny) + " x " +
+          std::to_string(m.nz) + " nodes, a = " + format_number(m.a) + ", sides " +
+          format_number(m.side_x) + " x " + format_number(m.side_y) + " h";
+  return text;
+}
+
 bool set_threads(int threads, const char* who) {
   if (threads < 0 || threads > 1024) {
     std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
@@ -331,11 +342,42 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   if (!set_threads(o.threads, "sulci run")) return 2;
+  // --from: the saved state is read and its mesh checked before anything is written.
+  const bool from = !o.from.empty();
+  Checkpoint source;
+  if (from) {
+    try {
+      source = load_checkpoint(o.from);
+    } catch (const CheckpointError& e) {
+      std::fprintf(stderr, "sulci run: --from: %s\n", e.what());
+      return 2;
+    }
+    if (!(source.scenario.mesh == scenario.mesh)) {
+      std::fprintf(stderr,
+                   "sulci run: --from %s holds a state of mesh %s, but %s asks for mesh %s; "
+                   "allowed: a scenario with the checkpoint's mesh (sulci refine carries a state "
+                   "onto a finer lattice)\n",
+                   o.from.c_str(), describe_mesh(source.scenario.mesh).c_str(),
+                   o.scenario_path.c_str(), describe_mesh(scenario.mesh).c_str());
+      return 2;
+    }
+  }
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<ProtocolRunner> protocol;
   try {
     sim = std::make_unique<Simulation>(scenario);
-    protocol = std::make_unique<ProtocolRunner>(*sim);
+    if (from) {
+      // A new run: step 0, at rest, no faults, the full time step, the
+      // first stage, no mold; only the positions and the stretch are taken.
+      DynamicState start = sim->state();
+      start.x = source.state.x;
+      start.v.assign(start.x.size(), 0.0);
+      start.lambda_x = source.state.lambda_x;
+      start.lambda_y = source.state.lambda_y;
+      sim->restore(start);
+    }
+    protocol = std::make_unique<ProtocolRunner>(
+        *sim, from ? ProtocolRunner::Start::kGivenPositions : ProtocolRunner::Start::kResume);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     return 2;
@@ -344,10 +386,24 @@ int run_command(const RunOptions& o) {
     hold_output_folder(o.out_dir);
     prepare_output_folder(o.out_dir, o.force, run_folder_contents());
     write_file_atomically(o.out_dir + "/scenario.json", to_json(scenario));
+    // Where the run started, beside (not in) scenario.json, which resume
+    // compares with the checkpoint's scenario.
+    if (from)
+      write_file_atomically(o.out_dir + "/from.txt",
+                            std::filesystem::absolute(o.from).lexically_normal().string() +
+                                "\nstep " + std::to_string(source.state.step) + " lambda_x " +
+                                format_number(source.state.lambda_x) + " lambda_y " +
+                                format_number(source.state.lambda_y) + "\n");
   } catch (const OutputError& e) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     return 2;
   }
+  if (from && !o.quiet)
+    std::fprintf(stderr,
+                 "sulci run: starting from the positions of %s (its step %lld, lambda = (%g, "
+                 "%g))\n",
+                 o.from.c_str(), static_cast<long long>(source.state.step), source.state.lambda_x,
+                 source.state.lambda_y);
   EnergyLog log;
   StepTable stages(ProtocolRunner::csv_header());
   log.add(measure_state(*sim));
@@ -392,10 +448,15 @@ int resume_command(const ResumeOptions& o) {
   }
   if (!std::filesystem::exists(o.dir + "/state.ckpt") &&
       std::filesystem::exists(o.dir + "/scenario.json")) {
+    // A run started --from names its start in from.txt's first line.
+    std::string from_text, from_option;
+    if (read_whole_file(o.dir + "/from.txt", &from_text) && !from_text.empty() &&
+        from_text[0] != '\n')
+      from_option = " --from " + from_text.substr(0, from_text.find('\n'));
     std::fprintf(stderr,
                  "%s: %s holds no state.ckpt: the run stopped before it kept its first state; "
-                 "start it again with sulci run %s/scenario.json --out %s --force\n",
-                 who, o.dir.c_str(), o.dir.c_str(), o.dir.c_str());
+                 "start it again with sulci run %s/scenario.json%s --out %s --force\n",
+                 who, o.dir.c_str(), o.dir.c_str(), from_option.c_str(), o.dir.c_str());
     return 2;
   }
   Checkpoint c;

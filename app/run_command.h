@@ -16,7 +16,10 @@ struct RunOptions {
   std::string scenario_path;
   std::string out_dir;
   std::vector<std::string> overrides;  ///< "section.key=value"
-  int threads = 0;                     ///< 0: OpenMP's default
+  /// A checkpoint whose positions the run starts from (empty: the
+  /// scenario's homogeneous state); its mesh must be the scenario's.
+  std::string from;
+  int threads = 0;  ///< 0: OpenMP's default
   bool force = false;
   bool quiet = false;
   std::int64_t frames_every =
@@ -24,6 +27,11 @@ struct RunOptions {
   FrameOptions frame;
 };
 
+/// With `from`, the run starts at step 0 from the checkpoint's positions at
+/// its stretch (at rest, no faults, the first protocol stage, no mold), and
+/// the first stage then sets the scenario's stretch on them; DIR/from.txt
+/// names the checkpoint.
+///
 /// Run and return the process exit code (0 done, 2 bad input, 3 stopped by
 /// repeated numerical faults, 4 an output could not be written, 130
 /// interrupted; a final checkpoint is written in every case but 2).

@@ -42,6 +42,7 @@ add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_te
 add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_test.sh $<TARGET_FILE:sulci> 20)
 add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)
 
 # The module map and the format, checked on the tree itself.
 add_test(NAME layering_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})

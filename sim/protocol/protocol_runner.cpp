@@ -104,8 +104,9 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
     const bool moved =
         first.lambda_x != sim.state().lambda_x || first.lambda_y != sim.state().lambda_y;
     begin_stage(sim, 0);
-    // A fresh layer starts in the homogeneous state of the first stage.
-    if (moved) sim.reset_homogeneous(true);
+    // A fresh layer starts in the homogeneous state of the first stage;
+    // given positions are kept.
+    if (moved && start != Start::kGivenPositions) sim.reset_homogeneous(true);
   }
 }
 

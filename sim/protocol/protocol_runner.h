@@ -52,10 +52,15 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s);
 
 class ProtocolRunner {
  public:
-  /// kResume: a fresh simulation (step 0) starts the first stage; one
-  /// restored from a checkpoint carries on where it was. kNow: the first
-  /// stage starts from the current state (a protocol begun in the window).
-  enum class Start { kResume, kNow };
+  /// kResume: a fresh simulation (step 0) starts the first stage, from the
+  /// homogeneous state of its stretch; one restored from a checkpoint
+  /// carries on where it was. kNow: the first stage starts from the current
+  /// state (a protocol begun in the window). kGivenPositions: like kResume,
+  /// but a fresh simulation keeps the positions it was given (sulci run
+  /// --from): the first stage sets its stretch on them, with no reset.
+  /// (Its step-0 checkpoint then stands at that stretch, so a resume of it
+  /// with kResume finds nothing to reset either.)
+  enum class Start { kResume, kNow, kGivenPositions };
 
   /// With the fast force pass, a stage's relaxation is checked in double
   /// precision at most every this many of its steps.
