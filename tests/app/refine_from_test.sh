@@ -91,6 +91,20 @@ check "and ends in the same state" cmp -s whole/state.ckpt cut/state.ckpt
 "$sulci" resume at_zero --steps 600 --quiet
 check "a --from run resumed from step 0 keeps the saved positions" cmp -s whole/energy.csv at_zero/energy.csv
 check "and ends in the same state as the uninterrupted one" cmp -s whole/state.ckpt at_zero/state.ckpt
+# Interrupted by SIGINT mid-run, resumed, it ends as the uninterrupted one.
+"$sulci" run src.json --from src/state.ckpt --out long_whole --quiet --set run.steps=12000 "${unload[@]}"
+"$sulci" run src.json --from src/state.ckpt --out long --quiet --set run.steps=1000000 "${unload[@]}" &
+pid=$!
+for _ in $(seq 600); do [ -s long/state.ckpt ] && break; sleep 0.1; done
+sleep 0.3
+kill -INT $pid
+wait $pid
+rc=$?
+check "SIGINT stops a --from run with 130 (got $rc)" test $rc -eq 130
+stopped_at=$(row last 1 long/energy.csv)
+check "it stopped before step 12000 (at $stopped_at)" test "$stopped_at" -lt 12000
+"$sulci" resume long --quiet --steps 12000
+check "a --from run interrupted and resumed writes the same energy.csv" cmp -s long_whole/energy.csv long/energy.csv
 # --force without --from clears the old from.txt.
 "$sulci" run src.json --out at_zero --force --quiet --set run.steps=0
 check "--force removes a stale from.txt" test ! -e at_zero/from.txt

@@ -32,6 +32,42 @@ std::vector<ProtocolPoint> run_to_end(Simulation& sim, ProtocolRunner& p) {
   return p.points();
 }
 
+// A fresh run at another stretch than its first stage's starts from that
+// stage's homogeneous state; one given positions (sulci run --from) keeps
+// them and only takes the stage's stretch, and its state then resumes with
+// nothing reset.
+TEST(ProtocolRunner, GivenPositionsAreKeptWhereAFreshRunIsReset) {
+  Scenario s = testing::small_layer(8, 8, 4, 0.6, 0.05);
+  Simulation source(s);
+  source.advance(50);
+  const std::vector<double> kept = source.state().x;
+  s.load.lambda_x = s.load.lambda_y = 0.7;  // the first stage's stretch
+  for (const auto start :
+       {ProtocolRunner::Start::kResume, ProtocolRunner::Start::kGivenPositions}) {
+    Simulation sim(s);
+    DynamicState given = sim.state();
+    given.x = kept;
+    given.lambda_x = given.lambda_y = 0.6;
+    sim.restore(given);
+    ProtocolRunner runner(sim, start);
+    EXPECT_EQ(sim.state().lambda_x, 0.7);
+    EXPECT_EQ(sim.state().lambda_y, 0.7);
+    if (start == ProtocolRunner::Start::kResume) {
+      EXPECT_NE(sim.state().x, kept) << "a fresh run starts from the homogeneous state";
+      continue;
+    }
+    EXPECT_EQ(sim.state().x, kept);
+    // Its step-0 state, restored as resume does, is left as it is.
+    Simulation resumed(s);
+    resumed.restore(sim.state());
+    ProtocolRunner again(resumed);
+    EXPECT_EQ(resumed.state().x, kept);
+    sim.advance(20);
+    resumed.advance(20);
+    EXPECT_EQ(sim.state().x, resumed.state().x);
+  }
+}
+
 TEST(ProtocolStages, RampHasMonotoneLambdaInTheRequestedIncrementsOnTheStrainRatioLine) {
   const auto st = protocol_stages(ramp_scenario(0.6, 0.7, 0.03, 0.5));
   ASSERT_EQ(st.size(), 5u);  // relax at 0.60, then 0.63, 0.66, 0.69 and the target 0.70
