@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common/atomic_file.h"
+#include "sim/contact/surface_intersections.h"
 #include "sim/io/checkpoint.h"
 #include "sim/mesh/layer_mesh.h"
 #include "sim/mesh/state_refinement.h"
@@ -68,7 +69,7 @@ int refine_command(const RefineOptions& o) {
     return 2;
   }
   const std::int64_t inverted = count_inverted_elements(fine, x.data());
-  const std::int64_t crossings = count_unseparated_surface_pairs(fine, x.data());
+  const std::int64_t crossings = count_surface_intersections(fine, x.data());
   if (inverted || crossings) {
     // Factors 2 and 4 split elements across the old ones' faces, which a
     // sharp fold can turn inside out; factor 3 nests a rect lattice's.

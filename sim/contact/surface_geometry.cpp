@@ -29,42 +29,41 @@ Eigen::Vector2d closest_points_of_segments(const Eigen::Vector3d& p0, const Eige
 
 namespace {
 
-using Real = long double;
-using V3 = Eigen::Matrix<Real, 3, 1>;
+using Triangle = const Eigen::Vector3d*;
 
-// Sign of the volume of (a, b, c, d): positive when d lies above the plane
-// of a, b, c seen counter-clockwise.
-int orient(const V3& a, const V3& b, const V3& c, const V3& d) {
-  const Real v = (b - a).cross(c - a).dot(d - a);
-  return (v > 0) - (v < 0);
-}
-
-// Whether segment p-q meets triangle t (including its boundary).
-bool segment_meets_triangle(const V3& p, const V3& q, const V3 t[3]) {
-  const int sp = orient(t[0], t[1], t[2], p), sq = orient(t[0], t[1], t[2], q);
-  if (sp == sq && sp != 0) return false;
-  if (sp == 0 && sq == 0) return false;  // coplanar: covered by the other edges' tests
-  // The line p-q passes through the triangle iff it sees its edges with one sense.
-  const int s0 = orient(p, q, t[0], t[1]), s1 = orient(p, q, t[1], t[2]),
-            s2 = orient(p, q, t[2], t[0]);
-  const bool neg = s0 < 0 || s1 < 0 || s2<0, pos = s0> 0 || s1 > 0 || s2 > 0;
-  return !(neg && pos);
+// Whether the projections of t and u on `axis` leave a gap between them.
+bool separated_along(const Eigen::Vector3d& axis, Triangle t, Triangle u) {
+  double t_lo = axis.dot(t[0]), t_hi = t_lo, u_lo = axis.dot(u[0]), u_hi = u_lo;
+  for (int v = 1; v < 3; ++v) {
+    t_lo = std::min(t_lo, axis.dot(t[v]));
+    t_hi = std::max(t_hi, axis.dot(t[v]));
+    u_lo = std::min(u_lo, axis.dot(u[v]));
+    u_hi = std::max(u_hi, axis.dot(u[v]));
+  }
+  return t_hi < u_lo || u_hi < t_lo;
 }
 
 }  // namespace
 
-bool triangles_intersect(const Eigen::Vector3d t_in[3], const Eigen::Vector3d u_in[3]) {
-  V3 t[3], u[3];
-  for (int i = 0; i < 3; ++i) {
-    t[i] = t_in[i].cast<Real>();
-    u[i] = u_in[i].cast<Real>();
+bool triangles_intersect(const Eigen::Vector3d t[3], const Eigen::Vector3d u[3]) {
+  // Two convex sets are apart iff some axis separates them; for triangles
+  // the normals, the crosses of their edges and the in-plane normals of
+  // their edges (for coplanar pairs) are enough. A degenerate axis
+  // (parallel edges) separates nothing, so the others decide.
+  Eigen::Vector3d te[3], ue[3];
+  for (int v = 0; v < 3; ++v) {
+    te[v] = t[(v + 1) % 3] - t[v];
+    ue[v] = u[(v + 1) % 3] - u[v];
   }
-  // Two triangles in general position intersect iff an edge of one pierces the other.
+  const Eigen::Vector3d tn = te[0].cross(te[1]), un = ue[0].cross(ue[1]);
+  if (separated_along(tn, t, u) || separated_along(un, t, u)) return false;
   for (int i = 0; i < 3; ++i) {
-    if (segment_meets_triangle(t[i], t[(i + 1) % 3], u)) return true;
-    if (segment_meets_triangle(u[i], u[(i + 1) % 3], t)) return true;
+    for (int j = 0; j < 3; ++j)
+      if (separated_along(te[i].cross(ue[j]), t, u)) return false;
+    if (separated_along(tn.cross(te[i]), t, u) || separated_along(un.cross(ue[i]), t, u))
+      return false;
   }
-  return false;
+  return true;
 }
 
 }  // namespace sulci

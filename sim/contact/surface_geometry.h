@@ -1,7 +1,7 @@
 #pragma once
 /// @file surface_geometry.h
 /// Closest points between surface features, for the contact model, and an
-/// exact-predicate triangle-triangle intersection test, for counting
+/// separating-axis triangle-triangle intersection test, for counting
 /// interpenetrations.
 
 #include <Eigen/Core>
@@ -27,10 +27,11 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
 Eigen::Vector2d closest_points_of_segments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                            const Eigen::Vector3d& q0, const Eigen::Vector3d& q1);
 
-/// Whether two triangles that share no vertex intersect (touching counts),
-/// from the signs of orientation determinants evaluated in extended
-/// precision. Exactly coplanar pairs are reported as not intersecting; they
-/// do not arise on a simulated surface.
+/// Whether two triangles that share no vertex meet (touching counts): no
+/// separating axis parts them. The axes include the edges' in-plane
+/// normals, so the answer holds for nearly coplanar pairs (a refined
+/// surface has them by construction), where orientation signs would depend
+/// on rounding.
 bool triangles_intersect(const Eigen::Vector3d t[3], const Eigen::Vector3d u[3]);
 
 }  // namespace sulci

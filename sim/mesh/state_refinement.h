@@ -38,15 +38,6 @@ Scenario refined_scenario(const Scenario& s, int factor, double available_bytes)
 std::vector<double> refine_positions(const TetMesh& coarse, const std::vector<double>& coarse_x,
                                      const TetMesh& fine);
 
-/// Number of pairs of surface triangles that share no node and that no
-/// separating axis parts (touching pairs count), at positions x with
-/// periodic images. The axes are the triangles' normals, the crosses of
-/// their edges and the in-plane normals of their edges, so the test holds
-/// for the nearly coplanar pairs a refined surface has by construction
-/// (fine triangles inside one coarse triangle share its plane), where an
-/// orientation-sign test depends on rounding.
-std::int64_t count_unseparated_surface_pairs(const TetMesh& mesh, const double* x);
-
 /// Number of elements whose edge matrix at positions x has det <= 0
 /// (inverted or flat; the reference shapes all have det > 0).
 std::int64_t count_inverted_elements(const TetMesh& mesh, const double* x);

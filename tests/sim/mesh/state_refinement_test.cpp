@@ -188,7 +188,7 @@ TEST(StateRefinement, PerturbedAndSulcifiedStatesRefineWithoutInversionOrInterse
     const TetMesh fine = build_layer_mesh(fine_s.mesh);
     const std::vector<double> x = refine_positions(coarse.mesh(), coarse.state().x, fine);
     EXPECT_EQ(count_inverted_elements(fine, x.data()), 0) << "factor " << factor;
-    EXPECT_EQ(count_unseparated_surface_pairs(fine, x.data()), 0) << "factor " << factor;
+    EXPECT_EQ(count_surface_intersections(fine, x.data()), 0) << "factor " << factor;
     Simulation refined(fine_s);
     DynamicState state = refined.state();
     state.x = x;
@@ -200,18 +200,15 @@ TEST(StateRefinement, PerturbedAndSulcifiedStatesRefineWithoutInversionOrInterse
   }
 }
 
-// The separating-axis count agrees with sim/contact's on a surface that
-// passes through itself (a layer folded without contact), and finds
-// nothing between coplanar triangles apart in their plane.
-TEST(StateRefinement, UnseparatedPairsAreTheSurfaceIntersections) {
+// The intersection count finds a surface that passes through itself (a
+// layer folded without contact) and nothing between nearly coplanar
+// triangles apart in their plane, as a refined surface has.
+TEST(StateRefinement, SurfaceIntersectionsAreCountedOnlyWhereTheyAre) {
   Scenario s = testing::small_layer(24, 24, 7, 0.54, 0.02);
   s.contact.enabled = false;
   Simulation folded(s);
   folded.advance(3000);
-  const std::int64_t crossings =
-      count_surface_intersections(folded.mesh(), folded.state().x.data());
-  EXPECT_GT(crossings, 0);
-  EXPECT_EQ(count_unseparated_surface_pairs(folded.mesh(), folded.state().x.data()), crossings);
+  EXPECT_GT(count_surface_intersections(folded.mesh(), folded.state().x.data()), 0);
   // A tilted, gently waved surface: neighbouring triangles nearly coplanar.
   MeshSpec cm;
   cm.nx = 12;
@@ -221,7 +218,7 @@ TEST(StateRefinement, UnseparatedPairsAreTheSurfaceIntersections) {
   std::vector<double> x = m.rest;
   for (std::size_t n = 0; n < x.size() / 3; ++n)
     x[3 * n + 2] += 1e-3 * std::sin(2 * M_PI * x[3 * n] / m.box_x) + 0.37 * x[3 * n + 1] / m.box_y;
-  EXPECT_EQ(count_unseparated_surface_pairs(m, x.data()), 0);
+  EXPECT_EQ(count_surface_intersections(m, x.data()), 0);
 }
 
 TEST(StateRefinement, InvertedElementsAreCounted) {
