@@ -96,6 +96,14 @@ void Simulation::set_stretch(double lambda_x, double lambda_y) {
   if (fast_) fast_->set_shapes(shapes_, params_.material, params_.eta);
 }
 
+void Simulation::set_stretch_predicted(double lambda_x, double lambda_y) {
+  const double before = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
+  set_stretch(lambda_x, lambda_y);
+  const double ratio = vertical_stretch(params_.material, lambda_x, lambda_y) / before;
+  for (std::size_t n = 2; n < state_.x.size(); n += 3) state_.x[n] *= ratio;
+  if (contact_) contact_->invalidate();
+}
+
 void Simulation::reset_homogeneous(bool perturb) {
   const double lz = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
   state_.x = mesh_.rest;

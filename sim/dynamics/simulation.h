@@ -124,6 +124,13 @@ class Simulation {
   /// kept. Throws ScenarioError unless both are finite and in (0, 4].
   void set_stretch(double lambda_x, double lambda_y);
 
+  /// Change the stretches and predict the layer's shape at them from the
+  /// current one: every height scaled by the ratio of the homogeneous
+  /// states' vertical stretches, exact for a homogeneous layer (the
+  /// periodic box is fixed, so only the thickness changes). The Newton
+  /// minimizer's protocol stages start from this prediction.
+  void set_stretch_predicted(double lambda_x, double lambda_y);
+
   /// Put the layer in the homogeneous state at the current stretches,
   /// at rest, with the scenario's seeded perturbation (or none).
   void reset_homogeneous(bool perturb);

@@ -118,8 +118,14 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
     return;
   }
   const ProtocolStage& s = stages_[std::size_t(stage)];
-  if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y)
-    sim.set_stretch(s.lambda_x, s.lambda_y);
+  // Newton converges from close by: its stages start from the previous
+  // state carried to the new stretch (the protocols' continuation).
+  if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) {
+    if (sim.scenario().dynamics.integrator == Integrator::kNewton)
+      sim.set_stretch_predicted(s.lambda_x, s.lambda_y);
+    else
+      sim.set_stretch(s.lambda_x, s.lambda_y);
+  }
   if (s.perturb) sim.add_perturbation();
   if (s.mold && !sim.mold()) {
     sim.set_mold_depth(0.0);
