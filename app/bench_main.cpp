@@ -94,41 +94,159 @@ int bench_contact(const std::string& path, int repeats, int steps) {
   return 0;
 }
 
-// Steps and seconds each minimiser needs to bring the same out-of-equilibrium
-// layer (thickened by 10 %, surface roughened by 0.2 a, at lambda = 0.8 where
-// the flat state is the minimum) within 0.1 % of the relaxed energy U_ref.
-int bench_relax(int nx, int ny, int nz) {
-  std::printf(
-      "sulci_bench --relax: %d x %d x %d nodes, lambda 0.8, 2 threads; energy checked every 10 "
-      "steps\n",
-      nx, ny, nz);
-  std::printf("%-10s %10s %10s %14s\n", "minimiser", "steps", "seconds", "U/U_ref - 1");
+// Wall seconds and force-pass equivalents each minimiser needs to bring one
+// start below residuals of 1e-3 and 1e-6 mu a^2, 2 threads, each cut off at
+// `cap` seconds. FIRE's and the damped dynamics' residuals are confirmed in
+// double precision (as a protocol stage does) whenever a step's own falls
+// below the target.
+void relax_rows(const char* name, const sulci::Scenario& base, const sulci::DynamicState& start,
+                double cap) {
   omp_set_num_threads(2);
+  sulci::Scenario probe = base;
+  probe.dynamics.integrator = sulci::Integrator::kNewton;
+  sulci::Simulation timing(probe);
+  timing.restore(start);
+  const double pass = median_seconds(5, [&] { timing.evaluate_forces(); });
+  const sulci::Diagnostics d0 = timing.diagnostics();
+  std::printf(
+      "\n%s: %d x %d x %d nodes, %lld contacts, residual %.3g, U/U_ref %.6f; one double "
+      "force pass %.1f ms; cut off at %.0f s\n",
+      name, timing.mesh().nx, timing.mesh().ny, timing.mesh().nz,
+      static_cast<long long>(d0.contacts), d0.residual, d0.energy / d0.energy_ref, pass * 1e3, cap);
+  std::printf("%-8s %10s %10s %10s %12s %10s %10s %12s %12s\n", "method", "steps", "s to 1e-3",
+              "passes", "steps", "s to 1e-6", "passes", "CG/iter", "U/U_ref");
   for (const sulci::Integrator integrator :
-       {sulci::Integrator::kDamped, sulci::Integrator::kFire}) {
-    sulci::Scenario s;
-    s.mesh.nx = nx;
-    s.mesh.ny = ny;
-    s.mesh.nz = nz;
-    s.load.lambda_x = s.load.lambda_y = 0.8;
-    s.perturbation.amplitude = 0.2;
+       {sulci::Integrator::kNewton, sulci::Integrator::kFire, sulci::Integrator::kDamped}) {
+    sulci::Scenario s = base;
     s.dynamics.integrator = integrator;
     sulci::Simulation sim(s);
+    sim.restore(start);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    const double targets[2] = {1e-3, 1e-6};
+    double seconds[2] = {-1, -1};
+    std::int64_t steps[2] = {-1, -1};
+    std::int64_t cg = 0, iterations = 0;
+    double assemble = 0.0, solve = 0.0, search = 0.0;
+    const bool newton = integrator == sulci::Integrator::kNewton;
+    for (int t = 0; t < 2 && elapsed() < cap;) {
+      const double r = sim.advance(1);
+      if (newton) {
+        const sulci::NewtonReport& nr = sim.last_newton();
+        cg += nr.cg_iterations;
+        assemble += nr.assemble_seconds;
+        solve += nr.solve_seconds;
+        search += nr.search_seconds;
+        ++iterations;
+      }
+      const bool below = r <= targets[t] && (newton || sim.diagnostics().residual <= targets[t]);
+      if (!below) continue;
+      seconds[t] = elapsed();
+      steps[t] = sim.step_count();
+      ++t;
+      if (t < 2 && newton && r <= targets[t]) {
+        seconds[t] = seconds[t - 1];
+        steps[t] = steps[t - 1];
+        ++t;
+      }
+    }
+    const sulci::Diagnostics d = sim.diagnostics();
+    auto cell = [](double v, const char* fmt) {
+      char b[32];
+      if (v < 0)
+        std::snprintf(b, sizeof b, "%s", "cut off");
+      else
+        std::snprintf(b, sizeof b, fmt, v);
+      return std::string(b);
+    };
+    std::printf(
+        "%-8s %10s %10s %10s %12s %10s %10s %12s %12.6f\n", sulci::mode_name(integrator).c_str(),
+        cell(double(steps[0]), "%.0f").c_str(), cell(seconds[0], "%.1f").c_str(),
+        cell(seconds[0] < 0 ? -1 : seconds[0] / pass, "%.0f").c_str(),
+        cell(double(steps[1]), "%.0f").c_str(), cell(seconds[1], "%.1f").c_str(),
+        cell(seconds[1] < 0 ? -1 : seconds[1] / pass, "%.0f").c_str(),
+        newton ? cell(double(cg) / double(std::max<std::int64_t>(iterations, 1)), "%.1f").c_str()
+               : "-",
+        d.energy / d.energy_ref);
+    if (newton)
+      std::printf(
+          "%-8s %lld iterations: %.1f s assembling, %.1f s in CG, %.1f s in line searches\n", "",
+          static_cast<long long>(iterations), assemble, solve, search);
+    if (seconds[1] < 0)
+      std::printf("%-8s cut off at %.0f s (step %lld) with residual %.3g\n", "", elapsed(),
+                  static_cast<long long>(sim.step_count()), d.residual);
+    std::fflush(stdout);
+  }
+}
+
+// The two starts: the default scenario's state at step 6000
+// (sulcified) and a 24 x 24 x 41 layer at lambda 0.8 thickened by 10 % with
+// its surface roughened by 0.2 a (where the flat state is the minimum).
+int bench_relax(double cap, const std::string& only) {
+  std::printf(
+      "sulci_bench --relax: wall seconds (2 threads) and force-pass equivalents to reach a "
+      "largest nodal force of 1e-3 and 1e-6 mu a^2\n");
+  if (only.empty() || only == "default") {
+    sulci::Scenario s;
+    sulci::Simulation grow(s);
+    omp_set_num_threads(2);
+    while (grow.step_count() < 6000) grow.advance(6000 - grow.step_count());
+    relax_rows("default scenario at step 6000", s, grow.state(), cap);
+  }
+  if (only.empty() || only == "thick") {
+    sulci::Scenario s;
+    s.mesh.nx = s.mesh.ny = 24;
+    s.mesh.nz = 41;
+    s.load.lambda_x = s.load.lambda_y = 0.8;
+    s.perturbation.amplitude = 0.2;
+    sulci::Simulation sim(s);
     sulci::DynamicState st = sim.state();
-    for (std::size_t n = 0; n < st.x.size(); n += 3) st.x[n + 2] *= 1.1;
+    for (std::size_t n = 2; n < st.x.size(); n += 3) st.x[n] *= 1.1;
+    relax_rows("24 x 24 x 41 at lambda 0.8, thickened 10 %, roughened 0.2 a", s, st, cap);
+  }
+  return 0;
+}
+
+// Newton and CG iterations per Newton step as the lattice is refined: the
+// thickened, roughened layer at lambda 0.8 with h = 6, 12 and 24 a
+// (nx = ny = 4 h / a), relaxed to 1e-8.
+int bench_scaling() {
+  std::printf(
+      "sulci_bench --relax-scaling: lambda 0.8, thickened 10 %%, roughened 0.2 a, box 4h x "
+      "4h, Newton to 1e-8, 2 threads\n");
+  std::printf("%-6s %16s %8s %12s %12s %10s\n", "h/a", "nodes", "levels", "Newton its", "CG/its",
+              "seconds");
+  omp_set_num_threads(2);
+  for (const int h : {6, 12, 24}) {
+    sulci::Scenario s;
+    s.mesh.nx = s.mesh.ny = 4 * h;
+    s.mesh.nz = h + 1;
+    s.load.lambda_x = s.load.lambda_y = 0.8;
+    s.perturbation.amplitude = 0.2;
+    s.dynamics.integrator = sulci::Integrator::kNewton;
+    sulci::Simulation sim(s);
+    sulci::DynamicState st = sim.state();
+    for (std::size_t n = 2; n < st.x.size(); n += 3) st.x[n] *= 1.1;
     sim.restore(st);
-    const auto start = std::chrono::steady_clock::now();
-    double excess = 1.0;
-    while (sim.step_count() < 400000) {
-      sim.advance(10);
-      const sulci::Diagnostics d = sulci::measure_state(sim);
-      excess = d.energy / d.energy_ref - 1.0;
-      if (excess < 1e-3) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::int64_t cg = 0;
+    double r = 1.0;
+    while (r > 1e-8 && sim.step_count() < 100) {
+      r = sim.advance(1);
+      cg += sim.last_newton().cg_iterations;
     }
     const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-10s %10lld %10.1f %14.2e\n", sulci::mode_name(integrator).c_str(),
-                static_cast<long long>(sim.step_count()), seconds, excess);
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const sulci::NewtonMinimizer probe(sim.mesh());
+    char nodes[32];
+    std::snprintf(nodes, sizeof nodes, "%lldx%lldx%lld", static_cast<long long>(s.mesh.nx),
+                  static_cast<long long>(s.mesh.ny), static_cast<long long>(s.mesh.nz));
+    std::printf("%-6d %16s %8d %12lld %12.1f %10.1f\n", h, nodes, probe.levels(),
+                static_cast<long long>(sim.step_count()),
+                double(cg) / double(std::max<std::int64_t>(sim.step_count(), 1)), seconds);
+    std::fflush(stdout);
   }
   return 0;
 }
@@ -171,14 +289,16 @@ int main(int argc, char** argv) {
     return bench_patterns(steps);
   }
   if (argc >= 2 && std::string(argv[1]) == "--relax") {
-    int dims[3] = {96, 96, 13};
-    for (int i = 2; i < argc && i < 5; ++i) dims[i - 2] = std::atoi(argv[i]);
-    if (dims[0] < 4 || dims[1] < 4 || dims[2] < 2) {
-      std::fprintf(stderr, "usage: sulci_bench --relax [NX NY NZ]\n");
+    // sulci_bench --relax [CAP_SECONDS] [default|thick]
+    const double cap = argc >= 3 ? std::atof(argv[2]) : 600.0;
+    const std::string only = argc >= 4 ? argv[3] : "";
+    if (!(cap > 0.0) || (!only.empty() && only != "default" && only != "thick")) {
+      std::fprintf(stderr, "usage: sulci_bench --relax [CAP_SECONDS] [default|thick]\n");
       return 2;
     }
-    return bench_relax(dims[0], dims[1], dims[2]);
+    return bench_relax(cap, only);
   }
+  if (argc >= 2 && std::string(argv[1]) == "--relax-scaling") return bench_scaling();
   int nx = 100, ny = 100, nz = 21, repeats = 7, steps = 5;
   std::string state;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -64,6 +64,10 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
       ImGui::Text("%s: stage %lld of %lld", mode_name(snap.protocol_kind).c_str(),
                   static_cast<long long>(snap.protocol_stage + 1),
                   static_cast<long long>(snap.protocol_stages));
+      if (snap.newton_running)
+        ImGui::Text("Newton iteration %lld: residual %.3g (tolerance %.3g), %d CG iterations",
+                    static_cast<long long>(snap.newton_iterations), snap.newton.residual,
+                    snap.scenario.protocol.tolerance, snap.newton.cg_iterations);
       if (ImGui::Button("Stop")) worker.commands().push(StopProtocol{});
       tip("Stop the protocol; the layer stays where it is");
     } else {
@@ -78,9 +82,15 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
       tip("The supplement's loading/unloading cycle: flat until the Biot point on loading, sulci "
           "kept on unloading");
       ImGui::SameLine();
-      if (ImGui::Button("Relax"))
-        worker.commands().push(StartProtocol{protocol_scenario(edit, ProtocolKind::kRelax, ratio)});
-      tip("Relax at the current lambda until the residual is below the tolerance");
+      if (ImGui::Button("Relax")) {
+        // Newton's method relaxes to the tolerance in a few iterations;
+        // the live stepping after it stays with the dynamics.
+        Scenario relax = protocol_scenario(edit, ProtocolKind::kRelax, ratio);
+        relax.dynamics.integrator = Integrator::kNewton;
+        worker.commands().push(StartProtocol{relax});
+      }
+      tip("Relax at the current lambda by Newton's method until the largest nodal force is below "
+          "the tolerance; stepping goes on with the dynamics afterwards");
     }
     const char* integrators[] = {"damped (paper)", "FIRE"};
     int integrator = edit.dynamics.integrator == Integrator::kFire ? 1 : 0;

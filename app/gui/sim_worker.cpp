@@ -69,6 +69,7 @@ void SimulationWorker::apply(SimCommand& command) {
       history_.clear();
       messages_.push_back("loaded " + l->path);
     } else if (auto* p = std::get_if<StartProtocol>(&command)) {
+      if (!protocol_) live_dynamics_ = scenario_.dynamics;
       sim_->update_parameters(p->scenario);
       scenario_ = p->scenario;
       protocol_ = std::make_unique<ProtocolRunner>(*sim_, ProtocolRunner::Start::kNow);
@@ -78,12 +79,7 @@ void SimulationWorker::apply(SimCommand& command) {
       messages_.push_back(mode_name(protocol_kind_) +
                           " started: " + std::to_string(protocol_->stages().size()) + " stages");
     } else if (std::holds_alternative<StopProtocol>(command)) {
-      if (protocol_) {
-        messages_.push_back(mode_name(protocol_kind_) + " stopped");
-        last_points_ = protocol_->points();
-        ++protocols_ended_;
-      }
-      protocol_.reset();
+      if (protocol_) end_protocol("stopped");
     } else if (auto* m = std::get_if<PressMold>(&command)) {
       Scenario next = scenario_;
       next.mold = m->mold;
@@ -117,6 +113,18 @@ Scenario SimulationWorker::at_current_stretch() const {
   return s;
 }
 
+void SimulationWorker::end_protocol(const std::string& how) {
+  messages_.push_back(mode_name(protocol_kind_) + " " + how);
+  last_points_ = protocol_->points();
+  ++protocols_ended_;
+  protocol_.reset();
+  // Live stepping stays dynamic: Newton served the protocol only.
+  if (scenario_.dynamics.integrator != live_dynamics_.integrator) {
+    scenario_.dynamics = live_dynamics_;
+    sim_->set_dynamics(live_dynamics_);
+  }
+}
+
 void SimulationWorker::publish(double steps_per_second) {
   GuiSnapshot& g = snapshots_.back();
   g.diagnostics = measure_state(*sim_);
@@ -134,6 +142,9 @@ void SimulationWorker::publish(double steps_per_second) {
   g.protocol_points = protocol_ ? protocol_->points() : last_points_;
   g.protocol_stage = sim_->state().protocol_stage;
   g.protocol_stages = protocol_ ? std::int64_t(protocol_->stages().size()) : 0;
+  g.newton_running = protocol_ && scenario_.dynamics.integrator == Integrator::kNewton;
+  g.newton = sim_->last_newton();
+  g.newton_iterations = sim_->state().protocol_stage_steps;
   g.mold_pressed = sim_->mold() != nullptr;
   g.protocols_ended = protocols_ended_;
   g.messages = std::move(messages_);
@@ -178,12 +189,7 @@ void SimulationWorker::loop() {
                         p.state.sulci.I, p.state.sulci.Y);
           messages_.push_back(text);
         }
-        if (protocol_ && protocol_->done(*sim_)) {
-          messages_.push_back(mode_name(protocol_kind_) + " finished");
-          last_points_ = protocol_->points();
-          ++protocols_ended_;
-          protocol_.reset();
-        }
+        if (protocol_ && protocol_->done(*sim_)) end_protocol("finished");
       } catch (const SimulationFault& e) {
         messages_.push_back(std::string("paused: ") + e.what());
         paused = true;

@@ -94,6 +94,10 @@ struct GuiSnapshot {
   ProtocolKind protocol_kind = ProtocolKind::kSteps;  ///< of the current or last protocol
   std::int64_t protocol_stage = 0, protocol_stages = 0;
   std::vector<ProtocolPoint> protocol_points;  ///< of the current or last protocol
+  /// A protocol relaxing by Newton's method, and its last iteration.
+  bool newton_running = false;
+  NewtonReport newton;
+  std::int64_t newton_iterations = 0;  ///< in the current stage
   bool mold_pressed = false;
   std::int64_t protocols_ended = 0;  ///< protocols finished or stopped so far
   std::int64_t serial = 0;           ///< counts published snapshots
@@ -123,6 +127,10 @@ class SimulationWorker {
   std::unique_ptr<ProtocolRunner> protocol_;
   std::vector<ProtocolPoint> last_points_;
   ProtocolKind protocol_kind_ = ProtocolKind::kSteps;
+  /// The dynamics live stepping uses; a protocol run by Newton's method
+  /// (the Relax button) gives them back when it ends.
+  DynamicsSpec live_dynamics_;
+  void end_protocol(const std::string& how);
   std::int64_t scenario_replaced_ = 0;
   /// scenario_ with its load at the layer's stretch (restarts, saved scenarios).
   Scenario at_current_stretch() const;

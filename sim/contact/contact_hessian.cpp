@@ -95,7 +95,8 @@ PairHessian pair_hessian(bool vertex_triangle, const Eigen::Vector3d (&x)[4],
   const Vec12 gd = gf / d;
   const Mat12 hd = (hf - gd * gd.transpose()) / d;
   out.gradient = slope * gd;
-  out.hessian = curvature * gd * gd.transpose() + slope * hd;
+  out.gauss_newton = curvature * gd * gd.transpose();
+  out.hessian = out.gauss_newton + slope * hd;
   out.hessian = 0.5 * (out.hessian + out.hessian.transpose());
   if (project) out.hessian = project_psd<12>(out.hessian);
   return out;

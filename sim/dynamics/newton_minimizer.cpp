@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "sim/contact/contact_hessian.h"
@@ -12,6 +13,10 @@
 namespace sulci {
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // Add a 3 x 3 block of a 12 x 12 (column-major Eigen) into a row-major block.
 template <class M>
@@ -88,14 +93,31 @@ void NewtonMinimizer::build_pattern(const std::vector<ContactModel::PairInRange>
     start[i + 1] = std::int64_t(column.size());
   }
   exact_.set_pattern(start, column);
+  surrogate_.set_pattern(start, column);
   projected_.set_pattern(std::move(start), std::move(column));
 }
 
 void NewtonMinimizer::assemble(const EnergyTerms& terms, const double* x) {
-  const std::int32_t first = mesh_.first_free_node();
   pairs_.clear();
   if (terms.contact) terms.contact->pairs_in_range(x, pairs_);
   build_pattern(pairs_);
+  fill(terms, x, false);
+  multigrid_->setup(surrogate_);
+  projected_ready_ = false;
+}
+
+void NewtonMinimizer::assemble_projected(const EnergyTerms& terms, const double* x) {
+  if (projected_ready_) return;
+  fill(terms, x, true);
+  projected_ready_ = true;
+}
+
+void NewtonMinimizer::fill(const EnergyTerms& terms, const double* x, bool projected) {
+  // The exact Hessian with the preconditioner's PSD surrogate, or the
+  // projected Hessian alone (eigen-decompositions: made only when needed).
+  const std::int32_t first = mesh_.first_free_node();
+  BlockSparseMatrix& one = projected ? projected_ : exact_;
+  BlockSparseMatrix* two = projected ? nullptr : &surrogate_;
   // Elements colour by colour: a colour's batches share no node, so each
   // row receives its blocks in the same order on any thread count.
   for (int c = 0; c < mesh_.num_colors(); ++c) {
@@ -105,49 +127,52 @@ void NewtonMinimizer::assemble(const EnergyTerms& terms, const double* x) {
       for (int t = mesh_.batch_start[std::size_t(b)]; t < mesh_.batch_start[std::size_t(b) + 1];
            ++t) {
         const Tet& tet = mesh_.tets[std::size_t(t)];
-        Eigen::Matrix<double, 12, 12> h, hp;
+        Eigen::Matrix<double, 12, 12> h, h2;
         tet_hessians(edge_matrix(mesh_, tet, x), terms.shapes->dm_inv[tet.shape],
-                     terms.shapes->volume[tet.shape], terms.material, &h, &hp);
+                     terms.shapes->volume[tet.shape], terms.material, projected ? nullptr : &h,
+                     projected ? &h : nullptr, projected ? nullptr : &h2);
         for (int va = 0; va < 4; ++va) {
           if (tet.node[std::size_t(va)] < first) continue;
           for (int vb = 0; vb < 4; ++vb)
             if (tet.node[std::size_t(vb)] >= first) {
               const std::int32_t i = tet.node[std::size_t(va)] - first,
                                  j = tet.node[std::size_t(vb)] - first;
-              add_block(exact_.block(i, j), h, va, vb);
-              add_block(projected_.block(i, j), hp, va, vb);
+              add_block(one.block(i, j), h, va, vb);
+              if (two) add_block(two->block(i, j), h2, va, vb);
             }
         }
       }
   }
   // Contact pairs: their blocks in parallel, added in pair order.
   if (!pairs_.empty()) {
-    std::vector<Eigen::Matrix<double, 12, 12>> blocks(pairs_.size()), projected(pairs_.size());
+    std::vector<Eigen::Matrix<double, 12, 12>> blocks(pairs_.size()), second(pairs_.size());
     const ContactParams params = terms.contact->params();
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::size_t p = 0; p < pairs_.size(); ++p) {
-      blocks[p] = pair_hessian(pairs_[p].vertex_triangle, pairs_[p].corner, params, false).hessian;
-      projected[p] = project_psd<12>(blocks[p]);
+      const PairHessian h =
+          pair_hessian(pairs_[p].vertex_triangle, pairs_[p].corner, params, projected);
+      blocks[p] = h.hessian;
+      second[p] = h.gauss_newton;
     }
     for (std::size_t p = 0; p < pairs_.size(); ++p)
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b) {
           const std::int32_t i = pairs_[p].node[a] - first, j = pairs_[p].node[b] - first;
-          add_block(exact_.block(i, j), blocks[p], a, b);
-          add_block(projected_.block(i, j), projected[p], a, b);
+          add_block(one.block(i, j), blocks[p], a, b);
+          if (two) add_block(two->block(i, j), second[p], a, b);
         }
   }
+  // The mold's Gauss-Newton blocks serve every matrix.
   if (terms.mold) {
     terms.mold->hessian_blocks(x, mold_blocks_);
     const std::int32_t s0 = mesh_.first_surface_node();
-    for (std::int32_t n = s0; n < mesh_.num_nodes(); ++n) {
-      for (BlockSparseMatrix* h : {&exact_, &projected_}) {
+    for (std::int32_t n = s0; n < mesh_.num_nodes(); ++n)
+      for (BlockSparseMatrix* h : {&one, two}) {
+        if (!h) continue;
         double* d = h->block(n - first, n - first);
         for (int m = 0; m < 9; ++m) d[m] += mold_blocks_[9 * std::size_t(n - s0) + std::size_t(m)];
       }
-    }
   }
-  multigrid_->setup(projected_);
 }
 
 NewtonMinimizer::Solve NewtonMinimizer::solve(bool projected, const double* rhs, double* s,
@@ -204,7 +229,9 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
   const double* f = now.force.data() + free0;
   const double f2 = ordered_dot(f, f, n);
   const std::int64_t crossings = terms.contact ? count_surface_intersections(mesh_, x.data()) : 0;
+  auto t0 = std::chrono::steady_clock::now();
   assemble(terms, x.data());
+  report.assemble_seconds = seconds_since(t0);
   // Inexact Newton: the linear solve's tolerance shrinks with the force,
   // so convergence is quadratic near the minimum (forcing term ~ |f|).
   const double unit = terms.material.mu * mesh_.a * mesh_.a;
@@ -212,7 +239,8 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
   std::vector<double> step(static_cast<std::size_t>(n)), trial(x.size());
   Evaluation at;
   for (int shift = 0; shift < 4; ++shift) {
-    bool projected = shift > 0 || !exact_first_;
+    const bool projected = shift > 0 || !exact_first_;
+    if (projected) assemble_projected(terms, x.data());
     if (shift > 0) {
       // The direction failed: lean towards steepest descent by adding a
       // multiple of the diagonal to the projected matrix, growing each time.
@@ -222,18 +250,21 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
         const double trace = d[0] + d[4] + d[8];
         for (int k = 0; k < 3; ++k) d[4 * k] += factor * trace / 3.0;
       }
-      multigrid_->setup(projected_);
       report.shifts = shift;
     }
+    t0 = std::chrono::steady_clock::now();
     Solve solved = solve(projected, f, step.data(), forcing, kMaxCgIterations);
     report.cg_iterations += solved.iterations;
     if (!projected && solved.negative_curvature && solved.iterations == 0) {
       // Negative curvature at once: no exact-Hessian direction; the projected one.
       report.projected = true;
+      assemble_projected(terms, x.data());
       solved = solve(true, f, step.data(), forcing, kMaxCgIterations);
       report.cg_iterations += solved.iterations;
     }
     report.truncated = report.truncated || solved.negative_curvature;
+    report.solve_seconds += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     // No node moves by more than a lattice spacing in one iteration.
     double largest2 = 0.0;
     for (std::int64_t i = 0; i < n; i += 3)
@@ -259,6 +290,7 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
       if (!armijo && !flat) continue;
       if (terms.contact && count_surface_intersections(mesh_, trial.data()) > crossings) continue;
       x.swap(trial);
+      report.search_seconds += seconds_since(t0);
       report.step = alpha;
       report.energy = at.energy;
       report.residual = at.residual;

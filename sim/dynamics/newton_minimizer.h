@@ -2,12 +2,16 @@
 /// @file newton_minimizer.h
 /// Newton's method on the layer's total energy (elastic, self-contact and
 /// mold) at fixed stretch: dynamics.integrator = "newton". Each iteration
-/// assembles two Hessians: the exact one and one made of blocks projected
-/// to positive semi-definite (each tetrahedron's and each contact pair's
-/// 12 x 12 block; the mold's Gauss-Newton 3 x 3 ones serve both). The
+/// assembles the exact Hessian and, where CG needs it, one made of blocks
+/// projected to positive semi-definite (each tetrahedron's and each
+/// contact pair's 12 x 12 block; the mold's Gauss-Newton 3 x 3 ones serve
+/// both). The
 /// Newton direction comes from conjugate gradients preconditioned by
-/// lattice multigrid (sim/dynamics/lattice_multigrid.h) built on the
-/// projected matrix. CG runs on the exact Hessian first: near a minimum it
+/// lattice multigrid (sim/dynamics/lattice_multigrid.h) built on a PSD
+/// surrogate of the Hessian (shear and bulk stiffness at the current state
+/// and the contacts' Gauss-Newton blocks: measured several times cheaper
+/// to assemble than projected blocks, which need an eigen-decomposition
+/// per element). CG runs on the exact Hessian first: near a minimum it
 /// is positive definite and gives quadratic convergence, which projected
 /// blocks cannot (a compressed element's rotations are indefinite, and
 /// projecting them stiffens the soft modes of the whole layer). Where CG
@@ -49,8 +53,11 @@ struct NewtonReport {
   double residual = 0.0;         ///< ... and at its end (double precision)
   int cg_iterations = 0;
   int line_search_trials = 0;
-  double step = 0.0;       ///< accepted step length along the Newton direction (0: none)
-  int shifts = 0;          ///< diagonal shifts the line search needed
+  double step = 0.0;  ///< accepted step length along the Newton direction (0: none)
+  int shifts = 0;     ///< diagonal shifts the line search needed
+  /// Wall seconds spent assembling (Hessians and the preconditioner), in
+  /// the linear solves and in the line search's energy evaluations.
+  double assemble_seconds = 0.0, solve_seconds = 0.0, search_seconds = 0.0;
   bool truncated = false;  ///< CG met negative curvature
   bool projected = false;  ///< the direction came from the projected Hessian
 };
@@ -73,10 +80,14 @@ class NewtonMinimizer {
   };
   void evaluate(const EnergyTerms& terms, const double* x, Evaluation& out);
 
-  /// The exact and the projected Hessian over the free nodes at x, where
-  /// the last evaluate() was made (the contact pairs in range come from
-  /// it), and the preconditioner built on the projected one.
+  /// The exact Hessian over the free nodes at x, where the last evaluate()
+  /// was made (the contact pairs in range come from it), and the
+  /// preconditioner, built on a PSD surrogate that needs no
+  /// eigen-decomposition (element_hessian.h; the contact pairs'
+  /// Gauss-Newton blocks).
   void assemble(const EnergyTerms& terms, const double* x);
+  /// The projected Hessian at the same x (made at most once per assemble()).
+  void assemble_projected(const EnergyTerms& terms, const double* x);
   const BlockSparseMatrix& hessian() const { return exact_; }
   const BlockSparseMatrix& projected_hessian() const { return projected_; }
 
@@ -111,7 +122,9 @@ class NewtonMinimizer {
   double max_move_ = 1.0;
   bool exact_first_ = true;
   std::vector<std::vector<std::int32_t>> element_columns_;  ///< per free node
-  BlockSparseMatrix exact_, projected_;
+  void fill(const EnergyTerms& terms, const double* x, bool projected);
+  BlockSparseMatrix exact_, surrogate_, projected_;
+  bool projected_ready_ = false;
   std::unique_ptr<LatticeMultigrid> multigrid_;
   std::vector<ContactModel::PairInRange> pairs_;
   std::vector<double> batch_energy_, mold_blocks_;

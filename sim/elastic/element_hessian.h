@@ -20,11 +20,15 @@ namespace sulci {
 Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
                                           double volume, const NeoHookean& material, bool project);
 
-/// Both at once: the exact block into `exact` and the projected one into
-/// `projected` (either may be null), sharing the tangent's work.
+/// Several at once, sharing the tangent's work (any may be null): the
+/// exact block, the projected one, and a positive semi-definite surrogate
+/// that needs no eigen-decomposition, from the tangent's two PSD terms
+/// alpha I + (2/9 alpha I1 + K J) vec(F^-T) vec(F^-T)^T (shear and bulk
+/// stiffness at the current state; the preconditioner's matrix).
 void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, double volume,
                   const NeoHookean& material, Eigen::Matrix<double, 12, 12>* exact,
-                  Eigen::Matrix<double, 12, 12>* projected);
+                  Eigen::Matrix<double, 12, 12>* projected,
+                  Eigen::Matrix<double, 12, 12>* surrogate = nullptr);
 
 /// dP/dF of the material as a 9 x 9 matrix over F's entries in column-major
 /// order (index i + 3 j for F_ij): the tangent of NeoHookean::first_piola.

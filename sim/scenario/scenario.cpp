@@ -174,10 +174,11 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
       number("material.eta", "elemental viscosity", &s.material.eta, 0, 1e9),
       number("load.lambda_x", "lateral stretch along x", &s.load.lambda_x, 0.1, 4),
       number("load.lambda_y", "lateral stretch along y", &s.load.lambda_y, 0.1, 4),
-      choice("dynamics.integrator",
-             "energy minimiser: the supplement's damped dynamics, FIRE 2.0 (ignores gamma), or Newton "
-             "(each step one Newton iteration on the energy at fixed stretch)",
-             &s.dynamics.integrator),
+      choice(
+          "dynamics.integrator",
+          "energy minimiser: the supplement's damped dynamics, FIRE 2.0 (ignores gamma), or Newton "
+          "(each step one Newton iteration on the energy at fixed stretch)",
+          &s.dynamics.integrator),
       choice(
           "dynamics.kernel",
           "force pass of the steps: double-precision reference, the single-precision cube kernel "

@@ -46,7 +46,8 @@ struct LoadSpec {
 };
 
 struct DynamicsSpec {
-  Integrator integrator = Integrator::kDamped;  ///< the supplement's damped dynamics, FIRE 2.0 or Newton
+  Integrator integrator =
+      Integrator::kDamped;  ///< the supplement's damped dynamics, FIRE 2.0 or Newton
   /// "reference": the double-precision element loop; "fast": the
   /// single-precision cube kernel for the steps (rect mesh, with or without viscosity);
   /// "auto" (the default): "fast" where it applies, else "reference". The

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/analysis/sulcus_analysis.h"
 #include "sim/contact/surface_intersections.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/protocol/protocol_runner.h"

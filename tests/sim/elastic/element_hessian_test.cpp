@@ -126,3 +126,30 @@ TEST(ElementHessian, InvertedElementGivesZero) {
 
 }  // namespace
 }  // namespace sulci
+
+namespace sulci {
+namespace {
+
+TEST(ElementHessian, SurrogateIsPsdAndCarriesTheShearAndBulkStiffness) {
+  SplitMix64 rng(19);
+  const NeoHookean m{1.0, 30.0};
+  for (int trial = 0; trial < 20; ++trial) {
+    const Element e = random_element(rng, 0.3);
+    Mat12 exact, surrogate;
+    tet_hessians(edges(e.x), e.dm_inv, e.volume, m, &exact, nullptr, &surrogate);
+    EXPECT_LT((exact - tet_hessian(edges(e.x), e.dm_inv, e.volume, m, false)).norm(),
+              1e-12 * exact.norm());
+    const Eigen::SelfAdjointEigenSolver<Mat12> eig(surrogate);
+    EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * surrogate.norm());
+    // Its largest eigenvalue (the bulk mode) is on the exact Hessian's scale
+    // (measured 0.42 to 1.7 times it on these compressed elements): a
+    // preconditioner, not an approximation.
+    const Eigen::SelfAdjointEigenSolver<Mat12> ex(exact);
+    const double ratio = eig.eigenvalues().maxCoeff() / ex.eigenvalues().maxCoeff();
+    EXPECT_GT(ratio, 0.25);
+    EXPECT_LT(ratio, 4.0);
+  }
+}
+
+}  // namespace
+}  // namespace sulci
