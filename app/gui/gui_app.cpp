@@ -500,6 +500,11 @@ int run_gui(const GuiOptions& o) {
           worker->commands().push(
               StartProtocol{protocol_scenario(edit, kind, isotropic ? 1.0 : double(strain_ratio))});
           wait_protocols_ended = snap.protocols_ended + 1;
+        } else if (s.verb == "relax") {
+          if (!s.args.empty()) edit.protocol.tolerance = std::stod(s.args[0]);
+          worker->commands().push(
+              StartProtocol{newton_relax_scenario(edit, isotropic ? 1.0 : double(strain_ratio))});
+          wait_protocols_ended = snap.protocols_ended + 1;
         } else if (s.verb == "mold") {
           if (s.args.size() > 1) edit.mold.spacing = std::stod(s.args[1]);
           const auto pattern = parse_mode<MoldPattern>(s.args[0]);

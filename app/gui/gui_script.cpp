@@ -40,6 +40,7 @@ bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, s
       {"preset", {1, 1, 0, 0, 99, true}},
       {"ramp", {1, 2, 0, 0.3, 1.0, false, 1}},  // ramp TARGET [INCREMENT]
       {"cycle", {2, 2, 0, 0.3, 1.0}},
+      {"relax", {0, 1, 0, 1e-12, 1.0}},  // relax [TOLERANCE]: the Relax button (Newton)
       {"wait", {0, 0, 0}},
       {"mold", {1, 2, 1}},
       {"release", {0, 0, 0}},

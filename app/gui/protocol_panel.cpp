@@ -29,6 +29,12 @@ Scenario protocol_scenario(const Scenario& edit, ProtocolKind kind, double ratio
   return s;
 }
 
+Scenario newton_relax_scenario(const Scenario& edit, double ratio) {
+  Scenario s = protocol_scenario(edit, ProtocolKind::kRelax, ratio);
+  s.dynamics.integrator = Integrator::kNewton;
+  return s;
+}
+
 namespace {
 
 // Sliders straight on the scenario's doubles and integers.
@@ -65,9 +71,10 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
                   static_cast<long long>(snap.protocol_stage + 1),
                   static_cast<long long>(snap.protocol_stages));
       if (snap.newton_running)
-        ImGui::Text("Newton iteration %lld: residual %.3g (tolerance %.3g), %d CG iterations",
-                    static_cast<long long>(snap.newton_iterations), snap.newton.residual,
-                    snap.scenario.protocol.tolerance, snap.newton.cg_iterations);
+        ImGui::TextWrapped(
+            "Newton iteration %lld: residual %.3g (tolerance %.3g), %d CG iterations",
+            static_cast<long long>(snap.newton_iterations), snap.newton.residual,
+            snap.scenario.protocol.tolerance, snap.newton.cg_iterations);
       if (ImGui::Button("Stop")) worker.commands().push(StopProtocol{});
       tip("Stop the protocol; the layer stays where it is");
     } else {
@@ -82,13 +89,8 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
       tip("The supplement's loading/unloading cycle: flat until the Biot point on loading, sulci "
           "kept on unloading");
       ImGui::SameLine();
-      if (ImGui::Button("Relax")) {
-        // Newton's method relaxes to the tolerance in a few iterations;
-        // the live stepping after it stays with the dynamics.
-        Scenario relax = protocol_scenario(edit, ProtocolKind::kRelax, ratio);
-        relax.dynamics.integrator = Integrator::kNewton;
-        worker.commands().push(StartProtocol{relax});
-      }
+      if (ImGui::Button("Relax"))
+        worker.commands().push(StartProtocol{newton_relax_scenario(edit, ratio)});
       tip("Relax at the current lambda by Newton's method until the largest nodal force is below "
           "the tolerance; stepping goes on with the dynamics afterwards");
     }

@@ -19,6 +19,10 @@ void set_window_protocol_defaults(Scenario& s);
 /// mold sections) with strain ratio `ratio` (1 when isotropic).
 Scenario protocol_scenario(const Scenario& edit, ProtocolKind kind, double ratio);
 
+/// The Relax button's scenario: relax at the current lambda by Newton's
+/// method to protocol.tolerance (live stepping keeps its dynamics).
+Scenario newton_relax_scenario(const Scenario& edit, double ratio);
+
 /// Draws the controls, editing `edit.protocol` and `edit.mold`, and queues
 /// what the user starts.
 void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
