@@ -429,7 +429,13 @@ double estimated_memory_bytes(const Scenario& s) {
   const double cells = double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1);
   const double tets = (s.mesh.kind == MeshKind::kHex ? 6.0 : 5.0) * cells;
   const double surface = s.contact.enabled ? double(s.mesh.nx) * double(s.mesh.ny) : 0.0;
-  return 54.0e6 + 66.7 * tets + 2448.0 * surface;
+  // Newton keeps three block matrices (exact, preconditioner, projected)
+  // and its multigrid levels per free node: 4.5 to 4.6 kB measured on
+  // 48 x 48 x 13 and 96 x 96 x 25.
+  const double newton = s.dynamics.integrator == Integrator::kNewton
+                            ? 4600.0 * double(s.mesh.nx) * double(s.mesh.ny) * double(s.mesh.nz - 1)
+                            : 0.0;
+  return 54.0e6 + 66.7 * tets + 2448.0 * surface + newton;
 }
 
 }  // namespace sulci

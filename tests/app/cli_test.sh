@@ -386,6 +386,14 @@ expect_error 2 "lambda 0.05 is out of range: allowed 0.3 to 1" "$sulci" --script
 expect_error 2 "steps -5 is out of range" "$sulci" --script "steps -5"
 expect_error 2 "ramp increment 0 is out of range" "$sulci" --script "ramp 0.7 0"
 
+# A Newton relax ends relaxed, and its row's residual is within the tolerance.
+"$sulci" run ramp.json --set protocol.kind=relax --set dynamics.integrator=newton \
+  --set protocol.tolerance=1e-9 --set load.lambda_x=0.8 --set load.lambda_y=0.8 \
+  --set perturbation.amplitude=0.2 --out newton_relax >/dev/null 2>&1
+check "a Newton relax stage ends relaxed" awk -F, 'NR == 2 { ok = $17 == 1 && $10 <= 1e-9 } END { exit !ok }' newton_relax/protocol.csv
+check "a Newton relax takes a few iterations" awk -F, 'NR == 2 { ok = $16 <= 12 } END { exit !ok }' newton_relax/protocol.csv
+expect_error 2 "dynamics.integrator" "$sulci" run ramp.json --set dynamics.integrator=gauss --out bad_integrator
+
 # A name of 251 bytes (with .png, 255: the longest a folder holds) is written.
 long_name=$(printf 'n%.0s' $(seq 251)).png
 "$sulci" render full/state.ckpt --out "$long_name" --width 16 --height 16 2>/dev/null

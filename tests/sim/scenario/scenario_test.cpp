@@ -129,6 +129,17 @@ TEST(Scenario, MeshLargerThanMemoryIsRefusedWithTheEstimate) {
   EXPECT_NO_THROW(check_memory_fits(s, 1e12));
 }
 
+TEST(Scenario, NewtonsMatricesCountInTheMemoryEstimate) {
+  // The paper's lattice fits for the dynamics but not for Newton in 24 GB.
+  Scenario s;
+  s.mesh.nx = s.mesh.ny = 320;
+  s.mesh.nz = 41;
+  EXPECT_NO_THROW(check_memory_fits(s, 24e9));
+  s.dynamics.integrator = Integrator::kNewton;
+  EXPECT_GT(estimated_memory_bytes(s), 4e3 * 320 * 320 * 40);
+  EXPECT_THROW(check_memory_fits(s, 16e9), ScenarioError);
+}
+
 }  // namespace
 }  // namespace sulci
 
