@@ -4,29 +4,8 @@
 # style of cli_test.sh. Usage: refine_from_test.sh PATH/TO/sulci
 set -u
 sulci=$(realpath "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-passed=0
-failed=0
-check() {  # check DESCRIPTION COMMAND...
-  local what=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what"; fi
-}
-# expect_error CODE WORD COMMAND...: exits with CODE and stderr names WORD
-expect_error() {
-  local code=$1 word=$2
-  shift 2
-  "$@" 2>err.txt >/dev/null
-  local rc=$?
-  if [ $rc -eq "$code" ] && grep -qF -- "$word" err.txt; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAILED: '$*' exited $rc (want $code) with: $(cat err.txt) (want '$word')"
-  fi
-}
+# shellcheck source=check_helpers.sh
+source "$(dirname "$(realpath "$0")")/check_helpers.sh"
 # points FILE.vtu: the node positions of an exported state
 points() { sed -n '/<Points>/,/<\/Points>/p' "$1"; }
 # row N COLUMN FILE: a field of a CSV row (N = 1 is the first data row; "last" the last)
