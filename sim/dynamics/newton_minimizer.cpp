@@ -82,14 +82,13 @@ void NewtonMinimizer::build_pattern(const std::vector<ContactModel::PairInRange>
   std::size_t e = 0;
   for (std::size_t i = 0; i < rows; ++i) {
     const std::vector<std::int32_t>& base = element_columns_[i];
-    std::size_t from = column.size(), b = 0;
+    std::size_t b = 0;
     for (; e < extra.size() && std::size_t(extra[e].first) == i; ++e) {
       for (; b < base.size() && base[b] < extra[e].second; ++b) column.push_back(base[b]);
       if (b < base.size() && base[b] == extra[e].second) ++b;
       column.push_back(extra[e].second);
     }
     column.insert(column.end(), base.begin() + std::ptrdiff_t(b), base.end());
-    (void)from;
     start[i + 1] = std::int64_t(column.size());
   }
   exact_.set_pattern(start, column);
@@ -239,7 +238,7 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
   std::vector<double> step(static_cast<std::size_t>(n)), trial(x.size());
   Evaluation at;
   for (int shift = 0; shift < 4; ++shift) {
-    const bool projected = shift > 0 || !exact_first_;
+    const bool projected = shift > 0;
     if (projected) assemble_projected(terms, x.data());
     if (shift > 0) {
       // The direction failed: lean towards steepest descent by adding a
@@ -271,7 +270,7 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
       largest2 = std::max(largest2, step[std::size_t(i)] * step[std::size_t(i)] +
                                         step[std::size_t(i) + 1] * step[std::size_t(i) + 1] +
                                         step[std::size_t(i) + 2] * step[std::size_t(i) + 2]);
-    double alpha = std::min(1.0, max_move_ * mesh_.a / std::max(std::sqrt(largest2), 1e-300));
+    double alpha = std::min(1.0, kMaxMove * mesh_.a / std::max(std::sqrt(largest2), 1e-300));
     const double slope = ordered_dot(f, step.data(), n);  // -dE/dalpha at 0
     if (!(slope > 0.0)) continue;
     for (int h = 0; h <= kMaxHalvings; ++h, alpha *= 0.5) {

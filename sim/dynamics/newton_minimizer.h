@@ -101,26 +101,19 @@ class NewtonMinimizer {
   /// |H s - rhs| <= rel_tol |rhs|.
   Solve solve(bool projected, const double* rhs, double* s, double rel_tol, int max_iterations);
 
-  /// The most a node may move in one iteration, in lattice spacings a.
-  void set_max_move(double lattice_spacings) { max_move_ = lattice_spacings; }
-
-  /// Whether CG tries the exact Hessian first (the default) or goes
-  /// straight to the projected one (for comparison).
-  void set_exact_first(bool on) { exact_first_ = on; }
-
   /// Multigrid levels of the preconditioner.
   int levels() const { return multigrid_->levels(); }
 
   /// At most this many CG iterations per solve, and line-search halvings.
   static constexpr int kMaxCgIterations = 2000;
   static constexpr int kMaxHalvings = 30;
+  /// The most a node may move in one iteration, in lattice spacings a.
+  static constexpr double kMaxMove = 1.0;
 
  private:
   void build_pattern(const std::vector<ContactModel::PairInRange>& pairs);
 
   const TetMesh& mesh_;
-  double max_move_ = 1.0;
-  bool exact_first_ = true;
   std::vector<std::vector<std::int32_t>> element_columns_;  ///< per free node
   void fill(const EnergyTerms& terms, const double* x, bool projected);
   BlockSparseMatrix exact_, surrogate_, projected_;

@@ -203,6 +203,14 @@ TEST(StateRefinement, PerturbedAndSulcifiedStatesRefineWithoutInversionOrInterse
 // The intersection count finds a surface that passes through itself (a
 // layer folded without contact) and nothing between nearly coplanar
 // triangles apart in their plane, as a refined surface has.
+// A rect mesh of n x n x 2 nodes: one layer of cubes.
+TetMesh one_layer_mesh(int n) {
+  MeshSpec spec;
+  spec.nx = spec.ny = n;
+  spec.nz = 2;
+  return build_layer_mesh(spec);
+}
+
 TEST(StateRefinement, SurfaceIntersectionsAreCountedOnlyWhereTheyAre) {
   Scenario s = testing::small_layer(24, 24, 7, 0.54, 0.02);
   s.contact.enabled = false;
@@ -210,11 +218,7 @@ TEST(StateRefinement, SurfaceIntersectionsAreCountedOnlyWhereTheyAre) {
   folded.advance(3000);
   EXPECT_GT(count_surface_intersections(folded.mesh(), folded.state().x.data()), 0);
   // A tilted, gently waved surface: neighbouring triangles nearly coplanar.
-  MeshSpec cm;
-  cm.nx = 12;
-  cm.ny = 12;
-  cm.nz = 2;
-  const TetMesh m = build_layer_mesh(cm);
+  const TetMesh m = one_layer_mesh(12);
   std::vector<double> x = m.rest;
   for (std::size_t n = 0; n < x.size() / 3; ++n)
     x[3 * n + 2] += 1e-3 * std::sin(2 * M_PI * x[3 * n] / m.box_x) + 0.37 * x[3 * n + 1] / m.box_y;
@@ -222,11 +226,7 @@ TEST(StateRefinement, SurfaceIntersectionsAreCountedOnlyWhereTheyAre) {
 }
 
 TEST(StateRefinement, InvertedElementsAreCounted) {
-  MeshSpec cm;
-  cm.nx = 4;
-  cm.ny = 4;
-  cm.nz = 2;
-  const TetMesh m = build_layer_mesh(cm);
+  const TetMesh m = one_layer_mesh(4);
   std::vector<double> x = m.rest;
   EXPECT_EQ(count_inverted_elements(m, x.data()), 0);
   // A top node pushed far below the base turns its elements inside out.
