@@ -344,11 +344,23 @@ int main(int argc, char** argv) {
   sulci::Scenario sv = s, svf = sf;
   sv.material.eta = svf.material.eta = 0.5;
   sulci::Simulation viscous(sv), viscous_fast(svf);
-  std::vector<double> f(fast.state().x.size());
-  const double tets = double(sim.mesh().tets.size());
+  // The hexagonal prism lattice of about as many nodes (nx a multiple of
+  // 3, ny even), both passes.
+  sulci::Scenario sh = s;
+  sh.mesh.kind = sulci::MeshKind::kHex;
+  sh.mesh.nx = std::max(6, (nx + 1) / 3 * 3);
+  sh.mesh.ny = std::max(4, ny / 2 * 2);
+  sulci::Scenario shf = sh;
+  shf.dynamics.kernel = sulci::ForceKernel::kFast;
+  sulci::Simulation hex(sh), hex_fast(shf);
+  sulci::CubeKernel prisms(hex_fast.mesh());
+  prisms.set_shapes(hex_fast.grown_shapes(), hex_fast.material());
+  std::vector<double> f(fast.state().x.size()), fh(hex_fast.state().x.size());
+  const double tets = double(sim.mesh().tets.size()), hex_tets = double(hex.mesh().tets.size());
   std::printf(
-      "sulci_bench: %d x %d x %d nodes, %.0f tetrahedra, median of %d repeats of %d steps\n", nx,
-      ny, nz, tets, repeats, steps);
+      "sulci_bench: %d x %d x %d nodes, %.0f tetrahedra (hex: %d x %d x %d, %.0f), median of %d "
+      "repeats of %d steps\n",
+      nx, ny, nz, tets, int(sh.mesh.nx), int(sh.mesh.ny), nz, hex_tets, repeats, steps);
   std::printf("%-34s %8s %14s\n", "benchmark", "threads", "ns/tet/step");
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -365,6 +377,11 @@ int main(int argc, char** argv) {
     const double fast_step = median_seconds(repeats, [&] { fast.advance(steps); });
     const double viscous_step = median_seconds(repeats, [&] { viscous.advance(steps); });
     const double viscous_fast_step = median_seconds(repeats, [&] { viscous_fast.advance(steps); });
+    const double hex_step = median_seconds(repeats, [&] { hex.advance(steps); });
+    const double hex_fast_step = median_seconds(repeats, [&] { hex_fast.advance(steps); });
+    const double prism_force = median_seconds(repeats, [&] {
+      for (int i = 0; i < steps; ++i) prisms.set_forces(hex_fast.state().x.data(), fh.data());
+    });
     std::printf("%-34s %8d %14.2f\n", "force pass, reference (double)", threads,
                 force / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "force pass, fast cube kernel", threads,
@@ -375,6 +392,12 @@ int main(int argc, char** argv) {
                 viscous_step / steps / tets * 1e9);
     std::printf("%-34s %8d %14.2f\n", "whole step, fast, eta 0.5", threads,
                 viscous_fast_step / steps / tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "force pass, fast prism kernel (hex)", threads,
+                prism_force / steps / hex_tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, hex, reference", threads,
+                hex_step / steps / hex_tets * 1e9);
+    std::printf("%-34s %8d %14.2f\n", "whole step, hex, fast", threads,
+                hex_fast_step / steps / hex_tets * 1e9);
   }
   std::printf("fast kernel's own storage: %.1f bytes per tetrahedron\n", kernel.bytes_per_tet());
   return 0;

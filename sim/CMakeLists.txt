@@ -9,7 +9,7 @@ add_library(sim STATIC
   mesh/state_refinement.cpp
   elastic/elastic_forces.cpp
   elastic/cube_kernel.cpp
-  elastic/cube_force_batch.cpp
+  elastic/lattice_force_batch.cpp
   elastic/element_hessian.cpp
   contact/contact_model.cpp
   contact/feature_centre_grid.cpp
@@ -44,7 +44,7 @@ set_property(SOURCE contact/feature_centre_grid.cpp APPEND PROPERTY COMPILE_OPTI
 # the building machine has it, though the rest of the program stays without
 # (see ../CMakeLists.txt).
 if(SULCI_NATIVE_AVX512)
-  set_property(SOURCE elastic/cube_force_batch.cpp contact/contact_pair_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
+  set_property(SOURCE elastic/lattice_force_batch.cpp contact/contact_pair_batch.cpp APPEND PROPERTY COMPILE_OPTIONS
                "-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw")
 endif()
 target_link_libraries(sim

@@ -4,7 +4,7 @@
 # their states, plots their protocol tables (gnuplot) and writes the report
 # with the paper's numbers beside the measured ones.
 #   tools/reproduce.sh [EXPERIMENT...]   (default: all, quickest first)
-# Experiments: resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle
+# Experiments: resolution relaxed fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle
 # (cycle_rect, cycle_hex) fig1hex.
 # Runs already complete in build/reproduction/ are reused (delete a run's
 # folder to redo it); the report always covers every experiment, marking
@@ -26,10 +26,17 @@ run() {
   shift 2
   local dir=$RUNS/$name
   if [ -f "$dir/seconds" ]; then return 0; fi
-  echo "reproduce: running $name ($scenario $*)"
   local start
   start=$(date +%s)
-  "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" --frames "${FRAMES:-500}" --width 960 --height 540
+  # A run killed part way (status still "running", or "interrupted")
+  # continues from its last checkpoint; anything else starts again.
+  if [ -f "$dir/state.ckpt" ] && grep -qxE 'running|interrupted' "$dir/status.txt" 2>/dev/null; then
+    echo "reproduce: resuming $name"
+    "$SULCI" resume "$dir" --quiet
+  else
+    echo "reproduce: running $name ($scenario $*)"
+    "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" --frames "${FRAMES:-500}" --width 960 --height 540
+  fi
   echo "${FRAMES:-500}" > "$dir/frame_every"
   echo $(($(date +%s) - start)) > "$dir/seconds"
 }
@@ -71,6 +78,12 @@ sweep() {
 # from 0.968 at 4000 to 0.949 at 16000 steps), so each gets 12000.
 FIG2C_LAMBDAS=(0.54 0.58 0.62 0.66)
 FIG2C_RELAX=(--set protocol.max_steps=12000)
+
+# Resolutions (h / a) of the relaxed study: a 3 h x 3 h box, sulcified
+# by the damped dynamics at 0.54 (500 h steps), then unloaded by Newton
+# stages: 0.02 apart to 0.64, then 0.0025 apart to 0.76 at tolerances
+# 1e-7 and 5e-8 mu a^2 (docs/relaxed_resolution.md).
+RELAXED_H=(${RELAXED_H:-8 12 16 24})
 
 # Stretches of the linear-threshold runs (biot).
 BIOT_LAMBDAS=(0.66 0.64 0.62 0.60 0.58)
@@ -151,7 +164,7 @@ copy_frame() {  # copy_frame DIR FILE LAMBDA NAME: the frame at the end of a sta
 
 want() { [ $# -eq 0 ] && return 0; local e; for e in "${SELECTED[@]}"; do [ "$e" = "$1" ] && return 0; done; return 1; }
 SELECTED=("$@")
-if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle fig1hex); fi
+if [ ${#SELECTED[@]} -eq 0 ]; then SELECTED=(resolution relaxed fig3 fig1 fig5 fig2 fig2c fig4 fig5b biot cycle fig1hex); fi
 
 # Rectangular-lattice runs use the fast force pass (matches the reference
 # pass to 5e-6 of the largest force; README); the hexagonal mesh has only
@@ -163,6 +176,16 @@ for e in "${SELECTED[@]}"; do
       for f in assets/scenarios/paper/resolution/unload_nz*.json; do
         n=$(basename "$f" .json)
         run "res_$n" "$f"
+      done ;;
+    relaxed)
+      R=assets/scenarios/paper/relaxed
+      for h in "${RELAXED_H[@]}"; do
+        mesh=(--set "mesh.nx=$((3 * h))" --set "mesh.ny=$((3 * h))" --set "mesh.nz=$((h + 1))")
+        run "relaxed_h${h}_grow" "$R/grow.json" "${mesh[@]}" --set "run.steps=$((500 * h))"
+        run "relaxed_h${h}_coarse" "$R/unload_coarse.json" "${mesh[@]}" --from "$RUNS/relaxed_h${h}_grow/state.ckpt"
+        run "relaxed_h${h}_fine" "$R/unload_fine.json" "${mesh[@]}" --from "$RUNS/relaxed_h${h}_coarse/state.ckpt"
+        run "relaxed_h${h}_half_tol" "$R/unload_fine.json" "${mesh[@]}" --set protocol.tolerance=5e-8 \
+          --from "$RUNS/relaxed_h${h}_coarse/state.ckpt"
       done ;;
     fig3) run fig3 assets/scenarios/default.json "${FAST[@]}" ;;
     fig1) run fig1 assets/scenarios/paper/fig1_unloading.json "${FAST[@]}" ;;
@@ -201,4 +224,5 @@ for e in "${SELECTED[@]}"; do
   esac
 done
 
-source tools/reproduce_report.sh
+# REPORT=0 runs the experiments without rewriting the report.
+if [ "${REPORT:-1}" = 1 ]; then source tools/reproduce_report.sh; fi

@@ -34,9 +34,8 @@ void Simulation::apply_parameters() {
   units_ = physical_units(scenario_);
   params_.material = {scenario_.material.mu, scenario_.material.K};
   params_.eta = scenario_.material.eta;
-  const bool fast_applies = scenario_.mesh.kind == MeshKind::kRect;
-  const ForceKernel kernel = scenario_.dynamics.kernel;
-  if (kernel == ForceKernel::kFast || (kernel == ForceKernel::kAuto && fast_applies)) {
+  // Both lattices have their fast pass: "auto" is "fast".
+  if (scenario_.dynamics.kernel != ForceKernel::kReference) {
     if (!fast_) fast_ = std::make_unique<CubeKernel>(mesh_);
     if (!shapes_.dm_inv.empty()) fast_->set_shapes(shapes_, params_.material, params_.eta);
   } else {

@@ -1,49 +1,103 @@
 #include "sim/elastic/cube_kernel.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
 namespace sulci {
 
+namespace {
+
+// A tetrahedron's vertex as lattice indices, unwrapped across the seam.
+std::array<int, 3> unwrapped(const TetMesh& m, const Tet& t, int v) {
+  const int n = t.node[std::size_t(v)];
+  const int i = n % m.nx, j = (n / m.nx) % m.ny, k = n / (m.nx * m.ny);
+  return {i + ((t.image >> (2 * v)) & 1 ? m.nx : 0), j + ((t.image >> (2 * v + 1)) & 1 ? m.ny : 0),
+          k};
+}
+
+}  // namespace
+
 CubeKernel::CubeKernel(const TetMesh& mesh) : mesh_(mesh) {
   lattice_ = {mesh.nx, mesh.ny, mesh.nz, mesh.dx, mesh.dy, mesh.a};
-  if (mesh.shapes.size() != 10 || mesh.tets.size() != 5 * std::size_t(mesh.num_batches()))
-    throw std::invalid_argument("the cube kernel serves the rectangular lattice only");
-  bool seen[2] = {false, false};
-  for (int b = 0; b < mesh.num_batches(); ++b) {
-    // Unwrapped corner positions relative to the cube's lowest corner.
-    Eigen::Vector3d p[5][4], lo = Eigen::Vector3d::Constant(1e300);
-    for (int t = 0; t < 5; ++t)
+  const std::size_t batches = std::size_t(mesh.num_batches());
+  // Rectangular: one cube of five per batch. Hexagonal: one prism of three.
+  const bool cubes = mesh.tets.size() == 5 * batches && mesh.shapes.size() == 10;
+  const bool prisms = mesh.tets.size() == 3 * batches && mesh.nx % 3 == 0 && mesh.ny % 2 == 0;
+  if (!cubes && !prisms)
+    throw std::invalid_argument("the fast pass serves the rectangular and hexagonal lattices only");
+  shapes_.stride = cubes ? 2 : 3;
+  const int per_batch = cubes ? 5 : 3, tets_per_cell = cubes ? 5 : 6;
+  // Each type's prisms (two per cell), known by their corner sets.
+  std::array<std::array<int, 2>, CubeShapes::kMaxTypes> prism_sets{};
+  for (auto& p : prism_sets) p = {-1, -1};
+  std::array<std::array<bool, CubeShapes::kMaxTets>, CubeShapes::kMaxTypes> seen{};
+  for (std::size_t b = 0; b < batches; ++b) {
+    const Tet* tets = &mesh.tets[per_batch * b];
+    // The cell: the lowest lattice corner among the batch's vertices.
+    std::array<int, 3> lo{1 << 30, 1 << 30, 1 << 30};
+    for (int t = 0; t < per_batch; ++t)
       for (int v = 0; v < 4; ++v) {
-        const Tet& tet = mesh.tets[std::size_t(5 * b + t)];
-        p[t][v] = Eigen::Map<const Eigen::Vector3d>(&mesh.rest[3 * std::size_t(tet.node[v])]) +
-                  image_offset(mesh, tet.image, v);
-        lo = lo.cwiseMin(p[t][v]);
+        const auto u = unwrapped(mesh, tets[t], v);
+        for (int d = 0; d < 3; ++d)
+          lo[std::size_t(d)] = std::min(lo[std::size_t(d)], u[std::size_t(d)]);
       }
-    const int parity = mesh.tets[std::size_t(5 * b)].shape / 5;
-    for (int t = 0; t < 5; ++t)
+    int type = 0, slot0 = 0;
+    if (cubes) {
+      type = (lo[0] + lo[1] + lo[2]) & 1;
+    } else {
+      const int colour = (((lo[0] - lo[1] / 2 - lo[1]) % 3) + 3) % 3;
+      type = 4 * colour + 2 * (lo[1] & 1) + (lo[2] & 1);
+      int set = 0;  // bit per corner the prism uses
+      for (int t = 0; t < per_batch; ++t)
+        for (int v = 0; v < 4; ++v) {
+          const auto u = unwrapped(mesh, tets[t], v);
+          set |= 1 << ((u[0] - lo[0]) + 2 * (u[1] - lo[1]) + 4 * (u[2] - lo[2]));
+        }
+      auto& known = prism_sets[std::size_t(type)];
+      const int which = known[0] == set ? 0 : known[1] == set ? 1 : known[0] < 0 ? 0 : 1;
+      if (known[std::size_t(which)] >= 0 && known[std::size_t(which)] != set)
+        throw std::logic_error("a prism cell holds more than two prisms");
+      known[std::size_t(which)] = set;
+      slot0 = 3 * which;
+    }
+    for (int t = 0; t < per_batch; ++t) {
+      const int slot = slot0 + t;
       for (int v = 0; v < 4; ++v) {
-        const Eigen::Vector3d d = p[t][v] - lo;
-        const int c = int(std::lround(d.x() / mesh.dx)) + 2 * int(std::lround(d.y() / mesh.dy)) +
-                      4 * int(std::lround(d.z() / mesh.a));
-        if (!seen[parity])
-          shapes_.local[parity][t][v] = c;
-        else if (shapes_.local[parity][t][v] != c)
-          throw std::logic_error("cubes of one parity differ in their split");
+        const auto u = unwrapped(mesh, tets[t], v);
+        const int c = (u[0] - lo[0]) + 2 * (u[1] - lo[1]) + 4 * (u[2] - lo[2]);
+        if (c < 0 || c > 7)
+          throw std::logic_error("a cell's corner lies outside its 2 x 2 x 2 nodes");
+        int& dst = shapes_.local[type][slot][v];
+        if (!seen[std::size_t(type)][std::size_t(slot)])
+          dst = c;
+        else if (dst != c)
+          throw std::logic_error("cells of one type differ in their split");
       }
-    seen[parity] = true;
+      int& shape = shape_of_[std::size_t(type)][std::size_t(slot)];
+      if (seen[std::size_t(type)][std::size_t(slot)] && shape != tets[t].shape)
+        throw std::logic_error("cells of one type differ in their shapes");
+      shape = tets[t].shape;
+      seen[std::size_t(type)][std::size_t(slot)] = true;
+    }
   }
+  const int types = cubes ? 2 : 12;
+  for (int type = 0; type < types; ++type)
+    for (int slot = 0; slot < tets_per_cell; ++slot)
+      if (!seen[std::size_t(type)][std::size_t(slot)])
+        throw std::logic_error("a cell type of the lattice has no elements");
 }
 
 void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& material, double eta) {
-  for (int p = 0; p < 2; ++p)
-    for (int t = 0; t < 5; ++t) {
-      const int s = p * 5 + t;  // build_rect_lattice's shape numbering
+  const int types = shapes_.stride == 2 ? 2 : 12, tets = shapes_.stride == 2 ? 5 : 6;
+  for (int p = 0; p < types; ++p)
+    for (int t = 0; t < tets; ++t) {
+      const std::size_t s = std::size_t(shape_of_[std::size_t(p)][std::size_t(t)]);
       for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k)
-          shapes_.dm_inv[p][t][3 * r + k] = float(shapes.dm_inv[std::size_t(s)](r, k));
-      shapes_.volume[p][t] = float(shapes.volume[std::size_t(s)]);
+        for (int k = 0; k < 3; ++k) shapes_.dm_inv[p][t][3 * r + k] = float(shapes.dm_inv[s](r, k));
+      shapes_.volume[p][t] = float(shapes.volume[s]);
     }
   shapes_.mu = float(material.mu);
   shapes_.K = float(material.K);
@@ -51,9 +105,10 @@ void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& materia
 }
 
 double CubeKernel::bytes_per_tet() const {
-  // Corners come from (i, j, k) and only the 2 x 5 shapes are kept; each of
-  // two threads keeps its slab buffers, a few rows of the layer.
-  return 2.0 * cube_buffer_bytes(lattice_, shapes_.eta > 0.0f) / double(mesh_.tets.size());
+  // Corners come from (i, j, k) and only the cell types' shapes are kept;
+  // each of two threads keeps its slab buffers, a few rows of the layer.
+  return 2.0 * cube_buffer_bytes(lattice_, shapes_.stride, shapes_.eta > 0.0f) /
+         double(mesh_.tets.size());
 }
 
 std::int64_t CubeKernel::add_forces(const double* x, double* f, const double* v) const {

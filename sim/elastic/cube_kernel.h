@@ -1,16 +1,15 @@
 #pragma once
 /// @file cube_kernel.h
-/// The fast elastic force pass of the rectangular lattice: the five
-/// tetrahedra of a cube are evaluated together from its eight corners, one
-/// cube of one parity along a row per vector lane (sim/elastic/cube_force_batch.h), in
-/// single precision. A thread copies a slab of node rows into float
-/// structure-of-arrays rows (offsets from the lattice, so small numbers keep
-/// their precision), so a cube's corners are the even and odd columns of
-/// four rows; its forces gather the same way and are added to the double
-/// force array. Cubes of one parity share the five reference shapes, so no
-/// per-element data is stored or streamed. Slabs run even then odd: slabs
-/// running at once share no node, and each node's additions come in one
-/// order for any thread count.
+/// The fast elastic force pass of the rectangular and hexagonal lattices:
+/// the tetrahedra of a cell (a cube's five, or the six of the two prisms
+/// between two rows) are evaluated together from its eight corners, one
+/// cell of one type along a row per vector lane
+/// (sim/elastic/lattice_force_batch.h), in single precision. A thread copies a slab of node rows
+/// into float structure-of-arrays rows (offsets from the lattice, so small numbers keep their
+/// precision), so a cell's corners are two neighbouring columns of four rows; its forces gather the
+/// same way and are added to the double force array. Cells of one type share their reference
+/// shapes, so no per-element data is stored or streamed. Slabs run even then odd: slabs running at
+/// once share no node, and each node's additions come in one order for any thread count.
 ///
 /// Forces only: energies and diagnostics keep the double-precision
 /// reference pass (sim/elastic/elastic_forces.h). With eta > 0 the viscous
@@ -20,16 +19,16 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/elastic/cube_force_batch.h"
 #include "sim/elastic/elastic_forces.h"
+#include "sim/elastic/lattice_force_batch.h"
 #include "sim/mesh/tet_mesh.h"
 
 namespace sulci {
 
 class CubeKernel {
  public:
-  /// Precomputes the corners of every cube of a "rect" mesh (throws
-  /// std::invalid_argument for any other layout).
+  /// Finds the cell types of a "rect" or "hex" mesh: their splits and
+  /// shapes (throws std::invalid_argument for any other layout).
   explicit CubeKernel(const TetMesh& mesh);
 
   /// Take the grown shapes, material and viscosity (after every change of
@@ -51,6 +50,8 @@ class CubeKernel {
   const TetMesh& mesh_;
   CubeLattice lattice_;
   CubeShapes shapes_;
+  /// The mesh's shape index of each type's tetrahedra.
+  std::array<std::array<int, CubeShapes::kMaxTets>, CubeShapes::kMaxTypes> shape_of_{};
 };
 
 }  // namespace sulci

@@ -179,11 +179,10 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
           "energy minimiser: the supplement's damped dynamics, FIRE 2.0 (ignores gamma), or Newton "
           "(each step one Newton iteration on the energy at fixed stretch)",
           &s.dynamics.integrator),
-      choice(
-          "dynamics.kernel",
-          "force pass of the steps: double-precision reference, the single-precision cube kernel "
-          "(rect mesh; energies stay double), or auto (fast where it applies)",
-          &s.dynamics.kernel),
+      choice("dynamics.kernel",
+             "force pass of the steps: double-precision reference, the single-precision lattice "
+             "kernel (cubes or prisms; energies stay double), or auto (fast where it applies)",
+             &s.dynamics.kernel),
       number("dynamics.dt_factor", "time step in units of 0.1 a / sqrt(K)", &s.dynamics.dt_factor,
              0, 10, true),
       number("dynamics.gamma", "damping in units of node mass per unit time", &s.dynamics.gamma, 0,
@@ -281,10 +280,6 @@ void validate(const Scenario& s_in) {
         "mesh.nx = " + std::to_string(s.mesh.nx) +
         " is invalid for mesh.kind \"hex\": the three-colouring of the prism split must close "
         "across the seam; allowed: a multiple of 3 in [6, 4095]");
-  if (s.dynamics.kernel == ForceKernel::kFast && hex)
-    throw ScenarioError(
-        "dynamics.kernel = \"fast\" is invalid with mesh.kind = \"hex\" (no fast pass yet); "
-        "allowed: \"auto\" or \"reference\"");
   if (s.protocol.kind == ProtocolKind::kMold && s.mold.pattern == MoldPattern::kNone)
     throw ScenarioError(
         "protocol.kind = \"mold\" needs a mold: set mold.pattern to \"square\" or \"hex\"");

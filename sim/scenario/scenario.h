@@ -49,7 +49,7 @@ struct DynamicsSpec {
   Integrator integrator =
       Integrator::kDamped;  ///< the supplement's damped dynamics, FIRE 2.0 or Newton
   /// "reference": the double-precision element loop; "fast": the
-  /// single-precision cube kernel for the steps (rect mesh, with or without viscosity);
+  /// single-precision lattice kernel for the steps (rect or hex mesh, with or without viscosity);
   /// "auto" (the default): "fast" where it applies, else "reference". The
   /// reference pass is for checking the fast one.
   ForceKernel kernel = ForceKernel::kAuto;

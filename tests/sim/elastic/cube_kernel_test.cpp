@@ -23,8 +23,11 @@ struct Case {
 
 // A rough layer at the stretches given, every node moved up to `noise`.
 Case rough_layer(int nx, int ny, int nz, double lx, double ly, double noise, double box_x = 0.0,
-                 double box_y = 0.0) {
-  Case c{build_rect_lattice(nx, ny, nz, 1.0, box_x, box_y), {}, {}};
+                 double box_y = 0.0, bool hex = false) {
+  Case c{hex ? build_hex_prism_lattice(nx, ny, nz, 1.0, box_x, box_y)
+             : build_rect_lattice(nx, ny, nz, 1.0, box_x, box_y),
+         {},
+         {}};
   c.shapes = grow_shapes(c.mesh, Eigen::Vector3d(1.0 / lx, 1.0 / ly, 1.0));
   c.x = c.mesh.rest;
   SplitMix64 rng(7);
@@ -35,17 +38,21 @@ Case rough_layer(int nx, int ny, int nz, double lx, double ly, double noise, dou
 
 // Small and wide rows (partly filled vectors, several per row), a box that
 // is not nx by ny, and one far from the origin (float offsets keep precision).
+// The hexagonal prism lattice the same way (nx a multiple of 3, ny even).
 struct Layout {
   int nx, ny, nz;
   double box_x, box_y;
+  bool hex = false;
 };
 constexpr Layout kLayouts[] = {
-    {8, 6, 5, 0.0, 0.0}, {34, 10, 6, 0.0, 0.0}, {20, 8, 4, 30.0, 6.0}, {96, 4, 4, 0.0, 0.0}};
+    {8, 6, 5, 0.0, 0.0},        {34, 10, 6, 0.0, 0.0},      {20, 8, 4, 30.0, 6.0},
+    {96, 4, 4, 0.0, 0.0},       {6, 4, 4, 0.0, 0.0, true},  {30, 8, 5, 0.0, 0.0, true},
+    {9, 6, 4, 12.0, 7.0, true}, {96, 4, 3, 0.0, 0.0, true}, {51, 10, 6, 0.0, 0.0, true}};
 
 TEST(CubeKernel, ForcesMatchTheReferencePassToSinglePrecision) {
   for (const Layout& lay : kLayouts)
     for (auto [lx, ly, noise] : {std::tuple{0.54, 0.54, 0.2}, {0.8, 0.6, 0.2}, {1.0, 1.0, 0.05}}) {
-      Case c = rough_layer(lay.nx, lay.ny, lay.nz, lx, ly, noise, lay.box_x, lay.box_y);
+      Case c = rough_layer(lay.nx, lay.ny, lay.nz, lx, ly, noise, lay.box_x, lay.box_y, lay.hex);
       const NeoHookean mat{1.0, 30.0};
       std::vector<double> ref(c.x.size(), 0.0), fast(c.x.size(), 0.0);
       ElasticParams params{mat, 0.0};
@@ -60,8 +67,8 @@ TEST(CubeKernel, ForcesMatchTheReferencePassToSinglePrecision) {
       for (std::size_t i = 0; i < ref.size(); ++i)
         worst = std::max(worst, std::abs(fast[i] - ref[i]));
       EXPECT_GT(scale, 1.0);
-      EXPECT_LT(worst, 5e-6 * scale)
-          << lay.nx << " x " << lay.ny << " x " << lay.nz << ", lambda " << lx << "," << ly;
+      EXPECT_LT(worst, 5e-6 * scale) << (lay.hex ? "hex " : "rect ") << lay.nx << " x " << lay.ny
+                                     << " x " << lay.nz << ", lambda " << lx << "," << ly;
     }
 }
 
@@ -103,18 +110,20 @@ TEST(CubeKernel, FastRunsFollowTheReferenceAndRelaxToTheSameEnergy) {
 }
 
 TEST(CubeKernel, RefusedWhereItDoesNotApply) {
-  Scenario s = testing::small_layer(9, 6, 4, 0.8, 0.0);
-  s.mesh.kind = MeshKind::kHex;
-  s.dynamics.kernel = ForceKernel::kFast;
-  EXPECT_THROW(validate(s), ScenarioError);
+  TetMesh odd = build_rect_lattice(8, 8, 4, 1.0);
+  odd.tets.pop_back();  // no longer whole cubes
+  EXPECT_THROW(CubeKernel{odd}, std::invalid_argument);
   Scenario v = testing::small_layer(8, 8, 4, 0.8, 0.0);
   v.dynamics.kernel = ForceKernel::kFast;
   v.material.eta = 0.1;
   EXPECT_NO_THROW(validate(v)) << "viscosity has its fast pass";
-  EXPECT_THROW(CubeKernel(build_hex_prism_lattice(9, 6, 3, 1.0)), std::invalid_argument);
+  v.mesh.kind = MeshKind::kHex;
+  v.mesh.nx = 9;
+  v.mesh.ny = 6;
+  EXPECT_NO_THROW(validate(v)) << "so has the hexagonal mesh";
 }
 
-TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
+TEST(CubeKernel, AutoTakesTheFastPassOnBothLattices) {
   Scenario s = testing::small_layer(8, 8, 4, 0.8, 0.0);
   ASSERT_EQ(s.dynamics.kernel, ForceKernel::kAuto) << "auto is the default";
   Simulation rect(s);
@@ -124,9 +133,35 @@ TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
   EXPECT_TRUE(rect.uses_fast_kernel());
   Scenario h = testing::small_layer(9, 6, 4, 0.8, 0.0);
   h.mesh.kind = MeshKind::kHex;
-  EXPECT_FALSE(Simulation(h).uses_fast_kernel());
+  EXPECT_TRUE(Simulation(h).uses_fast_kernel());
   s.dynamics.kernel = ForceKernel::kReference;
   EXPECT_FALSE(Simulation(s).uses_fast_kernel());
+  h.dynamics.kernel = ForceKernel::kReference;
+  EXPECT_FALSE(Simulation(h).uses_fast_kernel());
+}
+
+// The hexagonal lattice's fast runs: the same bits on 1 and 2 threads, and
+// close to the reference run from the same noise, viscous or not.
+TEST(CubeKernel, HexFastRunsAreDeterministicAndFollowTheReference) {
+  for (const double eta : {0.0, 0.5}) {
+    Scenario s = testing::small_layer(12, 8, 5, 0.6, 0.05);
+    s.mesh.kind = MeshKind::kHex;
+    s.material.eta = eta;
+    Scenario r = s;
+    r.dynamics.kernel = ForceKernel::kReference;
+    const auto a = testing::run_with_threads(s, 1, 300).state.x,
+               b = testing::run_with_threads(s, 2, 300).state.x,
+               ref = testing::run_with_threads(r, 2, 300).state.x;
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << "eta " << eta;
+    double worst = 0.0, moved = 0.0;
+    const Simulation start(s);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      worst = std::max(worst, std::abs(a[i] - ref[i]));
+      moved = std::max(moved, std::abs(ref[i] - start.state().x[i]));
+    }
+    EXPECT_GT(moved, 1e-3) << "the runs must move to be compared";
+    EXPECT_LT(worst, 1e-4) << "eta " << eta;
+  }
 }
 
 // The viscous stress eta sym(Fdot F^-1) of random velocities on a rough
@@ -135,7 +170,7 @@ TEST(CubeKernel, AutoTakesTheFastPassWhereItApplies) {
 TEST(CubeKernel, ViscousForcesMatchTheReferencePass) {
   for (const Layout& lay : kLayouts)
     for (const double eta : {0.05, 2.0}) {
-      Case c = rough_layer(lay.nx, lay.ny, lay.nz, 0.6, 0.7, 0.2, lay.box_x, lay.box_y);
+      Case c = rough_layer(lay.nx, lay.ny, lay.nz, 0.6, 0.7, 0.2, lay.box_x, lay.box_y, lay.hex);
       std::vector<double> v(c.x.size(), 0.0);
       SplitMix64 rng(11);
       for (std::size_t n = 3 * std::size_t(c.mesh.first_free_node()); n < v.size(); ++n)
@@ -156,7 +191,8 @@ TEST(CubeKernel, ViscousForcesMatchTheReferencePass) {
         worst = std::max(worst, std::abs(fast[i] - ref[i]));
       }
       EXPECT_GT(viscous, 0.01 * eta) << "the viscous part must be there to be checked";
-      EXPECT_LT(worst, 5e-6 * scale) << lay.nx << " x " << lay.ny << ", eta " << eta;
+      EXPECT_LT(worst, 5e-6 * scale)
+          << (lay.hex ? "hex " : "rect ") << lay.nx << " x " << lay.ny << ", eta " << eta;
     }
 }
 

@@ -1,5 +1,5 @@
-// The fast pass's arithmetic: slabs of float rows, cubes in vector lanes.
-#include "sim/elastic/cube_force_batch.h"
+// The fast pass's arithmetic: slabs of float rows, cells in vector lanes.
+#include "sim/elastic/lattice_force_batch.h"
 
 #include <algorithm>
 #include <cstring>
@@ -70,6 +70,44 @@ inline void load_corners(const float* slab, std::size_t plane, const std::size_t
     }
 }
 
+// Lane l of every third float from element From of a, b, c (3 kLanes
+// floats in a row): a[From + 3 l] across the three vectors.
+constexpr int third_first(int l, int from) {
+  return 3 * l + from < 2 * kLanes ? 3 * l + from : 0;
+}
+constexpr int third_second(int l, int from) {
+  return 3 * l + from < 2 * kLanes ? l : kLanes + 3 * l + from - 2 * kLanes;
+}
+template <int From, std::size_t... I>
+vf every_third(vf a, vf b, vf c, std::index_sequence<I...>) {
+  const vf ab = __builtin_shufflevector(a, b, third_first(int(I), From)...);
+  return __builtin_shufflevector(ab, c, third_second(int(I), From)...);
+}
+// The inverse for two columns: element q of 3 kLanes (vector M of three)
+// takes lane q / 3 of c0 where q % 3 = 0, of c1 where it is 1, else 0.
+constexpr int spread_index(int q) {
+  return q % 3 == 1 ? kLanes + q / 3 : q / 3;
+}
+template <int M, std::size_t... I>
+vf spread_thirds(vf c0, vf c1, std::index_sequence<I...>) {
+  const vf both = __builtin_shufflevector(c0, c1, spread_index(M * kLanes + int(I))...);
+  const vi keep = vi{((M * kLanes + int(I)) % 3 != 2 ? -1 : 0)...};
+  return keep ? both : vf{};
+}
+
+// Corners of kLanes prism cells, one every third column from `col`: the
+// +i corners are the next column.
+inline void load_corners3(const float* slab, std::size_t plane, const std::size_t* q,
+                          std::size_t col, vf (*out)[3]) {
+  for (int p = 0; p < 4; ++p)
+    for (int r = 0; r < 3; ++r) {
+      const float* src = slab + r * plane + q[p] + col;
+      const vf a = load(src), b = load(src + kLanes), c = load(src + 2 * kLanes);
+      out[2 * p][r] = every_third<0>(a, b, c, Lanes{});
+      out[2 * p + 1][r] = every_third<1>(a, b, c, Lanes{});
+    }
+}
+
 // G = (edges of p from corner v[0]) Dm^-1: the deformation gradient of
 // positions, its rate of velocities.
 inline void edge_gradient(const vf (*p)[3], const int* v, const float* D, vf (*G)[3]) {
@@ -80,17 +118,17 @@ inline void edge_gradient(const vf (*p)[3], const int* v, const float* D, vf (*G
   }
 }
 
-// The five tetrahedra of kLanes cubes: forces added to force[corner][xyz];
+// The Tets tetrahedra of kLanes cells: forces added to force[corner][xyz];
 // lanes where `live` is 0 get none. Returns -1 per lane for each inverted
 // element. Viscous: also the stress eta sym(Fdot F^-1) of the corner
 // velocities' edges `vel` (the reference pass's tet_viscous).
-template <bool Viscous>
-vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* volume, float mu,
+template <int Tets, bool Viscous>
+vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* volume, float mu,
                  float K, float eta, const vf (*rel)[3], const vf (*vel)[3], vi live,
                  vf (*force)[3]) {
   vi bad = vi{};
   const vf zero = vf{}, one = zero + 1.0f;
-  for (int t = 0; t < 5; ++t) {
+  for (int t = 0; t < Tets; ++t) {
     const int* v = local[t];
     const float* D = dm_inv[t];
     // F = Ds Dm^-1, Ds's columns the edges from corner v[0].
@@ -159,15 +197,15 @@ vi tets_of_cubes(const int (*local)[4], const float (*dm_inv)[9], const float* v
 
 // How add_cube_forces cuts the layer: a row of one coordinate holds nx
 // nodes, the periodic copy of node 0 and padding the last group's loads may
-// reach; slabs of whole rows of cubes, an even number of them fixed by ny
-// alone.
+// reach; slabs of whole rows of cells, an even number of them fixed by ny
+// alone. A group is kLanes cells of one type, `stride` columns apart.
 struct SlabPlan {
   int groups, row_length, slabs, max_rows;
 };
-SlabPlan slab_plan(const CubeLattice& m) {
+SlabPlan slab_plan(const CubeLattice& m, int stride) {
   SlabPlan p;
-  p.groups = (m.nx / 2 + kLanes - 1) / kLanes;
-  p.row_length = 2 * p.groups * kLanes + kLanes;
+  p.groups = (m.nx / stride + kLanes - 1) / kLanes;
+  p.row_length = stride * p.groups * kLanes + kLanes;
   p.slabs = std::max(2, (m.ny / 2) & ~1);
   p.max_rows = m.ny / p.slabs + 2;
   return p;
@@ -179,33 +217,38 @@ int cube_vector_width() {
   return kLanes;
 }
 
-double cube_buffer_bytes(const CubeLattice& lattice, bool viscous) {
-  const SlabPlan p = slab_plan(lattice);
+double cube_buffer_bytes(const CubeLattice& lattice, int stride, bool viscous) {
+  const SlabPlan p = slab_plan(lattice, stride);
   return (viscous ? 3.0 : 2.0) * 3 * double(p.max_rows) * lattice.nz * p.row_length * sizeof(float);
 }
 
 namespace {
 
-template <bool Viscous>
-std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
+template <int Stride, int Tets, bool Viscous>
+std::int64_t cell_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
                          const double* vel, double* f, ForceMode mode) {
-  const int nx = m.nx, ny = m.ny, nz = m.nz, half = nx / 2;
-  const SlabPlan plan = slab_plan(m);
+  const int nx = m.nx, ny = m.ny, nz = m.nz, per_row = nx / Stride;
+  const SlabPlan plan = slab_plan(m, Stride);
   const int groups = plan.groups, L = plan.row_length, slabs = plan.slabs, max_rows = plan.max_rows;
   // Even slabs first, then odd ones: slabs running at once share no node,
   // and every node gets its additions in one order for any thread count.
   // Positions are kept in float as offsets from the lattice i dx, j dy, k hz
-  // (hz the layer's current spacing at node 0): small numbers keep their
-  // precision, and the periodic copies equal the originals exactly.
-  const double hx = m.dx, hy = m.dy;
+  // (hz the layer's current spacing at node 0; prism lattices shift odd
+  // rows by half a column): small numbers keep their precision, and the
+  // periodic copies equal the originals exactly.
+  const double hx = m.dx, hy = m.dy, shift = Stride == 3 ? 0.5 * hx : 0.0;
   const double hz =
       nz > 1 ? (x[3 * std::size_t(nz - 1) * std::size_t(ny) * nx + 2] - x[2]) / (nz - 1) : m.a;
-  float offset[8][3];
-  for (int c = 0; c < 8; ++c) {
-    offset[c][0] = float((c & 1) * hx);
-    offset[c][1] = float(((c >> 1) & 1) * hy);
-    offset[c][2] = float((c >> 2) * hz);
-  }
+  // Lattice offsets of a cell's corners from its corner 0, by the parity of
+  // its row (they differ only where rows are shifted).
+  float offset[2][8][3];
+  for (int jp = 0; jp < 2; ++jp)
+    for (int c = 0; c < 8; ++c) {
+      const int dj = (c >> 1) & 1;
+      offset[jp][c][0] = float((c & 1) * hx + (((jp + dj) & 1) - jp) * shift);
+      offset[jp][c][1] = float(dj * hy);
+      offset[jp][c][2] = float((c >> 2) * hz);
+    }
   const vi lane = lane_numbers(Lanes{});
   std::int64_t inverted = 0;
 #pragma omp parallel reduction(+ : inverted)
@@ -224,9 +267,9 @@ std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double
             const double* xr = x + 3 * (std::size_t(k) * ny + j) * nx;
             float* X = pos.data() + std::size_t(jj * nz + k) * L;
             float *Y = X + plane, *Z = X + 2 * plane;
-            const double yo = j * hy, zo = k * hz;
+            const double xo = (j & 1) * shift, yo = j * hy, zo = k * hz;
             for (int i = 0; i < nx; ++i) {
-              X[i] = float(xr[3 * i] - i * hx);
+              X[i] = float(xr[3 * i] - i * hx - xo);
               Y[i] = float(xr[3 * i + 1] - yo);
               Z[i] = float(xr[3 * i + 2] - zo);
             }
@@ -255,33 +298,53 @@ std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double
             const std::size_t q[4] = {
                 std::size_t(jj * nz + k) * L, std::size_t((jj + 1) * nz + k) * L,
                 std::size_t(jj * nz + k + 1) * L, std::size_t((jj + 1) * nz + k + 1) * L};
-            for (int parity = 0; parity < 2; ++parity) {
-              const int i_first = (parity - (j0 + jj) - k) & 1;
+            const int j = j0 + jj;
+            for (int cls = 0; cls < Stride; ++cls) {
+              // Cubes: the class is the parity of i + j + k. Prisms: the
+              // colour of corner (i, j), with the row's and layer's parity.
+              const int type = Stride == 2 ? cls : 4 * cls + 2 * (j & 1) + (k & 1);
+              const int i_first = Stride == 2 ? (cls - j - k) & 1 : (cls + j / 2 + j) % 3;
               for (int g = 0; g < groups; ++g) {
-                // Cubes i_first + 2 (g kLanes + lane): their even corners
-                // are the even columns from `col`, their odd ones the odd.
-                const std::size_t col = std::size_t(i_first + 2 * g * kLanes);
+                // Cells i_first + Stride (g kLanes + lane): their corners
+                // are columns col + Stride lane and the ones after.
+                const std::size_t col = std::size_t(i_first + Stride * g * kLanes);
                 vf rel[8][3];
-                load_corners(pos.data(), plane, q, col, rel);
+                if constexpr (Stride == 2)
+                  load_corners(pos.data(), plane, q, col, rel);
+                else
+                  load_corners3(pos.data(), plane, q, col, rel);
+                const float(*off)[3] = offset[j & 1];
                 for (int r = 0; r < 3; ++r) {
                   const vf base = rel[0][r];
-                  for (int c = 0; c < 8; ++c) rel[c][r] = (rel[c][r] - base) + offset[c][r];
+                  for (int c = 0; c < 8; ++c) rel[c][r] = (rel[c][r] - base) + off[c][r];
                 }
                 vf velocity[Viscous ? 8 : 1][3];
-                if constexpr (Viscous) load_corners(vbuf.data(), plane, q, col, velocity);
-                const vi live = lane < (half - g * kLanes);
+                if constexpr (Viscous) {
+                  if constexpr (Stride == 2)
+                    load_corners(vbuf.data(), plane, q, col, velocity);
+                  else
+                    load_corners3(vbuf.data(), plane, q, col, velocity);
+                }
+                const vi live = lane < (per_row - g * kLanes);
                 vf force[8][3] = {};
                 const vi bad =
-                    tets_of_cubes<Viscous>(s.local[parity], s.dm_inv[parity], s.volume[parity],
-                                           s.mu, s.K, s.eta, rel, velocity, live, force);
+                    tets_of_cells<Tets, Viscous>(s.local[type], s.dm_inv[type], s.volume[type],
+                                                 s.mu, s.K, s.eta, rel, velocity, live, force);
                 for (int l = 0; l < kLanes; ++l) inverted -= bad[l];
                 for (int p = 0; p < 4; ++p)
                   for (int r = 0; r < 3; ++r) {
                     float* dst = frc.data() + r * plane + q[p] + col;
                     const vf e = force[2 * p][r], o = force[2 * p + 1][r];
-                    store(dst, load(dst) + interleave_from<0>(e, o, Lanes{}));
-                    store(dst + kLanes,
-                          load(dst + kLanes) + interleave_from<kLanes / 2>(e, o, Lanes{}));
+                    if constexpr (Stride == 2) {
+                      store(dst, load(dst) + interleave_from<0>(e, o, Lanes{}));
+                      store(dst + kLanes,
+                            load(dst + kLanes) + interleave_from<kLanes / 2>(e, o, Lanes{}));
+                    } else {
+                      store(dst, load(dst) + spread_thirds<0>(e, o, Lanes{}));
+                      store(dst + kLanes, load(dst + kLanes) + spread_thirds<1>(e, o, Lanes{}));
+                      store(dst + 2 * kLanes,
+                            load(dst + 2 * kLanes) + spread_thirds<2>(e, o, Lanes{}));
+                    }
                   }
               }
             }
@@ -324,8 +387,12 @@ std::int64_t cube_forces(const CubeLattice& m, const CubeShapes& s, const double
 
 std::int64_t add_cube_forces(const CubeLattice& m, const CubeShapes& s, const double* x,
                              const double* v, double* f, ForceMode mode) {
-  return s.eta > 0.0f && v ? cube_forces<true>(m, s, x, v, f, mode)
-                           : cube_forces<false>(m, s, x, nullptr, f, mode);
+  const bool viscous = s.eta > 0.0f && v;
+  if (s.stride == 3)
+    return viscous ? cell_forces<3, 6, true>(m, s, x, v, f, mode)
+                   : cell_forces<3, 6, false>(m, s, x, nullptr, f, mode);
+  return viscous ? cell_forces<2, 5, true>(m, s, x, v, f, mode)
+                 : cell_forces<2, 5, false>(m, s, x, nullptr, f, mode);
 }
 
 }  // namespace sulci
