@@ -149,35 +149,40 @@ TEST(HexPrismMesh, MeshForcesAreMinusGradientOfTotalEnergyAcrossTheSeam) {
       {m.node_index(0, 1, 1), m.node_index(5, 0, 2), m.node_index(5, 3, 3), m.node_index(2, 2, 1)});
 }
 
+// The mesh's mirror symmetry, to rounding: 1e-10 on the double-precision
+// reference pass, single-precision rounding (which is not mirrored) on the fast one.
 TEST(HexPrismMesh, MirroredPerturbationAcrossARowGivesTheMirroredResult) {
-  const Scenario s = hex_layer(6, 6, 4, 0.6, 0.05);
-  Simulation a(s);
-  const TetMesh& m = a.mesh();
-  auto mirror = [&](int n) {
-    const int i = n % m.nx, j = (n / m.nx) % m.ny, k = n / (m.nx * m.ny);
-    return m.node_index(i, (m.ny - j) % m.ny, k);
-  };
-  DynamicState sb = a.state();
-  const DynamicState sa = a.state();
-  for (int n = 0; n < m.num_nodes(); ++n) {
-    const int to = mirror(n), j = (n / m.nx) % m.ny;
-    for (int d = 0; d < 3; ++d) sb.x[3 * to + d] = sa.x[3 * n + d];
-    sb.x[3 * to + 1] = (j == 0 ? 0.0 : m.box_y) - sa.x[3 * n + 1];
+  for (const ForceKernel kernel : {ForceKernel::kReference, ForceKernel::kFast}) {
+    Scenario s = hex_layer(6, 6, 4, 0.6, 0.05);
+    s.dynamics.kernel = kernel;
+    Simulation a(s);
+    const TetMesh& m = a.mesh();
+    auto mirror = [&](int n) {
+      const int i = n % m.nx, j = (n / m.nx) % m.ny, k = n / (m.nx * m.ny);
+      return m.node_index(i, (m.ny - j) % m.ny, k);
+    };
+    DynamicState sb = a.state();
+    const DynamicState sa = a.state();
+    for (int n = 0; n < m.num_nodes(); ++n) {
+      const int to = mirror(n), j = (n / m.nx) % m.ny;
+      for (int d = 0; d < 3; ++d) sb.x[3 * to + d] = sa.x[3 * n + d];
+      sb.x[3 * to + 1] = (j == 0 ? 0.0 : m.box_y) - sa.x[3 * n + 1];
+    }
+    Simulation b(s);
+    a.advance(300);
+    b.restore(sb);
+    b.advance(300);
+    double worst = 0.0, moved = 0.0;
+    for (int n = 0; n < m.num_nodes(); ++n) {
+      const int to = mirror(n), j = (n / m.nx) % m.ny;
+      worst = std::max(worst, std::abs(b.state().x[3 * to + 2] - a.state().x[3 * n + 2]));
+      worst = std::max(worst, std::abs(b.state().x[3 * to + 1] -
+                                       ((j == 0 ? 0.0 : m.box_y) - a.state().x[3 * n + 1])));
+      moved = std::max(moved, std::abs(a.state().x[3 * n + 2] - sa.x[3 * n + 2]));
+    }
+    EXPECT_GT(moved, 1e-4);
+    EXPECT_LT(worst, kernel == ForceKernel::kReference ? 1e-10 : 1e-5);
   }
-  Simulation b(s);
-  a.advance(300);
-  b.restore(sb);
-  b.advance(300);
-  double worst = 0.0, moved = 0.0;
-  for (int n = 0; n < m.num_nodes(); ++n) {
-    const int to = mirror(n), j = (n / m.nx) % m.ny;
-    worst = std::max(worst, std::abs(b.state().x[3 * to + 2] - a.state().x[3 * n + 2]));
-    worst = std::max(worst, std::abs(b.state().x[3 * to + 1] -
-                                     ((j == 0 ? 0.0 : m.box_y) - a.state().x[3 * n + 1])));
-    moved = std::max(moved, std::abs(a.state().x[3 * n + 2] - sa.x[3 * n + 2]));
-  }
-  EXPECT_GT(moved, 1e-4);
-  EXPECT_LT(worst, 1e-10);
 }
 
 TEST(HexPrismMesh, OneAndTwoThreadsGiveBitIdenticalResults) {
