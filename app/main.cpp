@@ -47,10 +47,15 @@ int main(int argc, char** argv) {
   app.add_option("--benchmark-sulci", gui.benchmark_sulci_seconds,
                  "Print the seconds from launch until the first sulcus is counted (giving up "
                  "after this many seconds), then exit");
-  app.add_option("--window-width", gui.width, "Window width (default 1280)")
+  app.add_option("--window-width", gui.width, "Window width (default: the screen's, at most 1920)")
       ->check(sulci::decimal_integer());
-  app.add_option("--window-height", gui.height, "Window height (default 720)")
+  app.add_option("--window-height", gui.height,
+                 "Window height (default: the screen's, at most 1200)")
       ->check(sulci::decimal_integer());
+  app.add_option("--font-scale", gui.font_scale,
+                 "Size of the window's letters and controls, 0.5 to 4 (default 1)");
+  app.add_flag("--presentation", gui.presentation,
+               "Start in presentation mode: large letters and a wider panel, for a projector");
   app.add_option("--sim-threads", gui.threads,
                  "Simulation threads in the window (default: all cores but one)")
       ->check(sulci::decimal_integer());

@@ -253,7 +253,9 @@ void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& ca
                            int height) {
   const bool msaa = settings.samples > 1 && ensure_msaa(width, height, settings.samples);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo_ : 0);
-  gl_.Viewport(0, 0, width, height);
+  // The multisampled buffer is the drawing's size; its blit puts it in place.
+  const int ox = msaa ? 0 : settings.origin_x, oy = msaa ? 0 : settings.origin_y;
+  gl_.Viewport(ox, oy, width, height);
   gl_.ClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Enable(GL_DEPTH_TEST);
@@ -288,7 +290,9 @@ void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& ca
   if (msaa) {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    gl_.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BlitFramebuffer(0, 0, width, height, settings.origin_x, settings.origin_y,
+                        settings.origin_x + width, settings.origin_y + height, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   gl_.BindVertexArray(0);
@@ -315,9 +319,19 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
       add_text(format_value(lo + (hi - lo) * float(k) / 4.0f, hi - lo), x1 + 6.0f * scale,
                y - 3.5f * scale, scale);
     }
+    if (std::isfinite(settings.bar_mark) && settings.bar_mark >= lo && settings.bar_mark <= hi) {
+      // A longer tick across the bar and its name to the left of it.
+      const float y = bottom - (bottom - top) * (settings.bar_mark - lo) / (hi - lo);
+      add_quad(quads, x0 - 6.0f * scale, y - 1.0f * scale, x1 + 4.0f * scale, y + 1.0f * scale,
+               white);
+      const float w = 6.0f * scale * float(settings.bar_mark_label.size());
+      add_text(settings.bar_mark_label, x0 - 9.0f * scale - w, y - 3.5f * scale, scale);
+    }
     add_text(surface_field_label(settings.field), x0 - 60.0f * scale, top - 20.0f * scale, scale);
   }
-  if (settings.caption && !snapshot_.triangles.empty()) {
+  if (settings.caption && !settings.caption_text.empty()) {
+    add_text(settings.caption_text, 10.0f * scale, 10.0f * scale, scale);
+  } else if (settings.caption && !snapshot_.triangles.empty()) {
     char text[160];
     std::snprintf(text, sizeof text, "step %lld   lambda %.3f x %.3f   U/Uref %.5f",
                   static_cast<long long>(snapshot_.step), snapshot_.lambda_x, snapshot_.lambda_y,
@@ -341,10 +355,14 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
 }
 
 std::vector<std::uint8_t> SurfaceRenderer::read_pixels(int width, int height) const {
+  return read_pixels(0, 0, width, height);
+}
+
+std::vector<std::uint8_t> SurfaceRenderer::read_pixels(int x, int y0, int width, int height) const {
   std::vector<std::uint8_t> rgba(std::size_t(width) * height * 4), row(std::size_t(width) * 4);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl_.ReadPixels(x, y0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   // GL's rows run bottom-up; images run top-down.
   for (int y = 0; y < height / 2; ++y) {
     std::uint8_t* a = &rgba[std::size_t(y) * width * 4];

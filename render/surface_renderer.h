@@ -6,6 +6,7 @@
 /// into whatever framebuffer is bound (a GLFW window or an OSMesa buffer).
 
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,7 +31,16 @@ struct RenderSettings {
   bool tile = false;                       ///< draw the periodic cell 2 x 2
   bool color_bar = true;
   bool caption = true;  ///< step, stretch and U/U_ref in the top-left corner
-  int samples = 4;      ///< multisampling (0 or 1: none)
+  /// Drawn as the caption instead of the default one when not empty (ASCII).
+  std::string caption_text;
+  /// A value marked on the colour bar with a longer tick and `bar_mark_label`
+  /// (when finite and inside the range), e.g. the homogeneous state's stress.
+  float bar_mark = std::numeric_limits<float>::quiet_NaN();
+  std::string bar_mark_label;
+  int samples = 4;  ///< multisampling (0 or 1: none)
+  /// Lower-left corner of the drawing in the bound framebuffer (GL's pixel
+  /// origin): a window draws the layer beside its panel.
+  int origin_x = 0, origin_y = 0;
 };
 
 class SurfaceRenderer {
@@ -55,6 +65,8 @@ class SurfaceRenderer {
 
   /// The bound framebuffer's pixels, RGBA, rows top-down.
   std::vector<std::uint8_t> read_pixels(int width, int height) const;
+  /// The pixels of the rectangle whose lower-left corner is (x, y) in GL's origin.
+  std::vector<std::uint8_t> read_pixels(int x, int y, int width, int height) const;
 
  private:
   void upload_vertices(SurfaceField field);

@@ -7,8 +7,12 @@
 namespace sulci {
 
 std::vector<PixelRect> text_rects(const std::string& text, float x, float y, float scale) {
-  // stb_easy_font emits quads of four vertices (x, y, z, rgba bytes), 16 bytes each.
-  std::vector<char> buffer(text.size() * 300 + 64);
+  // stb_easy_font emits quads of four vertices (x, y, z, rgba bytes), 16 bytes
+  // each, and silently drops the quads that do not fit. Its "about 270 bytes
+  // a character" is an average: a short label of stroke-rich glyphs ("0" has
+  // seven strokes, 448 bytes) lost strokes, and "20" read "2E". Room for 16
+  // strokes a character is more than any glyph has.
+  std::vector<char> buffer(text.size() * 16 * 64 + 64);
   std::string copy = text;
   const int quads =
       stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, buffer.data(), int(buffer.size()));

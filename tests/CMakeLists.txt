@@ -28,7 +28,7 @@ target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main sulci_warnings)
 include(GoogleTest)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(render_tests render/colormap_test.cpp render/surface_renderer_test.cpp)
+add_executable(render_tests render/colormap_test.cpp render/surface_renderer_test.cpp render/text_quads_test.cpp)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE SULCI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/goldens")
 target_link_libraries(render_tests PRIVATE render_offscreen sim GTest::gtest_main sulci_warnings)

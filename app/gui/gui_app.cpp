@@ -8,18 +8,23 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "app/gui/gui_script.h"
+#include "app/gui/message_log.h"
 #include "app/gui/paper_presets.h"
 #include "app/gui/protocol_panel.h"
 #include "app/gui/sim_worker.h"
+#include "app/gui/view_figures.h"
 #include "app/gui/widgets.h"
+#include "app/movie_command.h"
 #include "common/atomic_file.h"
 #include "common/png_image.h"
 #include "render/surface_renderer.h"
@@ -41,13 +46,596 @@ Scenario interactive_scenario() {
   return s;
 }
 
-struct MessageLog {
-  std::deque<std::string> lines;
-  void add(const std::string& m) {
-    lines.push_back(m);
-    while (lines.size() > 8) lines.pop_front();
+// Whether ffmpeg is on the PATH (sulci movie runs it by name).
+bool movie_tool_available() {
+  const char* path = std::getenv("PATH");
+  const std::string p = path ? path : "";
+  std::size_t start = 0;
+  while (start <= p.size()) {
+    const std::size_t end = p.find(':', start);
+    const std::string dir = p.substr(start, end == std::string::npos ? end : end - start);
+    if (!dir.empty() && std::filesystem::exists(dir + "/ffmpeg")) return true;
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return false;
+}
+
+// The lambda slider's range; the script and the arrow keys keep to it.
+constexpr double kLambdaLo = 0.3, kLambdaHi = 1.0;
+
+// A movie made from the recorded frames on a thread of its own, so the
+// window goes on drawing while ffmpeg encodes.
+struct MovieJob {
+  std::thread thread;
+  std::atomic<bool> done{false};
+  int result = 0;
+  std::string path;
+  bool running() const { return thread.joinable(); }
+};
+
+// Everything the window's panels share, so each section is one function.
+struct GuiState {
+  GLFWwindow* window = nullptr;
+  SimulationWorker* worker = nullptr;
+  SurfaceRenderer* renderer = nullptr;
+  std::vector<Preset> presets;
+  float ui_scale = 1.0f;  ///< the monitor's content scale times --font-scale
+  bool presentation = false;
+  ImFont* font_normal = nullptr;
+  ImFont* font_large = nullptr;
+  // What the controls edit; the worker gets it through commands.
+  Scenario edit;
+  bool isotropic = true, confirm_restart = false, open_mold = false;
+  float strain_ratio = 1.0f;
+  std::int64_t seed = 0;
+  // The view.
+  RenderSettings settings;
+  ColorRangeMode range_mode = ColorRangeMode::kPhysical;
+  float manual_lo = 0.0f, manual_hi = 1.0f;
+  CameraPreset preset = CameraPreset::kOblique;
+  OrbitCamera camera;
+  bool framed = false;
+  int fbw = 1, fbh = 1;                    ///< framebuffer
+  int view_x = 0, view_w = 1, view_h = 1;  ///< the 3-D view beside the panel, framebuffer pixels
+  float panel_w = 0.0f;                    ///< in ImGui (window) coordinates
+  // The stretch last asked for, shown until a snapshot carries it.
+  double asked_lx = -1.0;
+  std::int64_t asked_serial = 0;
+  std::int64_t wait_protocols_ended = -1, scenario_replaced = 0;
+  // Export.
+  char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
+       record_dir[256] = "sulci_frames";
+  bool recording = false;
+  std::int64_t record_index = 0, recorded_now = 0, screenshot_index = 0;
+  MovieJob movie;
+  MessageLog log;
+  bool take_screenshot = false;
+  double fps = 0.0;
+};
+
+void push_stretch(GuiState& g, double lx, double ly) {
+  g.worker->commands().push(SetStretch{lx, ly});
+  g.asked_lx = lx;
+  g.asked_serial = g.worker->snapshots().front().serial;
+}
+
+double ratio(const GuiState& g) {
+  return g.isotropic ? 1.0 : double(g.strain_ratio);
+}
+
+void load_preset(GuiState& g, const Preset& p) {
+  g.edit = p.scenario;
+  // The panel's protocol and mold controls show what the preset runs with;
+  // only what the scenario leaves unset gets the window's defaults.
+  if (g.edit.protocol.hold_steps == 0) g.edit.protocol.hold_steps = 4000;
+  if (g.edit.mold.pattern == MoldPattern::kNone) g.edit.mold.pattern = MoldPattern::kHex;
+  g.worker->commands().push(ApplyScenario{g.edit});
+  push_stretch(g, g.edit.load.lambda_x, g.edit.load.lambda_y);
+  g.worker->commands().push(ResetSimulation{});
+  g.isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
+  if (!g.isotropic && p.scenario.load.lambda_x != 1.0)
+    g.strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
+  else if (!g.isotropic)
+    g.strain_ratio = 0.0f;
+  if (p.scenario.protocol.kind == ProtocolKind::kRamp ||
+      p.scenario.protocol.kind == ProtocolKind::kCycle) {
+    g.strain_ratio = float(p.scenario.protocol.strain_ratio);
+    g.isotropic = g.strain_ratio == 1.0f;
+  }
+  g.seed = p.scenario.perturbation.seed;
+  g.open_mold = p.scenario.protocol.kind == ProtocolKind::kMold;
+  // The paper's experiments run their protocol from the fresh layer.
+  if (p.scenario.protocol.kind != ProtocolKind::kSteps) {
+    g.worker->commands().push(StartProtocol{g.edit});
+    g.wait_protocols_ended = g.worker->snapshots().front().protocols_ended + 1;
+  }
+  g.framed = false;
+  g.log.add(p.name + ": " + p.watch);
+}
+
+void save_frame(GuiState& g, const std::string& path, int x, int y, int w, int h,
+                bool quiet = false) {
+  try {
+    write_png(path, {w, h, g.renderer->read_pixels(x, y, w, h)});
+    if (!quiet) g.log.add("saved " + path);
+  } catch (const std::exception& e) {
+    g.log.add(std::string("error: ") + e.what());
+  }
+}
+
+// --- Panel sections -------------------------------------------------------
+
+void plain_line(const char* tooltip, const char* format, ...) IM_FMTARGS(2);
+void plain_line(const char* tooltip, const char* format, ...) {
+  va_list args;
+  va_start(args, format);
+  ImGui::TextV(format, args);
+  va_end(args);
+  tip(tooltip);
+}
+
+// The figures of the state in plain words; the technical names in tooltips.
+void draw_status(GuiState& g, const GuiSnapshot& snap) {
+  const Diagnostics& d = snap.diagnostics;
+  plain_line("Simulation time steps taken, the simulation's speed and the window's frame rate",
+             "Step %lld  (%.0f steps/s, %.0f fps)", static_cast<long long>(d.step),
+             snap.steps_per_second, g.fps);
+  plain_line(
+      "U/U_ref: the elastic energy over that of the flat (homogeneous) layer at the same "
+      "stretch; below 1 once sulci relieve the compression",
+      "Energy: %.4f of the flat layer's", d.energy_ref != 0 ? d.energy / d.energy_ref : 0.0);
+  plain_line(
+      "Sulci found from self-contact: I = a fold line without junction, Y = three arms "
+      "meeting at a junction, network = junctions joined into loops",
+      "Sulci: %d I-shaped, %d Y-shaped, %d networks", d.sulci.I, d.sulci.Y, d.sulci.networks);
+  plain_line(
+      "Residual: the largest unbalanced nodal force (mu a^2); kinetic: the nodes' kinetic "
+      "energy (mu a^3). Both near 0 when the layer has settled",
+      "Still moving: force %.2g, motion %.2g", d.residual, d.kinetic);
+  plain_line(
+      "Contacts: surface nodes pressed against the opposite side of a fold; inverted: "
+      "elements turned inside out (should stay 0)",
+      "Folds touching at %lld points, %lld elements inverted", static_cast<long long>(d.contacts),
+      static_cast<long long>(d.inverted));
+  plain_line(
+      "dt: the time step; recoveries: steps that went wrong numerically and were undone "
+      "with a halved time step",
+      "Time step %.3g, %lld steps undone", d.dt, static_cast<long long>(d.recoveries));
+}
+
+void draw_presets(GuiState& g) {
+  if (!ImGui::CollapsingHeader("Presets: the paper's experiments")) return;
+  for (const Preset& p : g.presets) {
+    if (ImGui::Button(p.name.c_str())) load_preset(g, p);
+    tip(p.watch.c_str());
+  }
+}
+
+void draw_simulation(GuiState& g) {
+  if (!ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  SimulationWorker& w = *g.worker;
+  if (ImGui::Button(w.paused ? "Run" : "Pause")) w.paused = !w.paused;
+  tip("Pause or run the simulation (space)");
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) {
+    w.paused = true;
+    w.single_steps += 1;
+  }
+  tip("Pause and advance one time step");
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) w.commands().push(ResetSimulation{});
+  tip("Start again from the flat layer with its small random bumps (R)");
+  int seed_i = int(g.seed);
+  ImGui::SetNextItemWidth(120 * g.ui_scale);
+  if (ImGui::InputInt("seed", &seed_i)) g.seed = std::clamp(seed_i, 0, 1 << 30);
+  tip("Seed of the random surface bumps that start the folding");
+  ImGui::SameLine();
+  if (ImGui::Button("New bumps")) w.commands().push(ResetSimulation{g.seed});
+  tip("Restart from the flat layer with new random bumps of this seed (re-perturb)");
+}
+
+void draw_load_material(GuiState& g, double shown_lx) {
+  if (!ImGui::CollapsingHeader("Compression and material", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  bool changed = ImGui::Checkbox("same in x and y", &g.isotropic);
+  tip("Isotropic: lambda_x = lambda_y; otherwise lambda_y follows from the strain ratio "
+      "eps_y/eps_x");
+  float lx = float(shown_lx);
+  changed |= ImGui::SliderFloat(g.isotropic ? "lambda" : "lambda_x", &lx, float(kLambdaLo),
+                                float(kLambdaHi), "%.3f", ImGuiSliderFlags_AlwaysClamp);
+  tip("Lateral stretch imposed by growth: 1 uncompressed, smaller is more squeezed (arrows: "
+      "-/+ 0.005). Sulci appear below about 0.65; the Biot point is 0.666");
+  if (!g.isotropic) {
+    changed |= ImGui::SliderFloat("eps_y/eps_x", &g.strain_ratio, 0.0f, 1.0f, "%.2f",
+                                  ImGuiSliderFlags_AlwaysClamp);
+    tip("Strain ratio: 0 plane strain (stripes), 1 isotropic");
+  }
+  if (changed) push_stretch(g, lx, g.isotropic ? lx : 1.0 + double(g.strain_ratio) * (lx - 1.0));
+  // One slider per live parameter; a change is sent to the simulation at once.
+  auto parameter = [&](const char* label, double& value, float lo, float hi, const char* format,
+                       ImGuiSliderFlags flags, const char* help) {
+    float v = float(value);
+    const bool moved =
+        ImGui::SliderFloat(label, &v, lo, hi, format, flags | ImGuiSliderFlags_AlwaysClamp);
+    if (moved) value = v;
+    tip(help);
+    return moved;
+  };
+  bool material =
+      parameter("K / mu", g.edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
+                "Bulk modulus over shear modulus: 30 nearly incompressible (rubber, tissue), 2 a "
+                "compressible foam");
+  bool dynamics =
+      parameter("damping gamma", g.edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
+                "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
+  material |= parameter("viscosity eta", g.edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
+                        "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
+  dynamics |= parameter("dt factor", g.edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
+                        "Time step in units of the supplement's 0.1 a / sqrt(K)");
+  if (material) g.worker->commands().push(SetMaterial{g.edit.material});
+  if (dynamics) g.worker->commands().push(SetDynamics{g.edit.dynamics});
+}
+
+void draw_display(GuiState& g) {
+  if (!ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  RenderSettings& s = g.settings;
+  const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};
+  int field = int(s.field);
+  if (ImGui::Combo("colour", &field, fields, 4)) s.field = SurfaceField(field);
+  tip("Field that colours the surface (the paper's Fig. 1 uses the largest compressive stress)");
+  const char* ranges[] = {"fixed: 0 to 2 x flat layer", "2nd-98th percentile", "manual"};
+  int range = int(g.range_mode);
+  if (ImGui::Combo("colour range", &range, ranges, 3)) g.range_mode = ColorRangeMode(range);
+  tip("Fixed: stress and energy from 0 to twice the flat (homogeneous) layer's value at this "
+      "stretch, marked 'flat' on the bar, so every frame reads the same (height: +-1/4 of the "
+      "thickness). Percentile: stretched over the values on the surface now; exaggerates tiny "
+      "differences on a flat layer");
+  if (g.range_mode == ColorRangeMode::kManual) {
+    ImGui::InputFloat("low", &g.manual_lo);
+    tip("Value at the bottom of the colour bar");
+    ImGui::InputFloat("high", &g.manual_hi);
+    tip("Value at the top of the colour bar");
+    if (!(g.manual_hi > g.manual_lo)) g.manual_hi = g.manual_lo + 1.0f;
+  }
+  ImGui::Checkbox("caption", &s.caption);
+  tip("Step, lambda, U/U_ref and the I and Y counts in the view's top-left corner, also in "
+      "screenshots and recorded frames");
+  ImGui::SameLine();
+  bool smooth = s.samples > 1;
+  if (ImGui::Checkbox("smooth edges", &smooth)) s.samples = smooth ? 4 : 0;
+  tip("4x multisampling: nicer edges, but software OpenGL drops below 30 frames per second");
+  bool reframe = ImGui::Checkbox("tile 2 x 2", &s.tile);
+  tip("Draw the periodic cell four times so the pattern reads as continuous");
+  if (ImGui::Button("Oblique view")) {
+    g.preset = CameraPreset::kOblique;
+    reframe = true;
+  }
+  tip("Look down at the layer from the side, as in the paper's Fig. 1");
+  ImGui::SameLine();
+  if (ImGui::Button("Top view")) {
+    g.preset = CameraPreset::kTop;
+    reframe = true;
+  }
+  tip("Look straight down");
+  if (reframe) g.framed = false;
+  if (ImGui::Checkbox("presentation mode", &g.presentation)) g.framed = false;
+  tip("Large letters and a wider panel for a projector (--presentation; --font-scale sets the "
+      "size of the letters)");
+}
+
+void draw_mesh(GuiState& g) {
+  if (!ImGui::CollapsingHeader("Mesh")) return;
+  int n[3] = {int(g.edit.mesh.nx), int(g.edit.mesh.ny), int(g.edit.mesh.nz)};
+  ImGui::InputInt3("nx ny nz", n);
+  tip("Nodes along x and y (even, 4 to 512, periodic) and through the thickness (2 to 64); "
+      "changing them restarts");
+  g.edit.mesh.nx = std::clamp(n[0], 4, 512);
+  g.edit.mesh.ny = std::clamp(n[1], 4, 512);
+  g.edit.mesh.nz = std::clamp(n[2], 2, 64);
+  if (ImGui::Button("Restart with this mesh")) g.confirm_restart = true;
+  tip("Rebuild the layer with the mesh above (asks first)");
+  if (g.confirm_restart) {
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "Discard the current state?");
+    if (ImGui::Button("Yes, restart")) {
+      g.worker->commands().push(ApplyScenario{g.edit});
+      g.confirm_restart = false;
+      g.framed = false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) g.confirm_restart = false;
+  }
+}
+
+void start_recording(GuiState& g) {
+  std::error_code ec;
+  std::filesystem::create_directories(std::string(g.record_dir) + "/frames", ec);
+  if (ec) {
+    g.log.add("error: cannot create " + std::string(g.record_dir) + "/frames: " + ec.message());
+    g.recording = false;
+    return;
+  }
+  g.recording = true;
+  g.recorded_now = 0;
+}
+
+void stop_recording(GuiState& g) {
+  if (!g.recording) return;
+  g.recording = false;
+  g.log.set_status("record", "");
+  g.log.add("recorded " + std::to_string(g.recorded_now) + " frames into " +
+            std::string(g.record_dir) + "/frames/");
+}
+
+void start_movie(GuiState& g) {
+  if (g.movie.running()) return;
+  const std::string dir = g.record_dir;
+  if (!std::filesystem::exists(dir + "/frames/frame_000000.png")) {
+    g.log.add("error: no frames to make a movie of: record frames first (Export, record frames)");
+    return;
+  }
+  if (!movie_tool_available()) {
+    g.log.add(
+        "error: making a movie needs ffmpeg, which is not installed: sudo apt-get install "
+        "-y ffmpeg (the frames stay in " +
+        dir + "/frames/)");
+    return;
+  }
+  g.movie.path = dir + "/movie.mp4";
+  g.movie.done = false;
+  g.log.set_status("movie", "Making the movie " + g.movie.path + " ...");
+  g.movie.thread = std::thread([&job = g.movie, dir] {
+    job.result = movie_command(dir, job.path, 30);
+    job.done = true;
+  });
+}
+
+void finish_movie(GuiState& g) {
+  if (!g.movie.running() || !g.movie.done) return;
+  g.movie.thread.join();
+  g.log.set_status("movie", "");
+  if (g.movie.result == 0)
+    g.log.add("movie written: " + g.movie.path);
+  else
+    g.log.add("error: ffmpeg could not make " + g.movie.path + " (exit code " +
+              std::to_string(g.movie.result) + "; see the terminal)");
+}
+
+void draw_export(GuiState& g) {
+  if (!ImGui::CollapsingHeader("Export")) return;
+  if (ImGui::Button("Screenshot (S)")) g.take_screenshot = true;
+  tip("Save the window as sulci_screenshot_NNN.png in the working folder");
+  ImGui::InputText("frames folder", g.record_dir, sizeof g.record_dir);
+  tip("Folder for recorded frames (frames/frame_NNNNNN.png, as sulci run --frames)");
+  bool recording = g.recording;
+  if (ImGui::Checkbox("record frames", &recording)) {
+    if (recording)
+      start_recording(g);
+    else
+      stop_recording(g);
+  }
+  tip("Write one picture of the 3-D view (without the panel, with the caption) per simulation "
+      "update");
+  if (!g.recording) {
+    ImGui::SameLine();
+    ImGui::BeginDisabled(g.movie.running());
+    if (ImGui::Button("Make movie")) start_movie(g);
+    ImGui::EndDisabled();
+    tip("Encode the recorded frames as frames folder/movie.mp4 at 30 frames per second (sulci "
+        "movie; needs ffmpeg)");
+  }
+  ImGui::InputText("checkpoint", g.checkpoint_path, sizeof g.checkpoint_path);
+  tip("Path of the checkpoint to save or load");
+  if (ImGui::Button("Save checkpoint"))
+    g.worker->commands().push(SaveCheckpoint{g.checkpoint_path});
+  tip("Write the whole state; sulci render and sulci resume read it");
+  ImGui::SameLine();
+  if (ImGui::Button("Load checkpoint")) {
+    g.worker->commands().push(LoadCheckpoint{g.checkpoint_path});
+    g.framed = false;
+  }
+  tip("Replace the current state with a saved one");
+  ImGui::InputText("scenario file", g.scenario_path, sizeof g.scenario_path);
+  tip("Path of the scenario JSON to write");
+  if (ImGui::Button("Save scenario")) g.worker->commands().push(SaveScenario{g.scenario_path});
+  tip("Write the current parameters as JSON, to repeat the run with sulci run");
+}
+
+void draw_plots(GuiState& g, const GuiSnapshot& snap) {
+  if (!ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  std::vector<std::pair<float, float>> vs_time, vs_lambda;
+  for (const auto& h : snap.history) {
+    vs_time.push_back({float(h.time), float(h.energy_ratio)});
+    vs_lambda.push_back({float(h.lambda), float(h.energy_ratio)});
+  }
+  xy_plot("Energy over time", {"time t (a sqrt(m/(mu a)))", "U/U_ref"}, vs_time, 90 * g.ui_scale);
+  tip("U/U_ref: the elastic energy over the flat layer's at the same stretch");
+  xy_plot("Energy against compression",
+          {"lambda (geometric mean of lambda_x, lambda_y)", "U/U_ref"}, vs_lambda, 90 * g.ui_scale);
+}
+
+// --- The script ------------------------------------------------------------
+
+void write_report(GuiState& g, const GuiSnapshot& snap, const std::string& path, double shown_lx) {
+  nlohmann::json j;
+  j["caption"] = g.settings.caption ? caption_text(snap) : "";
+  j["messages"] = g.log.all_lines();
+  j["errors"] = g.log.errors().size();
+  j["status_lines"] = g.log.status_lines();
+  const auto [lo, hi] = g.renderer->color_range(g.settings);
+  j["color_range"] = {lo, hi};
+  j["range_mode"] = g.range_mode == ColorRangeMode::kPhysical     ? "physical"
+                    : g.range_mode == ColorRangeMode::kPercentile ? "percentile"
+                                                                  : "manual";
+  j["bar_mark"] = std::isfinite(g.settings.bar_mark) ? nlohmann::json(g.settings.bar_mark)
+                                                     : nlohmann::json(nullptr);
+  j["window"] = {g.fbw, g.fbh};
+  j["view"] = {g.view_x, 0, g.view_w, g.view_h};
+  j["presentation"] = g.presentation;
+  j["font_size"] = ImGui::GetFontSize();
+  j["recording"] = g.recording;
+  const ProtocolSpec& p = g.edit.protocol;
+  const MoldSpec& m = g.edit.mold;
+  j["controls"] = {{"lambda", shown_lx},
+                   {"isotropic", g.isotropic},
+                   {"strain_ratio", g.strain_ratio},
+                   {"K", g.edit.material.K},
+                   {"target", p.target},
+                   {"increment", p.increment},
+                   {"tolerance", p.tolerance},
+                   {"max_steps", p.max_steps},
+                   {"turn", p.turn},
+                   {"mold_pattern", m.pattern == MoldPattern::kSquare ? "square" : "hex"},
+                   {"mold_spacing", m.spacing},
+                   {"mold_depth", m.depth},
+                   {"mold_width", m.width},
+                   {"mold_arm", m.arm},
+                   {"mold_stiffness", m.stiffness}};
+  j["protocol_running"] = snap.protocol_running;
+  j["mold_pressed"] = snap.mold_pressed;
+  try {
+    write_file_atomically(path, j.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    g.log.add(std::string("error: ") + e.what());
+  }
+}
+
+// One command at a time, waits included; the player keeps its place.
+struct ScriptPlayer {
+  std::vector<ScriptStep> steps;
+  std::size_t pos = 0;
+  std::int64_t wait_until_step = -1, wait_frames = 0;
+
+  void play(GuiState& g, const GuiSnapshot& snap, double shown_lx) {
+    const Diagnostics& d = snap.diagnostics;
+    while (pos < steps.size()) {
+      const ScriptStep& s = steps[pos];
+      const std::string& v = s.verb;
+      if (v == "steps") {
+        if (wait_until_step < 0) wait_until_step = d.step + std::stoll(s.args[0]);
+        if (d.step < wait_until_step) break;
+        wait_until_step = -1;
+      } else if (v == "frames") {
+        if (wait_frames == 0) wait_frames = std::stoll(s.args[0]) + 1;
+        if (--wait_frames > 0) break;
+      } else if (v == "lambda" || v == "lambdas") {
+        // The parser keeps these within the slider's range.
+        push_stretch(g, std::stod(s.args[0]), std::stod(s.args[v == "lambda" ? 0 : 1]));
+        g.isotropic = v == "lambda";
+      } else if (v == "preset") {
+        const std::size_t k = static_cast<std::size_t>(std::stoi(s.args[0]));
+        if (k < g.presets.size())
+          load_preset(g, g.presets[k]);
+        else
+          g.log.add("error: no preset " + s.args[0] + ": there are " +
+                    std::to_string(g.presets.size()) + ", numbered 0 to " +
+                    std::to_string(int(g.presets.size()) - 1));
+      } else if (v == "field") {
+        parse_surface_field(s.args[0], &g.settings.field);
+      } else if (v == "view") {
+        parse_camera_preset(s.args[0], &g.preset);
+        g.framed = false;
+      } else if (v == "tile") {
+        g.settings.tile = s.args[0] == "on";
+        g.framed = false;
+      } else if (v == "range") {
+        g.range_mode =
+            s.args[0] == "physical" ? ColorRangeMode::kPhysical : ColorRangeMode::kPercentile;
+      } else if (v == "caption") {
+        g.settings.caption = s.args[0] == "on";
+      } else if (v == "presentation") {
+        g.presentation = s.args[0] == "on";
+        g.framed = false;
+      } else if (v == "record") {
+        if (s.args[0] == "off") {
+          stop_recording(g);
+        } else {
+          std::snprintf(g.record_dir, sizeof g.record_dir, "%s", s.args[0].c_str());
+          start_recording(g);
+        }
+      } else if (v == "movie") {
+        start_movie(g);
+      } else if (v == "dismiss") {
+        g.log.dismiss_all_errors();
+      } else if (v == "report") {
+        write_report(g, snap, s.args[0], shown_lx);
+      } else if (v == "ramp" || v == "cycle") {
+        // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
+        if (v == "ramp") {
+          g.edit.protocol.target = std::stod(s.args[0]);
+          if (s.args.size() > 1) g.edit.protocol.increment = std::stod(s.args[1]);
+        } else {
+          g.edit.protocol.turn = std::stod(s.args[0]);
+          g.edit.protocol.target = std::stod(s.args[1]);
+        }
+        const ProtocolKind kind = v == "ramp" ? ProtocolKind::kRamp : ProtocolKind::kCycle;
+        g.worker->commands().push(StartProtocol{protocol_scenario(g.edit, kind, ratio(g))});
+        g.wait_protocols_ended = snap.protocols_ended + 1;
+      } else if (v == "relax") {
+        if (!s.args.empty()) g.edit.protocol.tolerance = std::stod(s.args[0]);
+        g.worker->commands().push(StartProtocol{newton_relax_scenario(g.edit, ratio(g))});
+        g.wait_protocols_ended = snap.protocols_ended + 1;
+      } else if (v == "mold") {
+        // Only the pattern and spacing change: the scenario's ridge width,
+        // arm and stiffness stay.
+        if (s.args.size() > 1) g.edit.mold.spacing = std::stod(s.args[1]);
+        g.edit.mold.pattern = *parse_mode<MoldPattern>(s.args[0]);
+        g.worker->commands().push(PressMold{g.edit.mold});
+      } else if (v == "release") {
+        g.worker->commands().push(ReleaseMold{});
+      } else if (v == "wait") {
+        // Until the protocol the script started last has ended.
+        if (snap.protocols_ended < g.wait_protocols_ended) break;
+      } else if (v == "pause") {
+        g.worker->paused = true;
+      } else if (v == "run") {
+        g.worker->paused = false;
+      } else if (v == "screenshot") {
+        save_frame(g, s.args[0], 0, 0, g.fbw, g.fbh);
+      } else if (v == "save") {
+        g.worker->commands().push(SaveCheckpoint{s.args[0]});
+      } else if (v == "scenario") {
+        g.worker->commands().push(SaveScenario{s.args[0]});
+      } else if (v == "quit") {
+        // A movie being encoded finishes first.
+        if (g.movie.running()) break;
+        glfwSetWindowShouldClose(g.window, GLFW_TRUE);
+      }
+      ++pos;
+    }
   }
 };
+
+// --- Window set-up -----------------------------------------------------------
+
+// The requested size, or the primary monitor's work area (at most 1920 x 1200).
+void window_size(const GuiOptions& o, int* w, int* h) {
+  int sw = 1280, sh = 720;
+  if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+    int x = 0, y = 0, ww = 0, wh = 0;
+    glfwGetMonitorWorkarea(monitor, &x, &y, &ww, &wh);
+    if (ww <= 0 || wh <= 0)
+      if (const GLFWvidmode* mode = glfwGetVideoMode(monitor)) {
+        ww = mode->width;
+        wh = mode->height;
+      }
+    if (ww > 0 && wh > 0) {
+      sw = std::min(ww, 1920);
+      sh = std::min(wh, 1200);
+    }
+  }
+  *w = o.width > 0 ? o.width : std::max(320, sw);
+  *h = o.height > 0 ? o.height : std::max(240, sh);
+}
+
+// DejaVu Sans where Debian's fonts-dejavu-core put it; ImGui's own font otherwise.
+ImFont* load_font(ImGuiIO& io, float pixels) {
+  const char* path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (std::filesystem::exists(path))
+    if (ImFont* f = io.Fonts->AddFontFromFileTTF(path, pixels)) return f;
+  ImFontConfig config;
+  config.SizePixels = std::round(pixels * 13.0f / 15.0f);
+  return io.Fonts->AddFontDefault(&config);
+}
 
 }  // namespace
 
@@ -60,17 +648,22 @@ int run_gui(const GuiOptions& o) {
     std::fprintf(stderr, "sulci: %s\n", e.what());
     return 2;
   }
-  std::vector<ScriptStep> script;
+  ScriptPlayer script;
   std::string error;
-  if (!parse_gui_script(o.script, &script, &error)) {
+  if (!parse_gui_script(o.script, &script.steps, &error)) {
     std::fprintf(stderr, "sulci: %s\n", error.c_str());
     return 2;
   }
-  if (o.width < 320 || o.height < 240 || o.width > 8192 || o.height > 8192) {
+  if ((o.width != 0 && (o.width < 320 || o.width > 8192)) ||
+      (o.height != 0 && (o.height < 240 || o.height > 8192))) {
     std::fprintf(stderr,
                  "sulci: --window-width %d, --window-height %d is invalid: allowed 320 x 240 to "
                  "8192 x 8192\n",
                  o.width, o.height);
+    return 2;
+  }
+  if (!(o.font_scale >= 0.5 && o.font_scale <= 4.0)) {
+    std::fprintf(stderr, "sulci: --font-scale %g is invalid: allowed 0.5 to 4\n", o.font_scale);
     return 2;
   }
   glfwSetErrorCallback(
@@ -87,16 +680,18 @@ int run_gui(const GuiOptions& o) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  int width = 0, height = 0;
+  window_size(o, &width, &height);
   GLFWwindow* window = glfwCreateWindow(
-      o.width, o.height, "Sulci: surface sulci in squeezed soft solids", nullptr, nullptr);
+      width, height, "Sulci: surface sulci in squeezed soft solids", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "sulci: could not open an OpenGL 3.3 window\n");
     glfwTerminate();
     return 2;
   }
   glfwMakeContextCurrent(window);
-  glfwSwapInterval(o.benchmark_seconds > 0 || o.benchmark_sulci_seconds > 0 || !script.empty() ? 0
-                                                                                               : 1);
+  glfwSwapInterval(
+      o.benchmark_seconds > 0 || o.benchmark_sulci_seconds > 0 || !script.steps.empty() ? 0 : 1);
   GlApi gl;
   if (!load_gl_api(gl, glfw_proc, &error)) {
     std::fprintf(stderr, "sulci: the window's OpenGL lacks %s\n", error.c_str());
@@ -110,9 +705,14 @@ int run_gui(const GuiOptions& o) {
   ImGui::StyleColorsDark();
   float xscale = 1, yscale = 1;
   glfwGetWindowContentScale(window, &xscale, &yscale);
-  const float ui_scale = std::max(1.0f, xscale);
-  io.FontGlobalScale = ui_scale;
-  ImGui::GetStyle().ScaleAllSizes(ui_scale);
+  GuiState g;
+  g.window = window;
+  g.ui_scale = std::max(1.0f, xscale) * float(o.font_scale);
+  g.presentation = o.presentation;
+  // Two sizes of one font: the presentation mode switches between them.
+  g.font_normal = load_font(io, std::round(15.0f * g.ui_scale));
+  g.font_large = load_font(io, std::round(24.0f * g.ui_scale));
+  ImGui::GetStyle().ScaleAllSizes(g.ui_scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -130,71 +730,25 @@ int run_gui(const GuiOptions& o) {
       std::fprintf(stderr, "sulci: %s\n", e.what());
       exit_code = 2;
     }
+    g.worker = worker.get();
+    g.renderer = renderer.get();
     std::string preset_error;
-    const std::vector<Preset> presets = teaching_presets(interactive_scenario(), &preset_error);
-    RenderSettings settings;
-    settings.caption = false;  // the panel shows the figures
-    settings.samples = 0;      // software GL (Xvfb, llvmpipe) cannot afford multisampling at 30 fps
-    CameraPreset preset = CameraPreset::kOblique;
-    OrbitCamera camera;
-    bool framed = false, isotropic = true, confirm_restart = false;
-    Scenario edit = scenario;
-    std::int64_t seed = scenario.perturbation.seed, first_step = -1;
-    float strain_ratio = 1.0f;
+    g.presets = teaching_presets(interactive_scenario(), &preset_error);
+    if (!preset_error.empty()) g.log.add("error: " + preset_error);
+    g.settings.caption = true;
+    g.settings.samples = 0;  // software GL (Xvfb, llvmpipe) cannot afford multisampling at 30 fps
+    g.edit = scenario;
+    g.seed = scenario.perturbation.seed;
     // The protocol and mold controls edit `edit` itself; without a file they
     // start from the window's own settings.
-    if (o.scenario_path.empty()) set_window_protocol_defaults(edit);
-    if (edit.protocol.hold_steps == 0) edit.protocol.hold_steps = 4000;
-    if (edit.mold.pattern == MoldPattern::kNone) edit.mold.pattern = MoldPattern::kHex;
-    std::int64_t scenario_replaced = 0;
-    // The stretch last asked for, shown until a snapshot carries it.
-    double asked_lx = -1.0;
-    std::int64_t asked_serial = 0;
-    std::int64_t wait_protocols_ended = -1;
-    char checkpoint_path[256] = "sulci_state.ckpt", scenario_path[256] = "sulci_scenario.json",
-         record_dir[256] = "sulci_frames";
-    bool recording = false;
-    std::int64_t record_index = 0, last_serial = 0, screenshot_index = 0;
-    MessageLog log;
-    std::size_t script_pos = 0;
-    std::int64_t wait_until_step = -1, wait_frames = 0;
+    if (o.scenario_path.empty()) set_window_protocol_defaults(g.edit);
+    if (g.edit.protocol.hold_steps == 0) g.edit.protocol.hold_steps = 4000;
+    if (g.edit.mold.pattern == MoldPattern::kNone) g.edit.mold.pattern = MoldPattern::kHex;
+    std::int64_t last_serial = 0, first_step = -1;
     int frames = 0;
     const auto start = std::chrono::steady_clock::now();
     auto fps_clock = start;
     int fps_frames = 0;
-    double fps = 0;
-
-    auto push_scenario = [&] { worker->commands().push(ApplyScenario{edit}); };
-    auto push_stretch = [&](double lx, double ly) {
-      worker->commands().push(SetStretch{lx, ly});
-      asked_lx = lx;
-      asked_serial = worker->snapshots().front().serial;
-    };
-    auto load_preset = [&](const Preset& p) {
-      edit = p.scenario;
-      worker->commands().push(ApplyScenario{edit});
-      push_stretch(edit.load.lambda_x, edit.load.lambda_y);
-      worker->commands().push(ResetSimulation{});
-      isotropic = p.scenario.load.lambda_x == p.scenario.load.lambda_y;
-      if (!isotropic)
-        strain_ratio = float((p.scenario.load.lambda_y - 1.0) / (p.scenario.load.lambda_x - 1.0));
-      // The paper's experiments run their protocol from the fresh layer.
-      if (p.scenario.protocol.kind != ProtocolKind::kSteps) {
-        worker->commands().push(StartProtocol{edit});
-        wait_protocols_ended = worker->snapshots().front().protocols_ended + 1;
-      }
-      framed = false;
-      log.add(p.name + ": " + p.watch);
-    };
-    if (!preset_error.empty()) log.add("error: " + preset_error);
-    auto save_frame = [&](const std::string& path, int w, int h) {
-      try {
-        write_png(path, {w, h, renderer->read_pixels(w, h)});
-        log.add("saved " + path);
-      } catch (const std::exception& e) {
-        log.add(std::string("error: ") + e.what());
-      }
-    };
 
     while (exit_code == 0 && !glfwWindowShouldClose(window)) {
       glfwPollEvents();
@@ -202,338 +756,130 @@ int run_gui(const GuiOptions& o) {
       const GuiSnapshot& snap = worker->snapshots().front();
       if (fresh && snap.serial != last_serial) {
         renderer->set_surface(snap.surface);
-        for (const auto& m : snap.messages) log.add(m);
-        if (!framed) {
-          camera = OrbitCamera::framing(preset, (settings.tile ? 2.0f : 1.0f) * snap.surface.box_x,
-                                        (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y,
-                                        snap.surface.mean_height);
-          framed = true;
-        }
+        for (const auto& m : snap.messages) g.log.add(m);
         if (first_step < 0) first_step = snap.diagnostics.step;
       }
-      int fbw = 1, fbh = 1;
-      glfwGetFramebufferSize(window, &fbw, &fbh);
-      fbw = std::max(fbw, 1);
-      fbh = std::max(fbh, 1);
+      finish_movie(g);
+      glfwGetFramebufferSize(window, &g.fbw, &g.fbh);
+      g.fbw = std::max(g.fbw, 1);
+      g.fbh = std::max(g.fbh, 1);
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
+      ImGui::PushFont(g.presentation ? g.font_large : g.font_normal);
 
       // Camera: drag to orbit, wheel to zoom, when the mouse is not on the panel.
       if (!io.WantCaptureMouse) {
-        if (ImGui::IsMouseDown(0)) camera.orbit(-0.3f * io.MouseDelta.x, 0.3f * io.MouseDelta.y);
-        if (io.MouseWheel != 0) camera.zoom(std::pow(0.9f, io.MouseWheel));
+        if (ImGui::IsMouseDown(0)) g.camera.orbit(-0.3f * io.MouseDelta.x, 0.3f * io.MouseDelta.y);
+        if (io.MouseWheel != 0) g.camera.zoom(std::pow(0.9f, io.MouseWheel));
       }
-      bool take_screenshot = false;
       const Diagnostics& d = snap.diagnostics;
       // The state owns the stretch: show it, or what was just asked for.
-      if (asked_lx >= 0.0 && snap.serial > asked_serial + 1) asked_lx = -1.0;
-      const double shown_lx = asked_lx >= 0.0 ? asked_lx : d.lambda_x;
+      if (g.asked_lx >= 0.0 && snap.serial > g.asked_serial + 1) g.asked_lx = -1.0;
+      const double shown_lx = g.asked_lx >= 0.0 ? g.asked_lx : d.lambda_x;
       // Keyboard: space pause, S screenshot, R reset, arrows lambda.
       if (!io.WantCaptureKeyboard) {
         if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) worker->paused = !worker->paused;
-        if (ImGui::IsKeyPressed(GLFW_KEY_S)) take_screenshot = true;
+        if (ImGui::IsKeyPressed(GLFW_KEY_S)) g.take_screenshot = true;
         if (ImGui::IsKeyPressed(GLFW_KEY_R)) worker->commands().push(ResetSimulation{});
         const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT)  ? 1
                         : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1
                                                              : 0;
         if (dir) {
-          const double lx = std::clamp(shown_lx + 0.005 * dir, 0.3, 1.0);
-          push_stretch(lx, isotropic ? lx : 1.0 + strain_ratio * (lx - 1.0));
+          const double lx = std::clamp(shown_lx + 0.005 * dir, kLambdaLo, kLambdaHi);
+          push_stretch(g, lx, g.isotropic ? lx : 1.0 + g.strain_ratio * (lx - 1.0));
         }
       }
 
-      ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-      ImGui::SetNextWindowSize(ImVec2(370 * ui_scale, float(fbh) - 20), ImGuiCond_FirstUseEver);
-      ImGui::Begin("Sulci");
-      ImGui::Text("step %lld   %.0f steps/s   %.0f fps", static_cast<long long>(d.step),
-                  snap.steps_per_second, fps);
-      ImGui::Text("U/U_ref %.6f   kinetic %.3g", d.energy / d.energy_ref, d.kinetic);
-      ImGui::Text("residual %.3g   contacts %lld   inverted %lld", d.residual,
-                  static_cast<long long>(d.contacts), static_cast<long long>(d.inverted));
-      ImGui::Text("dt %.4g   recoveries %lld", d.dt, static_cast<long long>(d.recoveries));
-      ImGui::Text("sulci: %d I   %d Y   %d networks   %d junctions", d.sulci.I, d.sulci.Y,
-                  d.sulci.networks, d.sulci.junctions);
-      tip("Sulci found from self-contact: I = a line without junction, Y = a triple junction on a "
-          "tree, network = "
-          "junctions joined into cycles");
-
-      if (ImGui::CollapsingHeader("Presets")) {
-        for (const Preset& p : presets) {
-          if (ImGui::Button(p.name.c_str())) load_preset(p);
-          tip(p.watch.c_str());
-        }
-      }
-      if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (ImGui::Button(worker->paused ? "Run" : "Pause")) worker->paused = !worker->paused;
-        tip("Pause or run the simulation (space)");
-        ImGui::SameLine();
-        if (ImGui::Button("Step")) {
-          worker->paused = true;
-          worker->single_steps += 1;
-        }
-        tip("Pause and advance one time step");
-        ImGui::SameLine();
-        if (ImGui::Button("Reset")) worker->commands().push(ResetSimulation{});
-        tip("Start again from the perturbed homogeneous state (R)");
-        int seed_i = int(seed);
-        ImGui::SetNextItemWidth(120 * ui_scale);
-        if (ImGui::InputInt("seed", &seed_i)) seed = std::max(0, seed_i);
-        tip("Seed of the random surface perturbation");
-        ImGui::SameLine();
-        if (ImGui::Button("Re-perturb")) worker->commands().push(ResetSimulation{seed});
-        tip("Restart from the homogeneous state with a new random perturbation of this seed");
-      }
-      if (ImGui::CollapsingHeader("Load and material", ImGuiTreeNodeFlags_DefaultOpen)) {
-        bool changed = ImGui::Checkbox("isotropic", &isotropic);
-        tip("lambda_x = lambda_y; otherwise lambda_y follows from the strain ratio eps_y/eps_x");
-        float lx = float(shown_lx);
-        changed |= ImGui::SliderFloat(isotropic ? "lambda" : "lambda_x", &lx, 0.3f, 1.0f, "%.3f");
-        tip("Lateral stretch imposed by growth (arrows: -/+ 0.005). The Biot point is lambda = "
-            "0.666");
-        if (!isotropic) {
-          changed |= ImGui::SliderFloat("eps_y/eps_x", &strain_ratio, 0.0f, 1.0f, "%.2f");
-          tip("Strain ratio: 0 plane strain (stripes), 1 isotropic");
-        }
-        if (changed) push_stretch(lx, isotropic ? lx : 1.0 + double(strain_ratio) * (lx - 1.0));
-        // One slider per live parameter; a change is sent to the simulation at once.
-        auto parameter = [&](const char* label, double& value, float lo, float hi,
-                             const char* format, ImGuiSliderFlags flags, const char* help) {
-          float v = float(value);
-          const bool moved = ImGui::SliderFloat(label, &v, lo, hi, format, flags);
-          if (moved) value = v;
-          tip(help);
-          return moved;
-        };
-        bool material = parameter(
-            "K / mu", edit.material.K, 1.0f, 100.0f, "%.1f", ImGuiSliderFlags_Logarithmic,
-            "Bulk modulus over shear modulus: 30 nearly incompressible, 2 a compressible foam");
-        bool dynamics = parameter(
-            "damping gamma", edit.dynamics.gamma, 0.0f, 5.0f, "%.2f", 0,
-            "Damping of nodal velocities, in units of node mass per unit time (paper: 1)");
-        material |= parameter("viscosity eta", edit.material.eta, 0.0f, 2.0f, "%.2f", 0,
-                              "Elemental viscosity of sigma_eta = eta D (paper: not given; 0)");
-        dynamics |= parameter("dt factor", edit.dynamics.dt_factor, 0.05f, 2.0f, "%.2f", 0,
-                              "Time step in units of the supplement's 0.1 a / sqrt(K)");
-        if (material) worker->commands().push(SetMaterial{edit.material});
-        if (dynamics) worker->commands().push(SetDynamics{edit.dynamics});
-      }
-      draw_protocol_panel(snap, edit, isotropic ? 1.0 : double(strain_ratio), *worker, ui_scale);
-      if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const char* fields[] = {"compressive stress", "height", "energy density", "self-contact"};
-        int field = int(settings.field);
-        if (ImGui::Combo("colour", &field, fields, 4)) settings.field = SurfaceField(field);
-        tip("Field that colours the surface (the paper's Fig. 1 uses the largest compressive "
-            "stress)");
-        ImGui::Checkbox("automatic range", &settings.auto_range);
-        tip("Colour range from the 2nd to the 98th percentile of the field");
-        if (!settings.auto_range) {
-          ImGui::InputFloat("low", &settings.range_lo);
-          tip("Value at the bottom of the colour bar");
-          ImGui::InputFloat("high", &settings.range_hi);
-          tip("Value at the top of the colour bar");
-          if (!(settings.range_hi > settings.range_lo))
-            settings.range_hi = settings.range_lo + 1.0f;
-        }
-        bool smooth = settings.samples > 1;
-        if (ImGui::Checkbox("smooth edges", &smooth)) settings.samples = smooth ? 4 : 0;
-        tip("4x multisampling: nicer edges, but software OpenGL drops below 30 frames per second");
-        bool reframe = ImGui::Checkbox("tile 2 x 2", &settings.tile);
-        tip("Draw the periodic cell four times so the pattern reads as continuous");
-        if (ImGui::Button("Oblique view")) {
-          preset = CameraPreset::kOblique;
-          reframe = true;
-        }
-        tip("Look down at the layer from the side, as in the paper's Fig. 1");
-        ImGui::SameLine();
-        if (ImGui::Button("Top view")) {
-          preset = CameraPreset::kTop;
-          reframe = true;
-        }
-        tip("Look straight down");
-        if (reframe) framed = false;
-      }
-      if (ImGui::CollapsingHeader("Mesh")) {
-        int n[3] = {int(edit.mesh.nx), int(edit.mesh.ny), int(edit.mesh.nz)};
-        ImGui::InputInt3("nx ny nz", n);
-        tip("Nodes along x and y (even, periodic) and through the thickness; changing them "
-            "restarts");
-        edit.mesh.nx = n[0];
-        edit.mesh.ny = n[1];
-        edit.mesh.nz = n[2];
-        if (ImGui::Button("Restart with this mesh")) confirm_restart = true;
-        tip("Rebuild the layer with the mesh above (asks first)");
-        if (confirm_restart) {
-          ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "Discard the current state?");
-          if (ImGui::Button("Yes, restart")) {
-            push_scenario();
-            confirm_restart = false;
-            framed = false;
-          }
-          ImGui::SameLine();
-          if (ImGui::Button("Cancel")) confirm_restart = false;
-        }
-      }
-      if (ImGui::CollapsingHeader("Export")) {
-        if (ImGui::Button("Screenshot (S)")) take_screenshot = true;
-        tip("Save the window as sulci_screenshot_NNN.png in the working folder");
-        ImGui::InputText("frames folder", record_dir, sizeof record_dir);
-        tip("Folder for recorded frames (frames/frame_NNNNNN.png, as sulci run --frames)");
-        if (ImGui::Checkbox("record frames", &recording) && recording) {
-          std::error_code ec;
-          std::filesystem::create_directories(std::string(record_dir) + "/frames", ec);
-          if (ec) {
-            log.add("error: cannot create " + std::string(record_dir) + "/frames: " + ec.message());
-            recording = false;
-          }
-        }
-        tip("Write one frame of the surface (without the panel) per simulation update");
-        ImGui::InputText("checkpoint", checkpoint_path, sizeof checkpoint_path);
-        tip("Path of the checkpoint to save or load");
-        if (ImGui::Button("Save checkpoint"))
-          worker->commands().push(SaveCheckpoint{checkpoint_path});
-        tip("Write the whole state; sulci render and sulci resume read it");
-        ImGui::SameLine();
-        if (ImGui::Button("Load checkpoint")) {
-          worker->commands().push(LoadCheckpoint{checkpoint_path});
-          framed = false;
-        }
-        tip("Replace the current state with a saved one");
-        ImGui::InputText("scenario file", scenario_path, sizeof scenario_path);
-        tip("Path of the scenario JSON to write");
-        if (ImGui::Button("Save scenario")) worker->commands().push(SaveScenario{scenario_path});
-        tip("Write the current parameters as JSON, to repeat the run with sulci run");
-      }
-      if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
-        std::vector<std::pair<float, float>> vs_time, vs_lambda;
-        for (const auto& h : snap.history) {
-          vs_time.push_back({float(h.time), float(h.energy_ratio)});
-          vs_lambda.push_back({float(h.lambda), float(h.energy_ratio)});
-        }
-        xy_plot("U/U_ref against time", vs_time, 90 * ui_scale);
-        xy_plot("U/U_ref against lambda", vs_lambda, 90 * ui_scale);
-      }
-      for (const auto& line : log.lines) {
-        const bool bad = line.rfind("error", 0) == 0 || line.rfind("paused", 0) == 0 ||
-                         line.find("rolled back") != std::string::npos;
-        if (bad)
-          ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", line.c_str());
-        else
-          ImGui::TextDisabled("%s", line.c_str());
-      }
+      // The panel: a fixed column on the left, its controls scrolling above
+      // a message area that is always in view.
+      const float display_w = io.DisplaySize.x, display_h = io.DisplaySize.y;
+      const float font = ImGui::GetFontSize();
+      g.panel_w = std::min(std::round(font * (g.presentation ? 24.0f : 27.0f)),
+                           std::round(display_w * (g.presentation ? 0.45f : 0.38f)));
+      ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+      ImGui::SetNextWindowSize(ImVec2(g.panel_w, display_h), ImGuiCond_Always);
+      ImGui::Begin("Sulci", nullptr,
+                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                       ImGuiWindowFlags_NoBringToFrontOnFocus);
+      draw_status(g, snap);
+      ImGui::Separator();
+      const float messages_h =
+          std::max(6.5f * ImGui::GetTextLineHeightWithSpacing(), 0.24f * display_h);
+      ImGui::BeginChild("controls", ImVec2(0, -messages_h), false);
+      draw_presets(g);
+      draw_simulation(g);
+      draw_load_material(g, shown_lx);
+      draw_protocol_panel(snap, g.edit, ratio(g), *worker, g.ui_scale, g.open_mold);
+      g.open_mold = false;
+      draw_display(g);
+      draw_mesh(g);
+      draw_export(g);
+      draw_plots(g, snap);
+      ImGui::EndChild();
+      ImGui::Separator();
+      ImGui::TextDisabled("Messages");
+      ImGui::BeginChild("messages", ImVec2(0, 0), false);
+      draw_message_log(g.log);
+      ImGui::EndChild();
       ImGui::End();
+      ImGui::PopFont();
 
       // The window's scenario is its own; it takes the worker's only when the
       // worker replaced it (a loaded checkpoint).
-      if (snap.scenario_replaced != scenario_replaced) {
-        edit = snap.scenario;
-        scenario_replaced = snap.scenario_replaced;
+      if (snap.scenario_replaced != g.scenario_replaced) {
+        g.edit = snap.scenario;
+        g.scenario_replaced = snap.scenario_replaced;
       }
 
-      if (!framed && snap.serial > 0) {
-        camera = OrbitCamera::framing(preset, (settings.tile ? 2.0f : 1.0f) * snap.surface.box_x,
-                                      (settings.tile ? 2.0f : 1.0f) * snap.surface.box_y,
-                                      snap.surface.mean_height);
-        framed = true;
+      // The 3-D view: the framebuffer right of the panel.
+      const float to_fb = display_w > 0 ? float(g.fbw) / display_w : 1.0f;
+      g.view_x = std::min(g.fbw - 1, int(std::round(g.panel_w * to_fb)));
+      g.view_w = std::max(1, g.fbw - g.view_x);
+      g.view_h = g.fbh;
+      g.settings.origin_x = g.view_x;
+      g.settings.origin_y = 0;
+      if (!g.framed && snap.serial > 0) {
+        const float tiles = g.settings.tile ? 2.0f : 1.0f;
+        const float w = tiles * snap.surface.box_x, dd = tiles * snap.surface.box_y,
+                    z = snap.surface.mean_height;
+        // Room for the colour bar on the right and the caption on top
+        // (the renderer's overlay sizes, as fractions of the view).
+        const float s = std::clamp(float(g.view_h) / 360.0f, 1.0f, 3.0f);
+        ViewMargins margins;
+        margins.right = std::min(0.4f, 140.0f * s / float(g.view_w));
+        margins.top = std::min(0.3f, 26.0f * s / float(g.view_h));
+        g.camera = fit_layer(OrbitCamera::framing(g.preset, w, dd, z), w, dd, z,
+                             float(g.view_w) / float(g.view_h), margins);
+        g.framed = true;
       }
-      renderer->draw(settings, camera, fbw, fbh);
-      if (recording && fresh) {
+      choose_color_range(g.range_mode, snap, g.manual_lo, g.manual_hi, g.settings);
+      g.settings.caption_text = caption_text(snap);
+      renderer->draw(g.settings, g.camera, g.view_w, g.view_h);
+      if (g.recording && fresh) {
         char name[64];
         std::snprintf(name, sizeof name, "/frames/frame_%06lld.png",
-                      static_cast<long long>(record_index++));
-        save_frame(record_dir + std::string(name), fbw, fbh);
+                      static_cast<long long>(g.record_index++));
+        save_frame(g, g.record_dir + std::string(name), g.view_x, 0, g.view_w, g.view_h, true);
+        ++g.recorded_now;
+        g.log.set_status("record", "Recording: " + std::to_string(g.recorded_now) +
+                                       " frames written to " + std::string(g.record_dir) +
+                                       "/frames/");
       }
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (take_screenshot) {
+      if (g.take_screenshot) {
         char name[64];
         std::snprintf(name, sizeof name, "sulci_screenshot_%03lld.png",
-                      static_cast<long long>(screenshot_index++));
-        save_frame(name, fbw, fbh);
+                      static_cast<long long>(g.screenshot_index++));
+        save_frame(g, name, 0, 0, g.fbw, g.fbh);
+        g.take_screenshot = false;
       }
       if (fresh) last_serial = snap.serial;
 
-      // The script: one command at a time, waits included.
-      while (script_pos < script.size()) {
-        const ScriptStep& s = script[script_pos];
-        if (s.verb == "steps") {
-          if (wait_until_step < 0) wait_until_step = d.step + std::stoll(s.args[0]);
-          if (d.step < wait_until_step) break;
-          wait_until_step = -1;
-        } else if (s.verb == "frames") {
-          if (wait_frames == 0) wait_frames = std::stoll(s.args[0]) + 1;
-          if (--wait_frames > 0) break;
-        } else if (s.verb == "lambda" || s.verb == "lambdas") {
-          // The script may ask for what the slider allows.
-          const double lx = std::stod(s.args[0]),
-                       ly = std::stod(s.args[s.verb == "lambda" ? 0 : 1]);
-          if (lx >= 0.3 && lx <= 1.0 && ly >= 0.3 && ly <= 1.0)
-            push_stretch(lx, ly);
-          else
-            log.add("error: " + s.verb + " " + s.args[0] + " is out of range: allowed 0.3 to 1.0");
-        } else if (s.verb == "preset") {
-          const std::size_t k = std::size_t(std::max(0, std::stoi(s.args[0])));
-          if (k < presets.size())
-            load_preset(presets[k]);
-          else
-            log.add("error: no preset " + s.args[0]);
-        } else if (s.verb == "field") {
-          if (!parse_surface_field(s.args[0], &settings.field))
-            log.add("error: unknown field " + s.args[0]);
-        } else if (s.verb == "view") {
-          if (!parse_camera_preset(s.args[0], &preset)) log.add("error: unknown view " + s.args[0]);
-          framed = false;
-        } else if (s.verb == "tile") {
-          settings.tile = s.args[0] == "on";
-          framed = false;
-        } else if (s.verb == "ramp" || s.verb == "cycle") {
-          // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
-          if (s.verb == "ramp") {
-            edit.protocol.target = std::stod(s.args[0]);
-            if (s.args.size() > 1) edit.protocol.increment = std::stod(s.args[1]);
-          } else {
-            edit.protocol.turn = std::stod(s.args[0]);
-            edit.protocol.target = std::stod(s.args[1]);
-          }
-          const ProtocolKind kind = s.verb == "ramp" ? ProtocolKind::kRamp : ProtocolKind::kCycle;
-          worker->commands().push(
-              StartProtocol{protocol_scenario(edit, kind, isotropic ? 1.0 : double(strain_ratio))});
-          wait_protocols_ended = snap.protocols_ended + 1;
-        } else if (s.verb == "relax") {
-          if (!s.args.empty()) edit.protocol.tolerance = std::stod(s.args[0]);
-          worker->commands().push(
-              StartProtocol{newton_relax_scenario(edit, isotropic ? 1.0 : double(strain_ratio))});
-          wait_protocols_ended = snap.protocols_ended + 1;
-        } else if (s.verb == "mold") {
-          if (s.args.size() > 1) edit.mold.spacing = std::stod(s.args[1]);
-          const auto pattern = parse_mode<MoldPattern>(s.args[0]);
-          if (pattern && *pattern != MoldPattern::kNone) {
-            edit.mold.pattern = *pattern;
-            worker->commands().push(PressMold{edit.mold});
-          } else {
-            log.add("error: mold " + s.args[0] + " is unknown: allowed square or hex");
-          }
-        } else if (s.verb == "release") {
-          worker->commands().push(ReleaseMold{});
-        } else if (s.verb == "wait") {
-          // Until the protocol the script started last has ended.
-          if (snap.protocols_ended < wait_protocols_ended) break;
-        } else if (s.verb == "pause") {
-          worker->paused = true;
-        } else if (s.verb == "run") {
-          worker->paused = false;
-        } else if (s.verb == "screenshot") {
-          save_frame(s.args[0], fbw, fbh);
-        } else if (s.verb == "save") {
-          worker->commands().push(SaveCheckpoint{s.args[0]});
-        } else if (s.verb == "scenario") {
-          worker->commands().push(SaveScenario{s.args[0]});
-        } else if (s.verb == "quit") {
-          glfwSetWindowShouldClose(window, GLFW_TRUE);
-        }
-        ++script_pos;
-      }
+      script.play(g, snap, shown_lx);
 
       glfwSwapBuffers(window);
       ++frames;
@@ -541,7 +887,7 @@ int run_gui(const GuiOptions& o) {
       const auto now = std::chrono::steady_clock::now();
       const double since = std::chrono::duration<double>(now - fps_clock).count();
       if (since > 0.5) {
-        fps = fps_frames / since;
+        g.fps = fps_frames / since;
         fps_frames = 0;
         fps_clock = now;
       }
@@ -569,13 +915,14 @@ int run_gui(const GuiOptions& o) {
             "sulci benchmark: %d frames in %.1f s = %.1f frames/s at %d x %d; simulation %.1f "
             "steps/s "
             "(%lld steps, %d x %d x %d nodes)\n",
-            frames, seconds, frames / seconds, fbw, fbh,
+            frames, seconds, frames / seconds, g.fbw, g.fbh,
             double(d.step - std::max<std::int64_t>(first_step, 0)) / seconds,
             static_cast<long long>(d.step - std::max<std::int64_t>(first_step, 0)), snap.surface.nx,
             snap.surface.ny, int(snap.scenario.mesh.nz));
         glfwSetWindowShouldClose(window, GLFW_TRUE);
       }
     }
+    if (g.movie.running()) g.movie.thread.join();
     // The worker (and its thread) goes first, while the GL context still exists for the renderer.
     worker.reset();
     renderer.reset();

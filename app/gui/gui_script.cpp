@@ -1,5 +1,6 @@
 #include "app/gui/gui_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -46,6 +47,13 @@ bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, s
       {"release", {0, 0, 0}},
       {"pause", {0, 0, 0}},
       {"run", {0, 0, 0}},
+      {"range", {1, 1, 1}},         // range physical|percentile: the colour range's kind
+      {"caption", {1, 1, 1}},       // caption on|off
+      {"presentation", {1, 1, 1}},  // presentation on|off: large font, plain panel
+      {"record", {1, 1, 1}},        // record FOLDER|off: frame recording
+      {"movie", {0, 0, 0}},         // the Make movie button (after recording)
+      {"dismiss", {0, 0, 0}},       // dismiss every error in the message area
+      {"report", {1, 1, 1}},        // report PATH: the window's state as JSON
       {"screenshot", {1, 1, 1}},
       {"save", {1, 1, 1}},
       {"scenario", {1, 1, 1}},
@@ -89,9 +97,21 @@ bool parse_gui_script(const std::string& text, std::vector<ScriptStep>* steps, s
         return false;
       }
     }
-    if (s.verb == "mold" && s.args[0] != "square" && s.args[0] != "hex") {
-      *error = "--script: mold takes square or hex, not \"" + s.args[0] + "\"";
-      return false;
+    // Verbs whose first word is one of a few, as the window's choices.
+    static const std::map<std::string, std::vector<std::string>> choices = {
+        {"mold", {"square", "hex"}},           {"field", {"stress", "height", "energy", "contact"}},
+        {"view", {"oblique", "top"}},          {"tile", {"on", "off"}},
+        {"range", {"physical", "percentile"}}, {"caption", {"on", "off"}},
+        {"presentation", {"on", "off"}}};
+    if (const auto w = choices.find(s.verb); w != choices.end()) {
+      const auto& allowed = w->second;
+      if (std::find(allowed.begin(), allowed.end(), s.args[0]) == allowed.end()) {
+        std::string list;
+        for (std::size_t k = 0; k < allowed.size(); ++k)
+          list += (k == 0 ? "" : k + 1 == allowed.size() ? " or " : ", ") + allowed[k];
+        *error = "--script: " + s.verb + " takes " + list + ", not \"" + s.args[0] + "\"";
+        return false;
+      }
     }
     steps->push_back(s);
   }

@@ -40,17 +40,20 @@ namespace {
 // Sliders straight on the scenario's doubles and integers.
 bool slider(const char* label, double& v, double lo, double hi, const char* format,
             ImGuiSliderFlags flags = 0) {
-  return ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format, flags);
+  // Typed-in values (ctrl-click) stay within what the slider shows.
+  return ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, format,
+                             flags | ImGuiSliderFlags_AlwaysClamp);
 }
 bool slider(const char* label, std::int64_t& v, std::int64_t lo, std::int64_t hi,
             ImGuiSliderFlags flags = 0) {
-  return ImGui::SliderScalar(label, ImGuiDataType_S64, &v, &lo, &hi, "%lld", flags);
+  return ImGui::SliderScalar(label, ImGuiDataType_S64, &v, &lo, &hi, "%lld",
+                             flags | ImGuiSliderFlags_AlwaysClamp);
 }
 
 }  // namespace
 
 void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
-                         SimulationWorker& worker, float ui_scale) {
+                         SimulationWorker& worker, float ui_scale, bool open_mold) {
   ProtocolSpec& p = edit.protocol;
   MoldSpec& mold = edit.mold;
   if (ImGui::CollapsingHeader("Protocols", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -107,10 +110,12 @@ void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
       for (const ProtocolPoint& point : snap.protocol_points)
         pts.push_back(
             {float(point.state.lambda_x), float(point.state.energy / point.state.energy_ref)});
-      xy_plot("protocol: U/U_ref at the end of each stage against lambda_x", pts, 80 * ui_scale);
+      xy_plot("Energy at the end of each stage", {"lambda_x (stretch)", "U/U_ref"}, pts,
+              80 * ui_scale);
     }
   }
-  if (ImGui::CollapsingHeader("Mold", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (open_mold) ImGui::SetNextItemOpen(true);
+  if (ImGui::CollapsingHeader("Mold")) {
     const char* patterns[] = {"square lattice of I's", "hexagonal lattice of Y's"};
     int pattern = mold.pattern == MoldPattern::kSquare ? 0 : 1;
     if (ImGui::Combo("pattern", &pattern, patterns, 2))

@@ -24,8 +24,8 @@ Scenario protocol_scenario(const Scenario& edit, ProtocolKind kind, double ratio
 Scenario newton_relax_scenario(const Scenario& edit, double ratio);
 
 /// Draws the controls, editing `edit.protocol` and `edit.mold`, and queues
-/// what the user starts.
+/// what the user starts; `open_mold` opens the mold section (a mold preset).
 void draw_protocol_panel(const GuiSnapshot& snap, Scenario& edit, double ratio,
-                         SimulationWorker& worker, float ui_scale);
+                         SimulationWorker& worker, float ui_scale, bool open_mold);
 
 }  // namespace sulci
