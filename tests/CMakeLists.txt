@@ -42,7 +42,11 @@ target_link_libraries(thread_handoff_tests PRIVATE GTest::gtest_main Threads::Th
 gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
-add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)
+# A screenshot's colours in a rectangle, for the window's smoke test.
+add_executable(png_probe app/png_probe.cpp)
+target_include_directories(png_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(png_probe PRIVATE sulci_common sulci_warnings)
+add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci> $<TARGET_FILE:png_probe>)
 add_test(NAME kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_test.sh $<TARGET_FILE:sulci> 20)
 add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)

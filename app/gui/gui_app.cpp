@@ -471,7 +471,8 @@ void write_report(GuiState& g, const GuiSnapshot& snap, const std::string& path,
   j["window"] = {g.fbw, g.fbh};
   j["view"] = {g.view_x, 0, g.view_w, g.view_h};
   j["presentation"] = g.presentation;
-  j["font_size"] = ImGui::GetFontSize();
+  j["font_size"] = (g.presentation ? g.font_large : g.font_normal)->FontSize;
+  j["panel_width"] = g.panel_w;
   j["recording"] = g.recording;
   const ProtocolSpec& p = g.edit.protocol;
   const MoldSpec& m = g.edit.mold;
