@@ -5,8 +5,7 @@
 namespace sulci {
 
 bool MessageLog::is_error(const std::string& text) {
-  return text.rfind("error", 0) == 0 || text.rfind("paused", 0) == 0 ||
-         text.find("rolled back") != std::string::npos;
+  return text.rfind("error", 0) == 0 || text.rfind("paused", 0) == 0;
 }
 
 void MessageLog::add(const std::string& text) {
@@ -18,7 +17,7 @@ void MessageLog::add(const std::string& text) {
         ++e.repeats;
         return;
       }
-    errors_.push_back({text, true, 1});
+    errors_.push_back({text, true, false, 1});
     if (errors_.size() > kErrors) errors_.erase(errors_.begin());
     return;
   }
@@ -26,7 +25,7 @@ void MessageLog::add(const std::string& text) {
     ++notices_.back().repeats;
     return;
   }
-  notices_.push_back({text, false, 1});
+  notices_.push_back({text, false, text.find("rolled back") != std::string::npos, 1});
   while (notices_.size() > kNotices) notices_.pop_front();
 }
 
@@ -91,7 +90,8 @@ void draw_message_log(MessageLog& log) {
   ImGui::BeginChild("notices", ImVec2(0, 0), false);
   const bool at_bottom = ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 1.0f;
   for (const MessageLog::Entry& e : log.notices()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::PushStyleColor(ImGuiCol_Text,
+                          e.warning ? amber : ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     if (e.repeats > 1)
       ImGui::TextWrapped("%s (%d times)", e.text.c_str(), e.repeats);
     else

@@ -17,11 +17,12 @@ class MessageLog {
   struct Entry {
     std::string text;
     bool error = false;
-    int repeats = 1;  ///< times this text came in a row
+    bool warning = false;  ///< a fault recovered from (a rollback): shown amber, scrolls away
+    int repeats = 1;       ///< times this text came in a row
   };
 
-  /// A notice, or an error when it starts with "error" or "paused" or tells
-  /// of a rollback (the worker's wording).
+  /// A notice, or an error when it starts with "error" or "paused" (the
+  /// worker's wording); a rollback is a warning notice.
   void add(const std::string& text);
   /// Replace (or add, or with an empty text remove) the status line `key`.
   void set_status(const std::string& key, const std::string& text);

@@ -199,8 +199,13 @@ void SimulationWorker::loop() {
       dirty = true;
       for (; faults_seen < sim_->faults().size(); ++faults_seen) {
         const FaultEvent& f = sim_->faults()[faults_seen];
-        messages_.push_back("step " + std::to_string(f.step) + ": " + f.reason +
-                            "; rolled back, dt x " + std::to_string(f.new_dt_scale));
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "step %lld: %s; rolled back to step %lld with the time step cut to %.3g "
+                      "of its setting",
+                      static_cast<long long>(f.step), f.reason.c_str(),
+                      static_cast<long long>(f.rolled_back_to), f.new_dt_scale);
+        messages_.push_back(text);
       }
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -59,7 +59,8 @@ timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --scenario flat.json
   "steps 60; view top; frames 3; report flat_report.json; screenshot flat.png; range percentile; \
    frames 3; screenshot flat_percentile.png; range physical; preset 99; lambda 0.95; frames 5; \
    report bad.json; record rec; frames 40; report recording.json; record off; frames 2; \
-   report recorded.json; caption off; frames 2; screenshot no_caption.png; quit" > flat_log.txt 2>&1
+   report recorded.json; movie; caption off; frames 2; screenshot no_caption.png; quit" \
+  > flat_log.txt 2>&1
 rc=$?
 check "the flat-layer window exits cleanly (rc $rc)" "[ $rc -eq 0 ]"
 # A report's JSON on one line, and one of its arrays as "a,b,c".
@@ -106,6 +107,33 @@ check "a recorded frame is the view without the panel ($frame_size)" \
   "[ \"\$frame_size\" = \" 0 0 \$((view_w / 256)) \$((view_w % 256)) 0 0 3 32\" ]"
 check "a recorded frame carries the caption" \
   "[ \$(\"\$probe\" rec/frames/frame_000000.png 15 15 480 45 | awk '{print \$2}') -gt 100 ]"
+if command -v ffmpeg > /dev/null; then
+  check "the Make movie button encodes the recorded frames" "[ -s rec/movie.mp4 ]"
+fi
+# Without ffmpeg the button says what to install.
+timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" env PATH=/nonexistent "$sulci" --scenario flat.json \
+  --script "record rec2; frames 3; record off; movie; frames 2; report no_ffmpeg.json; quit" > movie_log.txt 2>&1
+check "without ffmpeg the movie button says to install it" \
+  "flat_json no_ffmpeg.json | grep -q 'needs ffmpeg, which is not installed: sudo apt-get install -y ffmpeg'"
+
+# --- Presentation mode, and presets that show what they run with.
+timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --presentation --font-scale 1.25 --script \
+  "steps 200; screenshot presentation.png; report presentation.json; preset 1; frames 5; \
+   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 50; report fig4.json; quit" \
+  > presentation_log.txt 2>&1
+rc=$?
+check "the presentation window exits cleanly (rc $rc)" "[ $rc -eq 0 ]"
+number() { flat_json "$1" | sed -n "s/.*\"$2\": \([0-9.e-]*\).*/\1/p"; }
+check "--presentation --font-scale 1.25 draws 30 px letters ($(number presentation.json font_size))" \
+  "[ \"\$(number presentation.json font_size)\" = 30.0 ]"
+check "the presentation panel is wider than the normal one ($(number presentation.json panel_width) > $panel)" \
+  "awk -v a=\"\$(number presentation.json panel_width)\" -v b=\"$panel\" 'BEGIN { exit !(a > b) }'"
+check "the Fig. 1 preset's panel shows its ramp: to 0.76 by 0.01" \
+  "[ \"\$(number fig1.json target)\" = 0.76 ] && [ \"\$(number fig1.json increment)\" = 0.01 ]"
+check "during the square mold preset the pattern control says square" \
+  "flat_json square.json | grep -q '\"mold_pattern\": \"square\"' && flat_json square.json | grep -q '\"protocol_running\": true'"
+check "the plane-strain preset's caption gives lambda_x and lambda_y" \
+  "flat_json fig4.json | grep -Eq '\"caption\": \"step [0-9]+ +lambda_x 0\.[0-9]+ +lambda_y 1\.000'"
 
 # --- The script keeps to what the controls allow, with the range in the error.
 for bad in "lambda 0.05" "lambda 1.5" "lambdas 0.5 1.2" "cycle 0.2 0.7" "steps 2.5" "tile maybe" \
@@ -120,6 +148,6 @@ check "the lambda refusal names the slider's range" "grep -q 'allowed 0.3 to 1' 
 "$sulci" --font-scale 9 2> refusal.txt
 check "--font-scale outside 0.5 to 4 is refused" "grep -q 'allowed 0.5 to 4' refusal.txt"
 
-[ $failed -eq 0 ] || cat log.txt flat_log.txt
+[ $failed -eq 0 ] || cat log.txt flat_log.txt presentation_log.txt
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]
