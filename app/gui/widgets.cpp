@@ -57,9 +57,7 @@ std::string tick_label(double v) {
 
 }  // namespace
 
-void xy_plot(const char* title, const PlotAxes& axes,
-             const std::vector<std::pair<float, float>>& points, float height) {
-  ImGui::TextUnformatted(title);
+PlotRange plot_range(const std::vector<std::pair<float, float>>& points) {
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   if (!points.empty()) {
     x0 = x1 = points[0].first;
@@ -82,6 +80,14 @@ void xy_plot(const char* title, const PlotAxes& axes,
   };
   pad(x0, x1);
   pad(y0, y1);
+  return {x0, x1, y0, y1};
+}
+
+void xy_plot(const char* title, const PlotAxes& axes,
+             const std::vector<std::pair<float, float>>& points, float height) {
+  ImGui::TextUnformatted(title);
+  const PlotRange r = plot_range(points);
+  const double x0 = r.x0, x1 = r.x1, y0 = r.y0, y1 = r.y1;
   const std::vector<double> yt = nice_ticks(y0, y1, 3), xt = nice_ticks(x0, x1, 4);
   float label_w = 0.0f;
   for (double t : yt) label_w = std::max(label_w, ImGui::CalcTextSize(tick_label(t).c_str()).x);

@@ -27,6 +27,14 @@ struct PlotAxes {
 void xy_plot(const char* title, const PlotAxes& axes,
              const std::vector<std::pair<float, float>>& points, float height);
 
+/// The range a plot spans: the data's, each axis padded to at least 1e-3
+/// of its magnitude (and at least 1e-3), so that a flat line, or one that
+/// varies by float rounding only, lies flat in the middle.
+struct PlotRange {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+};
+PlotRange plot_range(const std::vector<std::pair<float, float>>& points);
+
 /// Ticks for [lo, hi] at 1, 2 or 5 times a power of ten, about `count` of them.
 std::vector<double> nice_ticks(double lo, double hi, int count);
 
