@@ -201,7 +201,8 @@ void draw_status(GuiState& g, const GuiSnapshot& snap) {
   plain_line(
       "dt: the time step; recoveries: steps that went wrong numerically and were undone "
       "with a halved time step",
-      "Time step %.3g, %lld steps undone", d.dt, static_cast<long long>(d.recoveries));
+      "Time step %.3g, %lld step%s undone", d.dt, static_cast<long long>(d.recoveries),
+      d.recoveries == 1 ? "" : "s");
 }
 
 void draw_presets(GuiState& g) {
@@ -508,98 +509,133 @@ struct ScriptPlayer {
 
   void play(GuiState& g, const GuiSnapshot& snap, double shown_lx) {
     const Diagnostics& d = snap.diagnostics;
+    using V = ScriptVerb;
     while (pos < steps.size()) {
       const ScriptStep& s = steps[pos];
-      const std::string& v = s.verb;
-      if (v == "steps") {
-        if (wait_until_step < 0) wait_until_step = d.step + std::stoll(s.args[0]);
-        if (d.step < wait_until_step) break;
-        wait_until_step = -1;
-      } else if (v == "frames") {
-        if (wait_frames == 0) wait_frames = std::stoll(s.args[0]) + 1;
-        if (--wait_frames > 0) break;
-      } else if (v == "lambda" || v == "lambdas") {
-        // The parser keeps these within the slider's range.
-        push_stretch(g, std::stod(s.args[0]), std::stod(s.args[v == "lambda" ? 0 : 1]));
-        g.isotropic = v == "lambda";
-      } else if (v == "preset") {
-        const std::size_t k = static_cast<std::size_t>(std::stoi(s.args[0]));
-        if (k < g.presets.size())
-          load_preset(g, g.presets[k]);
-        else
-          g.log.add("error: no preset " + s.args[0] + ": there are " +
-                    std::to_string(g.presets.size()) + ", numbered 0 to " +
-                    std::to_string(int(g.presets.size()) - 1));
-      } else if (v == "field") {
-        parse_surface_field(s.args[0], &g.settings.field);
-      } else if (v == "view") {
-        parse_camera_preset(s.args[0], &g.preset);
-        g.framed = false;
-      } else if (v == "tile") {
-        g.settings.tile = s.args[0] == "on";
-        g.framed = false;
-      } else if (v == "range") {
-        g.range_mode =
-            s.args[0] == "physical" ? ColorRangeMode::kPhysical : ColorRangeMode::kPercentile;
-      } else if (v == "caption") {
-        g.settings.caption = s.args[0] == "on";
-      } else if (v == "presentation") {
-        g.presentation = s.args[0] == "on";
-        g.framed = false;
-      } else if (v == "record") {
-        if (s.args[0] == "off") {
-          stop_recording(g);
-        } else {
-          std::snprintf(g.record_dir, sizeof g.record_dir, "%s", s.args[0].c_str());
-          start_recording(g);
+      const double a = s.numbers.empty() ? 0.0 : s.numbers[0];
+      switch (s.verb) {
+        case V::kSteps:
+          if (wait_until_step < 0) wait_until_step = d.step + std::llround(a);
+          if (d.step < wait_until_step) return;
+          wait_until_step = -1;
+          break;
+        case V::kFrames:
+          if (wait_frames == 0) wait_frames = std::llround(a) + 1;
+          if (--wait_frames > 0) return;
+          break;
+        case V::kReach:
+          // Until the layer's lambda_x is within 0.001 of L (a protocol on the way).
+          if (std::abs(d.lambda_x - a) > 1e-3) return;
+          break;
+        case V::kLambda:
+        case V::kLambdas:
+          // The parser keeps these within the slider's range.
+          push_stretch(g, a, s.numbers.back());
+          g.isotropic = s.verb == V::kLambda;
+          break;
+        case V::kPreset: {
+          const auto k = static_cast<std::size_t>(std::llround(a));
+          if (k < g.presets.size())
+            load_preset(g, g.presets[k]);
+          else
+            g.log.add("error: no preset " + std::to_string(k) + ": there are " +
+                      std::to_string(g.presets.size()) + ", numbered 0 to " +
+                      std::to_string(int(g.presets.size()) - 1));
+          break;
         }
-      } else if (v == "movie") {
-        start_movie(g);
-      } else if (v == "dismiss") {
-        g.log.dismiss_all_errors();
-      } else if (v == "report") {
-        write_report(g, snap, s.args[0], shown_lx);
-      } else if (v == "ramp" || v == "cycle") {
-        // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
-        if (v == "ramp") {
-          g.edit.protocol.target = std::stod(s.args[0]);
-          if (s.args.size() > 1) g.edit.protocol.increment = std::stod(s.args[1]);
-        } else {
-          g.edit.protocol.turn = std::stod(s.args[0]);
-          g.edit.protocol.target = std::stod(s.args[1]);
+        case V::kField:
+          parse_surface_field(s.word, &g.settings.field);
+          break;
+        case V::kView:
+          parse_camera_preset(s.word, &g.preset);
+          g.framed = false;
+          break;
+        case V::kTile:
+          g.settings.tile = s.on();
+          g.framed = false;
+          break;
+        case V::kRange:
+          g.range_mode =
+              s.word == "physical" ? ColorRangeMode::kPhysical : ColorRangeMode::kPercentile;
+          break;
+        case V::kCaption:
+          g.settings.caption = s.on();
+          break;
+        case V::kPresentation:
+          g.presentation = s.on();
+          g.framed = false;
+          break;
+        case V::kRecord:
+          if (s.word == "off") {
+            stop_recording(g);
+          } else {
+            std::snprintf(g.record_dir, sizeof g.record_dir, "%s", s.word.c_str());
+            start_recording(g);
+          }
+          break;
+        case V::kMovie:
+          start_movie(g);
+          break;
+        case V::kDismiss:
+          g.log.dismiss_all_errors();
+          break;
+        case V::kReport:
+          write_report(g, snap, s.word, shown_lx);
+          break;
+        case V::kRamp:
+        case V::kCycle: {
+          // ramp TARGET [INCREMENT]; cycle TURN TARGET: start now, go on at once.
+          if (s.verb == V::kRamp) {
+            g.edit.protocol.target = a;
+            if (s.numbers.size() > 1) g.edit.protocol.increment = s.numbers[1];
+          } else {
+            g.edit.protocol.turn = a;
+            g.edit.protocol.target = s.numbers[1];
+          }
+          const ProtocolKind kind = s.verb == V::kRamp ? ProtocolKind::kRamp : ProtocolKind::kCycle;
+          g.worker->commands().push(StartProtocol{protocol_scenario(g.edit, kind, ratio(g))});
+          g.wait_protocols_ended = snap.protocols_ended + 1;
+          break;
         }
-        const ProtocolKind kind = v == "ramp" ? ProtocolKind::kRamp : ProtocolKind::kCycle;
-        g.worker->commands().push(StartProtocol{protocol_scenario(g.edit, kind, ratio(g))});
-        g.wait_protocols_ended = snap.protocols_ended + 1;
-      } else if (v == "relax") {
-        if (!s.args.empty()) g.edit.protocol.tolerance = std::stod(s.args[0]);
-        g.worker->commands().push(StartProtocol{newton_relax_scenario(g.edit, ratio(g))});
-        g.wait_protocols_ended = snap.protocols_ended + 1;
-      } else if (v == "mold") {
-        // Only the pattern and spacing change: the scenario's ridge width,
-        // arm and stiffness stay.
-        if (s.args.size() > 1) g.edit.mold.spacing = std::stod(s.args[1]);
-        g.edit.mold.pattern = *parse_mode<MoldPattern>(s.args[0]);
-        g.worker->commands().push(PressMold{g.edit.mold});
-      } else if (v == "release") {
-        g.worker->commands().push(ReleaseMold{});
-      } else if (v == "wait") {
-        // Until the protocol the script started last has ended.
-        if (snap.protocols_ended < g.wait_protocols_ended) break;
-      } else if (v == "pause") {
-        g.worker->paused = true;
-      } else if (v == "run") {
-        g.worker->paused = false;
-      } else if (v == "screenshot") {
-        save_frame(g, s.args[0], 0, 0, g.fbw, g.fbh);
-      } else if (v == "save") {
-        g.worker->commands().push(SaveCheckpoint{s.args[0]});
-      } else if (v == "scenario") {
-        g.worker->commands().push(SaveScenario{s.args[0]});
-      } else if (v == "quit") {
-        // A movie being encoded finishes first.
-        if (g.movie.running()) break;
-        glfwSetWindowShouldClose(g.window, GLFW_TRUE);
+        case V::kRelax:
+          if (!s.numbers.empty()) g.edit.protocol.tolerance = a;
+          g.worker->commands().push(StartProtocol{newton_relax_scenario(g.edit, ratio(g))});
+          g.wait_protocols_ended = snap.protocols_ended + 1;
+          break;
+        case V::kMold:
+          // Only the pattern and spacing change: the scenario's ridge width,
+          // arm and stiffness stay.
+          if (!s.numbers.empty()) g.edit.mold.spacing = a;
+          g.edit.mold.pattern = s.word == "square" ? MoldPattern::kSquare : MoldPattern::kHex;
+          g.worker->commands().push(PressMold{g.edit.mold});
+          break;
+        case V::kRelease:
+          g.worker->commands().push(ReleaseMold{});
+          break;
+        case V::kWait:
+          // Until the protocol the script started last has ended.
+          if (snap.protocols_ended < g.wait_protocols_ended) return;
+          break;
+        case V::kPause:
+          g.worker->paused = true;
+          break;
+        case V::kRun:
+          g.worker->paused = false;
+          break;
+        case V::kScreenshot:
+          save_frame(g, s.word, 0, 0, g.fbw, g.fbh);
+          break;
+        case V::kSave:
+          g.worker->commands().push(SaveCheckpoint{s.word});
+          break;
+        case V::kScenario:
+          g.worker->commands().push(SaveScenario{s.word});
+          break;
+        case V::kQuit:
+          // A movie being encoded finishes first.
+          if (g.movie.running()) return;
+          glfwSetWindowShouldClose(g.window, GLFW_TRUE);
+          break;
       }
       ++pos;
     }
