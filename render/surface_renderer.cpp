@@ -330,7 +330,11 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
     add_text(surface_field_label(settings.field), x0 - 60.0f * scale, top - 20.0f * scale, scale);
   }
   if (settings.caption && !settings.caption_text.empty()) {
-    add_text(settings.caption_text, 10.0f * scale, 10.0f * scale, scale);
+    // Smaller letters where the line would not fit the view's width.
+    float w = 0.0f;
+    for (const PixelRect& r : text_rects(settings.caption_text, 0, 0, 1)) w = std::max(w, r.x1);
+    const float s = w > 0.0f ? std::min(scale, (float(width) - 20.0f * scale) / w) : scale;
+    add_text(settings.caption_text, 10.0f * scale, 10.0f * scale, std::max(s, 0.5f));
   } else if (settings.caption && !snapshot_.triangles.empty()) {
     char text[160];
     std::snprintf(text, sizeof text, "step %lld   lambda %.3f x %.3f   U/Uref %.5f",

@@ -531,7 +531,10 @@ struct ScriptPlayer {
         case V::kLambdas:
           // The parser keeps these within the slider's range.
           push_stretch(g, a, s.numbers.back());
-          g.isotropic = s.verb == V::kLambda;
+          // The panel's switch and strain ratio show what was asked for.
+          g.isotropic = s.verb == V::kLambda || a == s.numbers.back();
+          if (!g.isotropic && a != 1.0)
+            g.strain_ratio = float((s.numbers.back() - 1.0) / (a - 1.0));
           break;
         case V::kPreset: {
           const auto k = static_cast<std::size_t>(std::llround(a));

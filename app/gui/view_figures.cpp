@@ -17,7 +17,7 @@ std::string caption_text(const GuiSnapshot& snap) {
   else
     std::snprintf(stretch, sizeof stretch, "lambda_x %.3f  lambda_y %.3f", d.lambda_x, d.lambda_y);
   char text[200];
-  std::snprintf(text, sizeof text, "step %lld   %s   U/U_ref %.4f   %d I  %d Y",
+  std::snprintf(text, sizeof text, "step %lld   %s   U/U_ref %.4f   %d I %d Y",
                 static_cast<long long>(d.step), stretch,
                 d.energy_ref != 0.0 ? d.energy / d.energy_ref : 0.0, d.sulci.I, d.sulci.Y);
   return text;
