@@ -43,11 +43,13 @@ gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
 # The window's plot ranges and message log (Dear ImGui linked, no window).
-add_executable(gui_widget_tests app/gui_widgets_test.cpp ${PROJECT_SOURCE_DIR}/app/gui/widgets.cpp
-               ${PROJECT_SOURCE_DIR}/app/gui/message_log.cpp)
+# The caption, colour range and camera framing of the window's view.
+add_executable(gui_widget_tests app/gui_widgets_test.cpp app/view_figures_test.cpp
+               ${PROJECT_SOURCE_DIR}/app/gui/widgets.cpp ${PROJECT_SOURCE_DIR}/app/gui/message_log.cpp
+               ${PROJECT_SOURCE_DIR}/app/gui/view_figures.cpp)
 target_include_directories(gui_widget_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(gui_widget_tests SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
-target_link_libraries(gui_widget_tests PRIVATE PkgConfig::IMGUI GTest::gtest_main sulci_warnings)
+target_link_libraries(gui_widget_tests PRIVATE render sim PkgConfig::IMGUI GTest::gtest_main sulci_warnings)
 gtest_discover_tests(gui_widget_tests DISCOVERY_TIMEOUT 60)
 
 # A screenshot's colours in a rectangle, for the window's smoke test.

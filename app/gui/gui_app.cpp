@@ -785,6 +785,7 @@ int run_gui(const GuiOptions& o) {
     if (g.edit.protocol.hold_steps == 0) g.edit.protocol.hold_steps = 4000;
     if (g.edit.mold.pattern == MoldPattern::kNone) g.edit.mold.pattern = MoldPattern::kHex;
     std::int64_t last_serial = 0, first_step = -1;
+    int framed_w = 0, framed_h = 0;  // the view size the camera was framed for
     int frames = 0;
     const auto start = std::chrono::steady_clock::now();
     auto fps_clock = start;
@@ -881,6 +882,8 @@ int run_gui(const GuiOptions& o) {
       g.view_h = g.fbh;
       g.settings.origin_x = g.view_x;
       g.settings.origin_y = 0;
+      // A resized window or panel frames the layer again in the new view.
+      if (g.view_w != framed_w || g.view_h != framed_h) g.framed = false;
       if (!g.framed && snap.serial > 0) {
         const float tiles = g.settings.tile ? 2.0f : 1.0f;
         const float w = tiles * snap.surface.box_x, dd = tiles * snap.surface.box_y,
@@ -894,6 +897,8 @@ int run_gui(const GuiOptions& o) {
         g.camera = fit_layer(OrbitCamera::framing(g.preset, w, dd, z), w, dd, z,
                              float(g.view_w) / float(g.view_h), margins);
         g.framed = true;
+        framed_w = g.view_w;
+        framed_h = g.view_h;
       }
       choose_color_range(g.range_mode, snap, g.manual_lo, g.manual_hi, g.settings);
       g.settings.caption_text = caption_text(snap);
