@@ -99,6 +99,7 @@ struct GuiState {
   int fbw = 1, fbh = 1;                    ///< framebuffer
   int view_x = 0, view_w = 1, view_h = 1;  ///< the 3-D view beside the panel, framebuffer pixels
   float panel_w = 0.0f;                    ///< in ImGui (window) coordinates
+  int framed_w = 0, framed_h = 0;          ///< the view size the camera was framed for
   // The stretch last asked for, shown until a snapshot carries it.
   double asked_lx = -1.0;
   std::int64_t asked_serial = 0;
@@ -125,11 +126,8 @@ double ratio(const GuiState& g) {
 }
 
 void load_preset(GuiState& g, const Preset& p) {
+  // The panel's controls edit the preset's own scenario: they show what it runs with.
   g.edit = p.scenario;
-  // The panel's protocol and mold controls show what the preset runs with;
-  // only what the scenario leaves unset gets the window's defaults.
-  if (g.edit.protocol.hold_steps == 0) g.edit.protocol.hold_steps = 4000;
-  if (g.edit.mold.pattern == MoldPattern::kNone) g.edit.mold.pattern = MoldPattern::kHex;
   g.worker->commands().push(ApplyScenario{g.edit});
   push_stretch(g, g.edit.load.lambda_x, g.edit.load.lambda_y);
   g.worker->commands().push(ResetSimulation{});
@@ -645,6 +643,95 @@ struct ScriptPlayer {
   }
 };
 
+// Mouse on the view orbits and zooms; keys: space pause, S screenshot,
+// R reset, arrows lambda.
+void handle_input(GuiState& g, const ImGuiIO& io, double shown_lx) {
+  // Camera: drag to orbit, wheel to zoom, when the mouse is not on the panel.
+  if (!io.WantCaptureMouse) {
+    if (ImGui::IsMouseDown(0)) g.camera.orbit(-0.3f * io.MouseDelta.x, 0.3f * io.MouseDelta.y);
+    if (io.MouseWheel != 0) g.camera.zoom(std::pow(0.9f, io.MouseWheel));
+  }
+  // Keyboard: space pause, S screenshot, R reset, arrows lambda.
+  if (!io.WantCaptureKeyboard) {
+    if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) g.worker->paused = !g.worker->paused;
+    if (ImGui::IsKeyPressed(GLFW_KEY_S)) g.take_screenshot = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_R)) g.worker->commands().push(ResetSimulation{});
+    const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT)  ? 1
+                    : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1
+                                                         : 0;
+    if (dir) {
+      const double lx = std::clamp(shown_lx + 0.005 * dir, kLambdaLo, kLambdaHi);
+      push_stretch(g, lx, g.isotropic ? lx : 1.0 + g.strain_ratio * (lx - 1.0));
+    }
+  }
+}
+
+// The panel: a fixed column on the left, its controls scrolling above a
+// message area that is always in view.
+void draw_panel(GuiState& g, const ImGuiIO& io, const GuiSnapshot& snap, double shown_lx) {
+  const float display_w = io.DisplaySize.x, display_h = io.DisplaySize.y;
+  const float font = ImGui::GetFontSize();
+  g.panel_w = std::min(std::round(font * (g.presentation ? 24.0f : 27.0f)),
+                       std::round(display_w * (g.presentation ? 0.45f : 0.38f)));
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(g.panel_w, display_h), ImGuiCond_Always);
+  ImGui::Begin("Sulci", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  draw_status(g, snap);
+  ImGui::Separator();
+  const float messages_h =
+      std::max(6.5f * ImGui::GetTextLineHeightWithSpacing(), 0.24f * display_h);
+  ImGui::BeginChild("controls", ImVec2(0, -messages_h), false);
+  draw_presets(g);
+  draw_simulation(g);
+  draw_load_material(g, shown_lx);
+  draw_protocol_panel(snap, g.edit, ratio(g), *g.worker, g.ui_scale, g.open_mold);
+  g.open_mold = false;
+  draw_display(g);
+  draw_mesh(g);
+  draw_export(g);
+  draw_plots(g, snap);
+  ImGui::EndChild();
+  ImGui::Separator();
+  ImGui::TextDisabled("Messages");
+  ImGui::BeginChild("messages", ImVec2(0, 0), false);
+  draw_message_log(g.log);
+  ImGui::EndChild();
+  ImGui::End();
+  ImGui::PopFont();
+}
+
+// The 3-D view is the framebuffer right of the panel; the camera frames the
+// whole layer in it when asked to or when its size changed.
+void place_view(GuiState& g, const ImGuiIO& io, const GuiSnapshot& snap) {
+  const float display_w = io.DisplaySize.x;
+  const float to_fb = display_w > 0 ? float(g.fbw) / display_w : 1.0f;
+  g.view_x = std::min(g.fbw - 1, int(std::round(g.panel_w * to_fb)));
+  g.view_w = std::max(1, g.fbw - g.view_x);
+  g.view_h = g.fbh;
+  g.settings.origin_x = g.view_x;
+  g.settings.origin_y = 0;
+  // A resized window or panel frames the layer again in the new view.
+  if (g.view_w != g.framed_w || g.view_h != g.framed_h) g.framed = false;
+  if (!g.framed && snap.serial > 0) {
+    const float tiles = g.settings.tile ? 2.0f : 1.0f;
+    const float w = tiles * snap.surface.box_x, dd = tiles * snap.surface.box_y,
+                z = snap.surface.mean_height;
+    // Room for the colour bar on the right and the caption on top
+    // (the renderer's overlay sizes, as fractions of the view).
+    const float s = std::clamp(float(g.view_h) / 360.0f, 1.0f, 3.0f);
+    ViewMargins margins;
+    margins.right = std::min(0.4f, 140.0f * s / float(g.view_w));
+    margins.top = std::min(0.3f, 26.0f * s / float(g.view_h));
+    g.camera = fit_layer(OrbitCamera::framing(g.preset, w, dd, z), w, dd, z,
+                         float(g.view_w) / float(g.view_h), margins);
+    g.framed = true;
+    g.framed_w = g.view_w;
+    g.framed_h = g.view_h;
+  }
+}
+
 // --- Window set-up -----------------------------------------------------------
 
 // The requested size, or the primary monitor's work area (at most 1920 x 1200).
@@ -785,7 +872,6 @@ int run_gui(const GuiOptions& o) {
     if (g.edit.protocol.hold_steps == 0) g.edit.protocol.hold_steps = 4000;
     if (g.edit.mold.pattern == MoldPattern::kNone) g.edit.mold.pattern = MoldPattern::kHex;
     std::int64_t last_serial = 0, first_step = -1;
-    int framed_w = 0, framed_h = 0;  // the view size the camera was framed for
     int frames = 0;
     const auto start = std::chrono::steady_clock::now();
     auto fps_clock = start;
@@ -810,64 +896,12 @@ int run_gui(const GuiOptions& o) {
       ImGui::NewFrame();
       ImGui::PushFont(g.presentation ? g.font_large : g.font_normal);
 
-      // Camera: drag to orbit, wheel to zoom, when the mouse is not on the panel.
-      if (!io.WantCaptureMouse) {
-        if (ImGui::IsMouseDown(0)) g.camera.orbit(-0.3f * io.MouseDelta.x, 0.3f * io.MouseDelta.y);
-        if (io.MouseWheel != 0) g.camera.zoom(std::pow(0.9f, io.MouseWheel));
-      }
       const Diagnostics& d = snap.diagnostics;
       // The state owns the stretch: show it, or what was just asked for.
       if (g.asked_lx >= 0.0 && snap.serial > g.asked_serial + 1) g.asked_lx = -1.0;
       const double shown_lx = g.asked_lx >= 0.0 ? g.asked_lx : d.lambda_x;
-      // Keyboard: space pause, S screenshot, R reset, arrows lambda.
-      if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) worker->paused = !worker->paused;
-        if (ImGui::IsKeyPressed(GLFW_KEY_S)) g.take_screenshot = true;
-        if (ImGui::IsKeyPressed(GLFW_KEY_R)) worker->commands().push(ResetSimulation{});
-        const int dir = ImGui::IsKeyPressed(GLFW_KEY_RIGHT)  ? 1
-                        : ImGui::IsKeyPressed(GLFW_KEY_LEFT) ? -1
-                                                             : 0;
-        if (dir) {
-          const double lx = std::clamp(shown_lx + 0.005 * dir, kLambdaLo, kLambdaHi);
-          push_stretch(g, lx, g.isotropic ? lx : 1.0 + g.strain_ratio * (lx - 1.0));
-        }
-      }
-
-      // The panel: a fixed column on the left, its controls scrolling above
-      // a message area that is always in view.
-      const float display_w = io.DisplaySize.x, display_h = io.DisplaySize.y;
-      const float font = ImGui::GetFontSize();
-      g.panel_w = std::min(std::round(font * (g.presentation ? 24.0f : 27.0f)),
-                           std::round(display_w * (g.presentation ? 0.45f : 0.38f)));
-      ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-      ImGui::SetNextWindowSize(ImVec2(g.panel_w, display_h), ImGuiCond_Always);
-      ImGui::Begin("Sulci", nullptr,
-                   ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                       ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
-                       ImGuiWindowFlags_NoBringToFrontOnFocus);
-      draw_status(g, snap);
-      ImGui::Separator();
-      const float messages_h =
-          std::max(6.5f * ImGui::GetTextLineHeightWithSpacing(), 0.24f * display_h);
-      ImGui::BeginChild("controls", ImVec2(0, -messages_h), false);
-      draw_presets(g);
-      draw_simulation(g);
-      draw_load_material(g, shown_lx);
-      draw_protocol_panel(snap, g.edit, ratio(g), *worker, g.ui_scale, g.open_mold);
-      g.open_mold = false;
-      draw_display(g);
-      draw_mesh(g);
-      draw_export(g);
-      draw_plots(g, snap);
-      ImGui::EndChild();
-      ImGui::Separator();
-      ImGui::TextDisabled("Messages");
-      ImGui::BeginChild("messages", ImVec2(0, 0), false);
-      draw_message_log(g.log);
-      ImGui::EndChild();
-      ImGui::End();
-      ImGui::PopFont();
-
+      handle_input(g, io, shown_lx);
+      draw_panel(g, io, snap, shown_lx);
       // The window's scenario is its own; it takes the worker's only when the
       // worker replaced it (a loaded checkpoint).
       if (snap.scenario_replaced != g.scenario_replaced) {
@@ -875,31 +909,7 @@ int run_gui(const GuiOptions& o) {
         g.scenario_replaced = snap.scenario_replaced;
       }
 
-      // The 3-D view: the framebuffer right of the panel.
-      const float to_fb = display_w > 0 ? float(g.fbw) / display_w : 1.0f;
-      g.view_x = std::min(g.fbw - 1, int(std::round(g.panel_w * to_fb)));
-      g.view_w = std::max(1, g.fbw - g.view_x);
-      g.view_h = g.fbh;
-      g.settings.origin_x = g.view_x;
-      g.settings.origin_y = 0;
-      // A resized window or panel frames the layer again in the new view.
-      if (g.view_w != framed_w || g.view_h != framed_h) g.framed = false;
-      if (!g.framed && snap.serial > 0) {
-        const float tiles = g.settings.tile ? 2.0f : 1.0f;
-        const float w = tiles * snap.surface.box_x, dd = tiles * snap.surface.box_y,
-                    z = snap.surface.mean_height;
-        // Room for the colour bar on the right and the caption on top
-        // (the renderer's overlay sizes, as fractions of the view).
-        const float s = std::clamp(float(g.view_h) / 360.0f, 1.0f, 3.0f);
-        ViewMargins margins;
-        margins.right = std::min(0.4f, 140.0f * s / float(g.view_w));
-        margins.top = std::min(0.3f, 26.0f * s / float(g.view_h));
-        g.camera = fit_layer(OrbitCamera::framing(g.preset, w, dd, z), w, dd, z,
-                             float(g.view_w) / float(g.view_h), margins);
-        g.framed = true;
-        framed_w = g.view_w;
-        framed_h = g.view_h;
-      }
+      place_view(g, io, snap);
       choose_color_range(g.range_mode, snap, g.manual_lo, g.manual_hi, g.settings);
       g.settings.caption_text = caption_text(snap);
       renderer->draw(g.settings, g.camera, g.view_w, g.view_h);
