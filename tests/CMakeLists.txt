@@ -28,7 +28,7 @@ target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main sulci_warnings)
 include(GoogleTest)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(render_tests render/colormap_test.cpp render/surface_renderer_test.cpp)
+add_executable(render_tests render/colormap_test.cpp render/surface_renderer_test.cpp render/text_quads_test.cpp)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_tests PRIVATE SULCI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/goldens")
 target_link_libraries(render_tests PRIVATE render_offscreen sim GTest::gtest_main sulci_warnings)
@@ -42,7 +42,21 @@ target_link_libraries(thread_handoff_tests PRIVATE GTest::gtest_main Threads::Th
 gtest_discover_tests(thread_handoff_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:sulci>)
-add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci>)
+# The window's plot ranges and message log (Dear ImGui linked, no window).
+# The caption, colour range and camera framing of the window's view.
+add_executable(gui_widget_tests app/gui_widgets_test.cpp app/view_figures_test.cpp
+               ${PROJECT_SOURCE_DIR}/app/gui/widgets.cpp ${PROJECT_SOURCE_DIR}/app/gui/message_log.cpp
+               ${PROJECT_SOURCE_DIR}/app/gui/view_figures.cpp)
+target_include_directories(gui_widget_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(gui_widget_tests SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
+target_link_libraries(gui_widget_tests PRIVATE render sim PkgConfig::IMGUI GTest::gtest_main sulci_warnings)
+gtest_discover_tests(gui_widget_tests DISCOVERY_TIMEOUT 60)
+
+# A screenshot's colours in a rectangle, for the window's smoke test.
+add_executable(png_probe app/png_probe.cpp)
+target_include_directories(png_probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(png_probe PRIVATE sulci_common sulci_warnings)
+add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci> $<TARGET_FILE:png_probe>)
 add_test(NAME kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_test.sh $<TARGET_FILE:sulci> 20)
 add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)
