@@ -79,6 +79,11 @@ int main(int argc, char** argv) {
                    "Also write DIR/frames/frame_NNNNNN.png every N steps")
       ->check(sulci::decimal_integer());
   run_frames.add_to(run_cmd);
+  run_cmd
+      ->add_option("--vtu-every", run.vtu_every,
+                   "Also write DIR/vtu/state_NNNNNN.vtu every N steps (binary VTU) and the "
+                   "collection DIR/series.pvd that lists them, so ParaView plays the run")
+      ->check(sulci::decimal_integer());
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
 
   sulci::ResumeOptions resume;
@@ -95,6 +100,11 @@ int main(int argc, char** argv) {
       resume_cmd
           ->add_option("--frames", resume.frames_every,
                        "A frame every N steps (default: as the run drew them; 0: none)")
+          ->check(sulci::decimal_integer());
+  CLI::Option* resume_vtu =
+      resume_cmd
+          ->add_option("--vtu-every", resume.vtu_every,
+                       "A VTU file every N steps (default: as the run wrote them; 0: none)")
           ->check(sulci::decimal_integer());
   resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
 
@@ -120,6 +130,9 @@ int main(int argc, char** argv) {
       "export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
   export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
   export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
+  bool export_ascii = false;
+  export_cmd->add_flag("--ascii", export_ascii,
+                       "Write every number as text (default: zlib-compressed binary arrays)");
 
   sulci::RefineOptions refine;
   CLI::App* refine_cmd = app.add_subcommand(
@@ -217,15 +230,21 @@ int main(int argc, char** argv) {
             error.empty() ? "--frames is invalid: allowed 0 (none) to 1e12 steps" : error.c_str());
         return 2;
       }
+      if (run.vtu_every < 0 || run.vtu_every > kMaxFramesEvery) {
+        std::fprintf(stderr, "sulci run: --vtu-every is invalid: allowed 0 (none) to 1e12 steps\n");
+        return 2;
+      }
       return sulci::run_command(run);
     }
     if (resume_cmd->parsed()) {
       // -1 is how "not given" is held, never a value a user may give.
       if ((resume_frames->count() &&
            (resume.frames_every < 0 || resume.frames_every > kMaxFramesEvery)) ||
+          (resume_vtu->count() && (resume.vtu_every < 0 || resume.vtu_every > kMaxFramesEvery)) ||
           (resume_steps->count() && resume.steps < 0)) {
         std::fprintf(stderr,
-                     "sulci resume: --frames and --steps must be >= 0 (--frames at most 1e12)\n");
+                     "sulci resume: --frames, --vtu-every and --steps must be >= 0 (--frames and "
+                     "--vtu-every at most 1e12)\n");
         return 2;
       }
       return sulci::resume_command(resume);
@@ -240,7 +259,10 @@ int main(int argc, char** argv) {
     }
     if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
     if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
-    if (export_cmd->parsed()) return sulci::export_command(export_ckpt, export_vtu);
+    if (export_cmd->parsed())
+      return sulci::export_command(
+          export_ckpt, export_vtu,
+          export_ascii ? sulci::VtuFormat::kAscii : sulci::VtuFormat::kBinary);
     if (refine_cmd->parsed()) return sulci::refine_command(refine);
     if (analyse_cmd->parsed()) {
       // -1 holds "not given" (mid-box), never a value to give.

@@ -13,18 +13,31 @@
 
 namespace sulci {
 
-std::int64_t frame_index_of(const std::string& name) {
-  // frame_ + 6 to 12 digits + .png, as printed by %06lld.
-  const std::size_t digits = name.size() - 10;
-  if (name.size() < 16 || name.size() > 22 || name.compare(0, 6, "frame_") != 0 ||
-      name.compare(name.size() - 4, 4, ".png") != 0)
+namespace {
+
+// PREFIX + 6 to 12 digits + SUFFIX, as printed by %06lld; one name per index.
+std::int64_t numbered_index_of(const std::string& name, const std::string& prefix,
+                               const std::string& suffix) {
+  const std::size_t fixed = prefix.size() + suffix.size();
+  if (name.size() < fixed + 6 || name.size() > fixed + 12 ||
+      name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
     return -1;
   std::int64_t index = 0;
-  for (std::size_t k = 6; k < 6 + digits; ++k) {
+  for (std::size_t k = prefix.size(); k < name.size() - suffix.size(); ++k) {
     if (name[k] < '0' || name[k] > '9') return -1;
     index = index * 10 + (name[k] - '0');
   }
-  return name == frame_file_name(index) ? index : -1;  // one name per index
+  char canonical[48];
+  std::snprintf(canonical, sizeof canonical, "%s%06lld%s", prefix.c_str(),
+                static_cast<long long>(index), suffix.c_str());
+  return name == canonical ? index : -1;
+}
+
+}  // namespace
+
+std::int64_t frame_index_of(const std::string& name) {
+  return numbered_index_of(name, "frame_", ".png");
 }
 
 std::string frame_file_name(std::int64_t index) {
@@ -33,11 +46,23 @@ std::string frame_file_name(std::int64_t index) {
   return name;
 }
 
+std::int64_t vtu_index_of(const std::string& name) {
+  return numbered_index_of(name, "state_", ".vtu");
+}
+
+std::string vtu_file_name(std::int64_t index) {
+  char name[40];
+  std::snprintf(name, sizeof name, "state_%06lld.vtu", static_cast<long long>(index));
+  return name;
+}
+
 namespace fs = std::filesystem;
 
 FolderContents run_folder_contents() {
-  return {{"energy.csv", "from.txt", "protocol.csv", "scenario.json", "state.ckpt", "status.txt"},
+  return {{"energy.csv", "from.txt", "protocol.csv", "scenario.json", "series.pvd", "state.ckpt",
+           "status.txt"},
           {},
+          true,
           true};
 }
 
@@ -107,6 +132,18 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
         for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
           if ((frame_index_of(e.path().filename().string()) >= 0 ||
                e.path().filename() == "frames.json") &&
+              e.is_regular_file(ec))
+            remove_or_throw(e.path(), false);
+      }
+      // The time series likewise: its numbered files and its record only.
+      if (contents.vtu && fs::is_symlink(fs::symlink_status(fs::path(dir) / "vtu", ec)))
+        throw OutputError("\"" + dir +
+                          "/vtu\" is a symbolic link; --force removes only a run's own "
+                          "files, so remove the link first");
+      if (contents.vtu && fs::is_directory(fs::path(dir) / "vtu", ec)) {
+        for (const auto& e : fs::directory_iterator(fs::path(dir) / "vtu", ec))
+          if ((vtu_index_of(e.path().filename().string()) >= 0 ||
+               e.path().filename() == "series.json") &&
               e.is_regular_file(ec))
             remove_or_throw(e.path(), false);
       }

@@ -14,6 +14,7 @@ struct FolderContents {
   std::vector<std::string> files;    ///< file names in the folder
   std::vector<std::string> folders;  ///< subfolders the command writes whole
   bool frames = false;               ///< frames/frame_NNNNNN.png and frames/frames.json
+  bool vtu = false;                  ///< vtu/state_NNNNNN.vtu and vtu/series.json
 };
 
 /// The index of a frame file's name (frame_NNNNNN.png, 6 to 12 digits), or
@@ -22,6 +23,13 @@ std::int64_t frame_index_of(const std::string& name);
 
 /// The name of frame `index` (frame_NNNNNN.png, at least six digits).
 std::string frame_file_name(std::int64_t index);
+
+/// The index of a time-series file's name (state_NNNNNN.vtu, 6 to 12
+/// digits), or -1 for any other name.
+std::int64_t vtu_index_of(const std::string& name);
+
+/// The name of time-series file `index` (state_NNNNNN.vtu).
+std::string vtu_file_name(std::int64_t index);
 
 /// What `sulci run` writes.
 FolderContents run_folder_contents();

@@ -23,6 +23,7 @@
 #include "sim/dynamics/simulation.h"
 #include "sim/io/checkpoint.h"
 #include "sim/io/energy_log.h"
+#include "sim/io/vtu_export.h"
 #include "sim/protocol/protocol_runner.h"
 
 namespace sulci {
@@ -101,14 +102,44 @@ struct RunContext {
   bool quiet = false;
   std::int64_t frames_every = 0;
   FrameOptions frame;
+  std::int64_t vtu_every = 0;
 };
+
+// vtu/series.json: how the run writes its time series, so resume goes on alike.
+std::string series_record_json(std::int64_t every) {
+  return "{\n  \"every\": " + std::to_string(every) + ",\n  \"format\": \"binary\"\n}\n";
+}
+
+// Its "every"; 0 if the text is not a record this program writes.
+std::int64_t parse_series_record(const std::string& text) {
+  const std::string head = "{\n  \"every\": ";
+  if (text.compare(0, head.size(), head) != 0) return 0;
+  std::int64_t every = 0;
+  std::size_t k = head.size();
+  for (; k < text.size() && k < head.size() + 13 && text[k] >= '0' && text[k] <= '9'; ++k)
+    every = every * 10 + (text[k] - '0');
+  return every > 0 && text == series_record_json(every) ? every : 0;
+}
+
+// series.pvd: a VTK collection of the time series' files up to a step, each
+// at its step, so ParaView plays the run.
+std::string series_pvd_text(const FrameLedger& series, std::int64_t up_to_step) {
+  std::string out =
+      std::string(kVtuSignature) +
+      " type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+  for (const std::int64_t index : series.indices(up_to_step))
+    out += "<DataSet timestep=\"" + std::to_string(index * series.every()) +
+           "\" group=\"\" part=\"0\" file=\"vtu/" + vtu_file_name(index) + "\"/>\n";
+  out += "</Collection>\n</VTKFile>\n";
+  return out;
+}
 
 // Steps `sim` through its protocol (at most scenario.run.steps), logging
 // every output.every steps and at the end of each stage, and writes
 // energy.csv, protocol.csv and state.ckpt at the end (and the tables every
 // few seconds).
 int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
-                FrameLedger& ledger, const RunContext& c) {
+                FrameLedger& ledger, FrameLedger& series, const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
   // The handlers (installed as the command starts, so a signal during
   // set-up is not lost either) stay until the final files are written, so
@@ -157,6 +188,51 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
   };
   if (frames && sim.step_count() % c.frames_every == 0) write_frame();
 
+  // The VTU time series: vtu/state_k.vtu holds step k * vtu_every, and
+  // series.pvd lists the files up to the current step (after a rollback
+  // too, so it never names a state the run went back on).
+  const std::string pvd_path = c.out_dir + "/series.pvd";
+  auto write_pvd = [&] {
+    try {
+      check_replaceable(pvd_path, kVtuSignature, "a VTK file");
+      write_file_atomically(pvd_path, series_pvd_text(series, sim.step_count()));
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
+      ++frame_failures;
+    }
+  };
+  auto write_series_file = [&] {
+    const std::int64_t index = sim.step_count() / c.vtu_every;
+    const std::string path = c.out_dir + "/vtu/" + vtu_file_name(index);
+    try {
+      sim.evaluate_forces();  // the self-contact flags of this state
+      const std::string bytes = vtu_text(sim);
+      check_replaceable(path, kVtuSignature, "a VTK file");
+      write_file_atomically(path, bytes);
+      series.add(index, bytes);
+      series.set_record(series_record_json(c.vtu_every), c.vtu_every);
+      write_file_atomically(c.out_dir + "/vtu/series.json", series.record_text());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
+      ++frame_failures;
+      return;
+    }
+    write_pvd();
+  };
+  if (c.vtu_every > 0) {
+    std::error_code ec;
+    std::filesystem::create_directories(c.out_dir + "/vtu", ec);
+    if (ec) {
+      std::fprintf(stderr, "%s: cannot create %s/vtu: %s\n", c.who, c.out_dir.c_str(),
+                   ec.message().c_str());
+      return 2;
+    }
+    if (sim.step_count() % c.vtu_every == 0)
+      write_series_file();
+    else
+      write_pvd();  // a resumed run: the files up to its checkpoint
+  }
+
   const bool staged = scenario.protocol.kind != ProtocolKind::kSteps;
   const std::string protocol_path = c.out_dir + "/protocol.csv";
   const std::string csv_path = c.out_dir + "/energy.csv";
@@ -183,8 +259,9 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       // The state is always a good one: faults roll back before they are kept.
       // With the fingerprints of the tables and frames as they stand, so
       // resume can tell the run's own folder from an edited one.
-      save_checkpoint(ckpt_path, sim,
-                      run_records(log, staged ? &stages : nullptr, &ledger, sim.step_count()));
+      save_checkpoint(
+          ckpt_path, sim,
+          run_records(log, staged ? &stages : nullptr, &ledger, sim.step_count(), &series));
       return true;
     } catch (const OutputError& e) {
       std::fprintf(stderr, "\n%s: %s\n", c.who, e.what());
@@ -233,6 +310,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     if (rolled_back) {
       log.truncate_after(sim.step_count());
       stages.truncate_after(sim.step_count());
+      if (c.vtu_every > 0) write_pvd();
     }
     const bool stage_ended = !rolled_back && protocol.after_step(sim, residual);
     if (stage_ended && staged) {
@@ -262,6 +340,7 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
       }
     }
     if (frames && !rolled_back && sim.step_count() % c.frames_every == 0) write_frame();
+    if (c.vtu_every > 0 && !rolled_back && sim.step_count() % c.vtu_every == 0) write_series_file();
     // Periodic checkpoints, by steps and by wall time, with the tables first:
     // a run killed by any means resumes from the last one.
     const OutputSpec& out = scenario.output;
@@ -310,8 +389,9 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
                  c.who, stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds,
                  done / std::max(seconds, 1e-9), last.energy / last.energy_ref,
                  double(usage.ru_maxrss) * 1024.0 / 1e6);
-    std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s)\n", c.who,
-                 c.out_dir.c_str(), staged ? "protocol.csv, " : "", frames ? ", frames/" : "");
+    std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s%s)\n",
+                 c.who, c.out_dir.c_str(), staged ? "protocol.csv, " : "",
+                 frames ? ", frames/" : "", c.vtu_every > 0 ? ", series.pvd, vtu/" : "");
   }
   if ((write_failures || frame_failures) && exit_code == 0) exit_code = 4;
   if (frame_failures && !c.quiet)
@@ -407,9 +487,9 @@ int run_command(const RunOptions& o) {
   EnergyLog log;
   StepTable stages(ProtocolRunner::csv_header());
   log.add(measure_state(*sim));
-  FrameLedger ledger;
-  return execute_run(*sim, *protocol, log, stages, ledger,
-                     {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame});
+  FrameLedger ledger, series("vtu", "vtu", vtu_index_of);
+  return execute_run(*sim, *protocol, log, stages, ledger, series,
+                     {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame, o.vtu_every});
 }
 
 int resume_command(const ResumeOptions& o) {
@@ -422,11 +502,13 @@ int resume_command(const ResumeOptions& o) {
     std::vector<std::string> names = run_folder_contents().files;
     names.push_back("frames");
     names.push_back("frames/frames.json");
+    names.push_back("vtu");
+    names.push_back("vtu/series.json");
     for (const std::string& name : names) {
       struct stat st;
       const std::string path = o.dir + "/" + name;
       if (::lstat(path.c_str(), &st) != 0) continue;
-      const bool folder = name == "frames";
+      const bool folder = name == "frames" || name == "vtu";
       if (folder ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode)) {
         std::fprintf(stderr,
                      "%s: %s is %s, not one of the run's own %s; allowed: the %s a run writes\n",
@@ -554,8 +636,8 @@ int resume_command(const ResumeOptions& o) {
                  static_cast<long long>(c.scenario.run.steps));
   // Frames go on as the run drew them, or stop with --frames 0; a run that
   // drew none may start with --frames N.
-  RunContext context{who, o.dir, o.quiet, 0, {}};
-  FrameLedger ledger;
+  RunContext context{who, o.dir, o.quiet, 0, {}, 0};
+  FrameLedger ledger, series("vtu", "vtu", vtu_index_of);
   std::string record_text;
   if (read_whole_file(o.dir + "/frames/frames.json", &record_text)) {
     FrameRecord record;
@@ -577,11 +659,32 @@ int resume_command(const ResumeOptions& o) {
     }
   }
   if (o.frames_every >= 0) context.frames_every = o.frames_every;
+  // The VTU time series likewise.
+  std::string series_text;
+  if (read_whole_file(o.dir + "/vtu/series.json", &series_text)) {
+    const std::int64_t series_every = parse_series_record(series_text);
+    error = "is not a record of a VTU time series";
+    if (series_every == 0 || !series.load(o.dir, series_text, series_every, c.state.step, &error)) {
+      std::fprintf(stderr, "%s: %s/vtu/series.json %s\n", who, o.dir.c_str(), error.c_str());
+      return 2;
+    }
+    context.vtu_every = series_every;
+    if (o.vtu_every > 0 && o.vtu_every != series_every) {
+      std::fprintf(stderr,
+                   "%s: --vtu-every %lld differs from the run's time series, one file every %lld "
+                   "steps (%s/vtu/series.json); allowed: %lld, or 0 to stop writing them\n",
+                   who, static_cast<long long>(o.vtu_every), static_cast<long long>(series_every),
+                   o.dir.c_str(), static_cast<long long>(series_every));
+      return 2;
+    }
+  }
+  if (o.vtu_every >= 0) context.vtu_every = o.vtu_every;
   // The tables and frames must be the ones the checkpoint's run wrote, row
   // for row and frame for frame (checkpoints of version 4 keep their digests).
   if (c.has_records &&
       !same_run_records(
-          c.records, run_records(log, staged ? &stages : nullptr, &ledger, c.state.step), &error)) {
+          c.records, run_records(log, staged ? &stages : nullptr, &ledger, c.state.step, &series),
+          &error)) {
     std::fprintf(stderr, "%s: %s does not match state.ckpt: %s/%s\n", who, o.dir.c_str(),
                  o.dir.c_str(), error.c_str());
     return 2;
@@ -598,7 +701,7 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  return execute_run(*sim, *protocol, log, stages, ledger, context);
+  return execute_run(*sim, *protocol, log, stages, ledger, series, context);
 }
 
 }  // namespace sulci

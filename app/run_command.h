@@ -25,6 +25,9 @@ struct RunOptions {
   std::int64_t frames_every =
       0;  ///< write DIR/frames/frame_NNNNNN.png every this many steps (0: none)
   FrameOptions frame;
+  /// Write DIR/vtu/state_NNNNNN.vtu every this many steps and list them in
+  /// DIR/series.pvd (0: none).
+  std::int64_t vtu_every = 0;
 };
 
 /// With `from`, the run starts at step 0 from the checkpoint's positions at
@@ -42,6 +45,8 @@ struct ResumeOptions {
   std::int64_t steps = -1;  ///< new run.steps (-1: keep the scenario's)
   /// Frames every this many steps (-1: as the run drew them, none if it drew none).
   std::int64_t frames_every = -1;
+  /// VTU files every this many steps (-1: as the run wrote them, none if it wrote none).
+  std::int64_t vtu_every = -1;
   int threads = 0;
   bool quiet = false;
 };

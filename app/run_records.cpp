@@ -8,6 +8,20 @@
 
 namespace sulci {
 
+FrameLedger::FrameLedger() : FrameLedger("frames", "frames", frame_index_of) {}
+
+FrameLedger::FrameLedger(std::string name, std::string folder,
+                         std::int64_t (*index_of)(const std::string&))
+    : name_(std::move(name)), folder_(std::move(folder)), index_of_(index_of) {}
+
+std::vector<std::int64_t> FrameLedger::indices(std::int64_t up_to_step) const {
+  const std::int64_t up_to = every_ > 0 ? up_to_step / every_ : -1;
+  std::vector<std::int64_t> out;
+  for (const auto& entry : frames_)
+    if (entry.first <= up_to) out.push_back(entry.first);
+  return out;
+}
+
 void FrameLedger::add(std::int64_t index, const std::string& png_bytes) {
   frames_[index] = digest_bytes(png_bytes);
 }
@@ -19,7 +33,7 @@ void FrameLedger::set_record(std::string text, std::int64_t every) {
 
 RecordDigest FrameLedger::digest(std::int64_t up_to_step) const {
   const std::int64_t up_to = every_ > 0 ? up_to_step / every_ : -1;
-  RecordDigest d{"frames", 0, digest_bytes(record_text_)};
+  RecordDigest d{name_, 0, digest_bytes(record_text_)};
   for (const auto& [index, file] : frames_) {
     if (index > up_to) break;
     d.digest = digest_number(file, digest_number(std::uint64_t(index), d.digest));
@@ -34,10 +48,10 @@ bool FrameLedger::load(const std::string& dir, std::string record_text, std::int
   frames_.clear();
   set_record(std::move(record_text), every);
   const std::int64_t up_to = every > 0 ? up_to_step / every : -1;
-  const std::string folder = dir + "/frames";
+  const std::string folder = dir + "/" + folder_;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    const std::int64_t index = frame_index_of(entry.path().filename().string());
+    const std::int64_t index = index_of_(entry.path().filename().string());
     if (index < 0 || index > up_to) continue;
     std::string bytes;
     if (!read_whole_file(entry.path().string(), &bytes)) {
@@ -54,10 +68,12 @@ bool FrameLedger::load(const std::string& dir, std::string record_text, std::int
 }
 
 std::vector<RecordDigest> run_records(const StepTable& energy, const StepTable* protocol,
-                                      const FrameLedger* frames, std::int64_t up_to_step) {
+                                      const FrameLedger* frames, std::int64_t up_to_step,
+                                      const FrameLedger* series) {
   std::vector<RecordDigest> out{{"energy.csv", energy.size(), energy.digest()}};
   if (protocol) out.push_back({"protocol.csv", protocol->size(), protocol->digest()});
   if (frames && !frames->empty()) out.push_back(frames->digest(up_to_step));
+  if (series && !series->empty()) out.push_back(series->digest(up_to_step));
   return out;
 }
 
@@ -68,14 +84,21 @@ bool same_run_records(const std::vector<RecordDigest>& stored,
       if (r.name == name) return &r;
     return static_cast<const RecordDigest*>(nullptr);
   };
-  const char* unit = "rows";
+  // The folders' records are named by the file that says how they were written.
+  const auto unit_of = [](const std::string& name) {
+    return name == "frames" ? "frames" : name == "vtu" ? "files" : "rows";
+  };
+  const auto file_of = [](const std::string& name) {
+    return name == "frames" ? std::string("frames/frames.json")
+           : name == "vtu"  ? std::string("vtu/series.json")
+                            : name;
+  };
   for (const RecordDigest& s : stored) {
-    unit = s.name == "frames" ? "frames" : "rows";
+    const char* unit = unit_of(s.name);
     const RecordDigest* f = find(found, s.name);
     if (!f) {
-      *error = (s.name == "frames" ? std::string("frames/frames.json") : s.name) +
-               " is missing: the checkpoint's run had written " + std::to_string(s.count) + " " +
-               unit;
+      *error = file_of(s.name) + " is missing: the checkpoint's run had written " +
+               std::to_string(s.count) + " " + unit;
       return false;
     }
     if (f->count != s.count) {

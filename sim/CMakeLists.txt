@@ -1,4 +1,5 @@
-# The physics library: Eigen and OpenMP only, never GL, GLFW or ImGui.
+# The physics library: Eigen and OpenMP only (and zlib for the VTU files),
+# never GL, GLFW or ImGui.
 add_library(sim STATIC
   scenario/scenario.cpp
   scenario/physical_units.cpp
@@ -49,4 +50,4 @@ if(SULCI_NATIVE_AVX512)
 endif()
 target_link_libraries(sim
   PUBLIC sulci_common Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE nlohmann_json::nlohmann_json sulci_warnings)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB sulci_warnings)

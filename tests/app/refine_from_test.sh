@@ -20,7 +20,7 @@ cat > src.json <<'JSON'
 JSON
 "$sulci" run src.json --out src --quiet
 check "the source run sulcified (contacts in its last row)" test "$(row last 11 src/energy.csv)" -gt 0
-"$sulci" export src/state.ckpt --vtu src.vtu 2>/dev/null
+"$sulci" export src/state.ckpt --vtu src.vtu --ascii 2>/dev/null
 
 # --- sulci run --from ---------------------------------------------------
 # (a) Another mesh is refused, naming both, before anything is written.
@@ -48,14 +48,14 @@ expect_error 2 "--from" "$sulci" resume src --from src/state.ckpt
 check "--from says where it starts" grep -q "starting from the positions of src/state.ckpt (its step 3000" start.log
 check "the first row is step 0 at time 0" test "$(row 1 1,2 start/energy.csv)" = "0,0"
 check "the first row's energy is the saved state's" test "$(row 1 5 start/energy.csv)" = "$(row last 5 src/energy.csv)"
-"$sulci" export start/state.ckpt --vtu start.vtu 2>/dev/null
+"$sulci" export start/state.ckpt --vtu start.vtu --ascii 2>/dev/null
 check "the step-0 checkpoint holds the saved positions" cmp -s <(points src.vtu) <(points start.vtu)
 check "from.txt names the saved state" grep -qx "$work/src/state.ckpt" <(head -1 start/from.txt)
 # Another stretch: the first stage sets it on the saved positions (no reset).
 "$sulci" run src.json --from src/state.ckpt --out stretched --quiet --set run.steps=0 \
   --set load.lambda_x=0.6 --set load.lambda_y=0.6
 check "the first stage's stretch is the scenario's" test "$(row 1 3,4 stretched/energy.csv)" = "0.59999999999999998,0.59999999999999998"
-"$sulci" export stretched/state.ckpt --vtu stretched.vtu 2>/dev/null
+"$sulci" export stretched/state.ckpt --vtu stretched.vtu --ascii 2>/dev/null
 check "and the positions stay the saved ones" cmp -s <(points src.vtu) <(points stretched.vtu)
 
 # (c) A --from run cut short and resumed (also from its step-0 checkpoint,
@@ -114,7 +114,7 @@ JSON
 "$sulci" run smooth.json --out smooth --quiet
 "$sulci" refine smooth/state.ckpt --out fine.ckpt 2> refine.log
 check "refine reports the new lattice" grep -q "32 x 32 x 9 nodes, a = 0.5 (factor 2), step 0 at lambda = (0.7, 0.7)" refine.log
-"$sulci" export fine.ckpt --vtu fine.vtu 2>/dev/null
+"$sulci" export fine.ckpt --vtu fine.vtu --ascii 2>/dev/null
 check "the refined state has 8 times the elements" grep -q 'NumberOfCells="40960"' fine.vtu
 check "and none inverted" awk '/Name="J"/ { on = 1; next } on && /<\/DataArray>/ { exit bad } on { for (i = 1; i <= NF; i++) if ($i <= 0) bad = 1 }' fine.vtu
 expect_error 2 "already exists" "$sulci" refine smooth/state.ckpt --out fine.ckpt
@@ -145,7 +145,7 @@ check "and its contacts" test "$(row 1 11 src3_run/energy.csv)" -gt 0
 "$sulci" run src.json --out hex --quiet --set mesh.kind=hex --set mesh.nx=12 --set mesh.ny=8 --set mesh.nz=3 \
   --set run.steps=50
 "$sulci" refine hex/state.ckpt --out hex3.ckpt --factor 3 2>/dev/null
-"$sulci" export hex3.ckpt --vtu hex3.vtu 2>/dev/null
+"$sulci" export hex3.ckpt --vtu hex3.vtu --ascii 2>/dev/null
 check "a hex state refined three times has 27 times the elements" grep -q 'NumberOfCells="31104"' hex3.vtu
 "$sulci" refine --help > refine_help.txt
 check "refine --help names the factors" grep -q "2, 3 or 4" refine_help.txt

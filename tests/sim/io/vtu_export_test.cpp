@@ -29,7 +29,7 @@ TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueSha
     s.mesh.kind = kind;
     s.load.lambda_y = 0.9;
     Simulation sim(s);
-    const std::string text = vtu_text(sim);
+    const std::string text = vtu_text(sim, VtuFormat::kAscii);
     const auto J = array_numbers(text, "Name=\"J\"");
     const auto W = array_numbers(text, "Name=\"energy_density\"");
     const auto stress = array_numbers(text, "Name=\"stress\"");
@@ -59,6 +59,35 @@ TEST(VtuExport, HomogeneousStateHasItsAnalyticJAndEnergyAndSeamCellsTheirTrueSha
         }
     }
   }
+}
+
+// The default file is binary: the header names the compressor, every array
+// points into the appended section in order, and the XML before it is the
+// ASCII file's apart from the data (the python reader in tests/tools reads
+// the numbers back; see the vtu_files_read_back test).
+TEST(VtuExport, BinaryFileIsAppendedCompressedDataWithOffsetsInOrder) {
+  Simulation sim(testing::small_layer(6, 6, 4, 0.7, 0.1));
+  const std::string binary = vtu_text(sim), ascii = vtu_text(sim, VtuFormat::kAscii);
+  EXPECT_EQ(binary.rfind(kVtuSignature, 0), 0u);
+  EXPECT_NE(binary.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  EXPECT_NE(binary.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_EQ(binary.find("format=\"ascii\""), std::string::npos);
+  const std::size_t data = binary.find("<AppendedData encoding=\"raw\">\n_");
+  ASSERT_NE(data, std::string::npos);
+  long long last = -1;
+  int arrays = 0;
+  for (std::size_t at = binary.find("offset=\""); at < data;
+       at = binary.find("offset=\"", at + 1)) {
+    const long long offset = std::stoll(binary.substr(at + 8));
+    EXPECT_GT(offset, last);
+    last = offset;
+    ++arrays;
+  }
+  EXPECT_EQ(arrays, 9)
+      << "positions, displacement, contact, J, W, stress and the three cell arrays";
+  EXPECT_LT(binary.size(), ascii.size());
+  const std::string tail = "\n</AppendedData>\n</VTKFile>\n";
+  EXPECT_EQ(binary.compare(binary.size() - tail.size(), tail.size(), tail), 0);
 }
 
 TEST(VtuExport, UnwritablePathIsReportedAndLeavesNothing) {
