@@ -17,6 +17,9 @@ void FrameOptionsCli::add_to(CLI::App* app) {
   app->add_flag("--tile", tile, "Draw the periodic cell 2 x 2");
   app->add_flag("--no-colorbar", no_color_bar, "Leave out the colour bar");
   app->add_flag("--no-caption", no_caption, "Leave out the step / lambda / energy caption");
+  app->add_flag("--no-sides", no_sides,
+                "Leave out the block's cut side faces and base (drawn by default, as in the "
+                "paper's Fig. 1)");
 }
 
 bool FrameOptionsCli::resolve(FrameOptions* out, std::string* error) const {
@@ -43,6 +46,7 @@ bool FrameOptionsCli::resolve(FrameOptions* out, std::string* error) const {
   o.settings.tile = tile;
   o.settings.color_bar = !no_color_bar;
   o.settings.caption = !no_caption;
+  o.settings.sides = !no_sides;
   *out = o;
   return true;
 }

@@ -14,7 +14,7 @@ namespace sulci {
 struct FrameOptionsCli {
   int width = 1280, height = 720;
   std::string view = "oblique", field = "stress", range;
-  bool tile = false, no_color_bar = false, no_caption = false;
+  bool tile = false, no_color_bar = false, no_caption = false, no_sides = false;
 
   /// Register the options on a (sub)command.
   void add_to(CLI::App* app);

@@ -19,6 +19,7 @@ std::string frame_record_json(const FrameRecord& r) {
   j["tile"] = o.settings.tile;
   j["color_bar"] = o.settings.color_bar;
   j["caption"] = o.settings.caption;
+  j["sides"] = o.settings.sides;
   j["frame_height"] = o.frame_height;
   return j.dump(2) + "\n";
 }
@@ -37,6 +38,9 @@ bool parse_frame_record(const std::string& text, FrameRecord* record, std::strin
     o.settings.tile = j.at("tile").get<bool>();
     o.settings.color_bar = j.at("color_bar").get<bool>();
     o.settings.caption = j.at("caption").get<bool>();
+    // Records written before the cut sides were drawn lack the key: their
+    // frames go on without them.
+    o.settings.sides = j.value("sides", false);
     o.frame_height = j.at("frame_height").get<double>();
     const bool sizes = o.width >= 1 && o.width <= 16384 && o.height >= 1 && o.height <= 16384;
     const bool range = o.settings.auto_range ||

@@ -14,8 +14,9 @@ RgbaImage FrameRenderer::render(const SurfaceSnapshot& snapshot) {
     const float tiles = options_.settings.tile ? 2.0f : 1.0f;
     framed_height_ =
         options_.frame_height >= 0.0 ? options_.frame_height : double(snapshot.mean_height);
-    camera_ = OrbitCamera::framing(options_.view, tiles * snapshot.box_x, tiles * snapshot.box_y,
-                                   float(framed_height_));
+    // With the cut sides the oblique view shows the whole block, base included.
+    camera_ = (options_.settings.sides ? OrbitCamera::framing_whole_block : OrbitCamera::framing)(
+        options_.view, tiles * snapshot.box_x, tiles * snapshot.box_y, float(framed_height_));
   }
   renderer_.draw(options_.settings, *camera_, options_.width, options_.height);
   RgbaImage image;

@@ -34,6 +34,15 @@ OrbitCamera OrbitCamera::framing(CameraPreset preset, float w, float d, float z)
   return c;
 }
 
+OrbitCamera OrbitCamera::framing_whole_block(CameraPreset preset, float w, float d, float z) {
+  OrbitCamera c = framing(preset, w, d, z);
+  if (preset == CameraPreset::kOblique) {
+    c.target.z() = 0.4f * z;
+    c.distance *= 1.3f;
+  }
+  return c;
+}
+
 Eigen::Vector3f OrbitCamera::eye() const {
   const float cy = std::cos(yaw_deg * kDeg), sy = std::sin(yaw_deg * kDeg);
   const float cp = std::cos(pitch_deg * kDeg), sp = std::sin(pitch_deg * kDeg);

@@ -25,6 +25,10 @@ struct OrbitCamera {
 
   /// Frame a box of lateral size (w, d) whose surface is at height z, from a preset.
   static OrbitCamera framing(CameraPreset preset, float w, float d, float z);
+  /// The same for a view that draws the block's cut sides: the oblique view
+  /// aims lower and stands farther back, so the base shows too (the top
+  /// view is framing's).
+  static OrbitCamera framing_whole_block(CameraPreset preset, float w, float d, float z);
 
   Eigen::Vector3f eye() const;
   Eigen::Matrix4f view() const;

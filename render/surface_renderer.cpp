@@ -83,20 +83,26 @@ constexpr float kBackground[3] = {0.13f, 0.14f, 0.17f};
 SurfaceRenderer::SurfaceRenderer(const GlApi& gl) : gl_(gl) {
   surface_program_ = link(gl, shaders::surface_vert, shaders::surface_frag, "surface");
   overlay_program_ = link(gl, shaders::overlay_vert, shaders::overlay_frag, "overlay");
-  gl.GenVertexArrays(1, &surface_vao_);
-  gl.GenBuffers(1, &surface_vbo_);
-  gl.GenBuffers(1, &surface_ibo_);
-  gl.BindVertexArray(surface_vao_);
-  gl.BindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
-  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_ibo_);
-  const GLsizei stride = 8 * sizeof(float);
-  const GLint sizes[4] = {3, 3, 1, 1};
-  const std::size_t offsets[4] = {0, 3, 6, 7};
-  for (GLuint k = 0; k < 4; ++k) {
-    gl.EnableVertexAttribArray(k);
-    gl.VertexAttribPointer(k, sizes[k], GL_FLOAT, GL_FALSE, stride,
-                           reinterpret_cast<const void*>(offsets[k] * sizeof(float)));
-  }
+  // The surface and the cut sides share one vertex layout: position,
+  // normal, field value, cavity shading.
+  const auto make_mesh_buffers = [&gl](GLuint* vao, GLuint* vbo, GLuint* ibo) {
+    gl.GenVertexArrays(1, vao);
+    gl.GenBuffers(1, vbo);
+    gl.GenBuffers(1, ibo);
+    gl.BindVertexArray(*vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, *vbo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, *ibo);
+    const GLsizei stride = 8 * sizeof(float);
+    const GLint sizes[4] = {3, 3, 1, 1};
+    const std::size_t offsets[4] = {0, 3, 6, 7};
+    for (GLuint k = 0; k < 4; ++k) {
+      gl.EnableVertexAttribArray(k);
+      gl.VertexAttribPointer(k, sizes[k], GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(offsets[k] * sizeof(float)));
+    }
+  };
+  make_mesh_buffers(&surface_vao_, &surface_vbo_, &surface_ibo_);
+  make_mesh_buffers(&side_vao_, &side_vbo_, &side_ibo_);
   gl.GenVertexArrays(1, &overlay_vao_);
   gl.GenBuffers(1, &overlay_vbo_);
   gl.BindVertexArray(overlay_vao_);
@@ -129,6 +135,9 @@ SurfaceRenderer::~SurfaceRenderer() {
   gl_.DeleteProgram(surface_program_);
   gl_.DeleteProgram(overlay_program_);
   gl_.DeleteVertexArrays(1, &surface_vao_);
+  gl_.DeleteVertexArrays(1, &side_vao_);
+  gl_.DeleteBuffers(1, &side_vbo_);
+  gl_.DeleteBuffers(1, &side_ibo_);
   gl_.DeleteVertexArrays(1, &overlay_vao_);
   gl_.DeleteBuffers(1, &surface_vbo_);
   gl_.DeleteBuffers(1, &surface_ibo_);
@@ -170,10 +179,32 @@ void SurfaceRenderer::set_surface(const SurfaceSnapshot& s) {
         std::clamp((s.mean_height - s.position[3 * g + 2]) / depth_scale, 0.0f, 1.0f);
     cavity_[g] = 1.0f - 0.55f * depth * depth * (3.0f - 2.0f * depth);
   }
+  // The cut sides: area-weighted normals within each face (no vertex is
+  // shared between faces, so the block keeps sharp edges).
+  const SideFaces& f = s.sides;
+  side_normal_.assign(3 * f.vertex_count(), 0.0f);
+  auto side_pos = [&](std::uint32_t v) { return Eigen::Vector3f(&f.position[3 * std::size_t(v)]); };
+  for (std::size_t t = 0; t + 2 < f.triangles.size(); t += 3) {
+    const std::uint32_t v0 = f.triangles[t], v1 = f.triangles[t + 1], v2 = f.triangles[t + 2];
+    const Eigen::Vector3f n = (side_pos(v1) - side_pos(v0)).cross(side_pos(v2) - side_pos(v0));
+    for (std::uint32_t v : {v0, v1, v2})
+      for (int k = 0; k < 3; ++k) side_normal_[3 * std::size_t(v) + std::size_t(k)] += n[k];
+  }
+  for (std::size_t v = 0; v < f.vertex_count(); ++v) {
+    Eigen::Map<Eigen::Vector3f> n(&side_normal_[3 * v]);
+    if (n.norm() > 0)
+      n.normalize();
+    else
+      n = Eigen::Vector3f(0, 0, 1);
+  }
   gl_.BindVertexArray(surface_vao_);
   gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, surface_ibo_);
   gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.triangles.size() * sizeof(std::uint32_t)),
                  s.triangles.data(), GL_STATIC_DRAW);
+  gl_.BindVertexArray(side_vao_);
+  gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, side_ibo_);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(f.triangles.size() * sizeof(std::uint32_t)),
+                 f.triangles.data(), GL_STATIC_DRAW);
   gl_.BindVertexArray(0);
   uploaded_field_ = -1;
 }
@@ -194,7 +225,27 @@ void SurfaceRenderer::upload_vertices(SurfaceField field) {
   gl_.BindBuffer(GL_ARRAY_BUFFER, surface_vbo_);
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
                  GL_DYNAMIC_DRAW);
+  upload_side_vertices(field);
   uploaded_field_ = int(field);
+}
+
+void SurfaceRenderer::upload_side_vertices(SurfaceField field) {
+  const SideFaces& f = snapshot_.sides;
+  const std::size_t nv = f.vertex_count();
+  std::vector<float> data(8 * nv);
+  const std::vector<float>& value = f.field[int(field)];
+  for (std::size_t v = 0; v < nv; ++v) {
+    float* d = &data[8 * v];
+    for (int k = 0; k < 3; ++k) {
+      d[k] = f.position[3 * v + std::size_t(k)];
+      d[3 + k] = side_normal_[3 * v + std::size_t(k)];
+    }
+    d[6] = v < value.size() ? value[v] : 0.0f;  // a field the volume lacks is drawn neutral
+    d[7] = 1.0f;                                // no cavity shading: the cut shows the depth
+  }
+  gl_.BindBuffer(GL_ARRAY_BUFFER, side_vbo_);
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_DYNAMIC_DRAW);
 }
 
 std::pair<float, float> SurfaceRenderer::data_range(SurfaceField field) const {
@@ -274,14 +325,24 @@ void SurfaceRenderer::draw(const RenderSettings& settings, const OrbitCamera& ca
     gl_.Uniform1i(gl_.GetUniformLocation(surface_program_, "u_colormap"), 0);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, colormap_texture_);
-    gl_.BindVertexArray(surface_vao_);
     const GLint offset = gl_.GetUniformLocation(surface_program_, "u_tile_offset");
+    const GLint neutral = gl_.GetUniformLocation(surface_program_, "u_neutral");
     const int tiles = settings.tile ? 2 : 1;
+    const SideFaces& sides = snapshot_.sides;
+    const bool draw_sides = settings.sides && !sides.empty();
+    // Tiled, each copy draws its own sides: those between copies lie inside
+    // the block and are hidden by its outer faces and top.
     for (int ty = 0; ty < tiles; ++ty)
       for (int tx = 0; tx < tiles; ++tx) {
         gl_.Uniform2f(offset, float(tx) * snapshot_.box_x, float(ty) * snapshot_.box_y);
+        gl_.Uniform1i(neutral, 0);
+        gl_.BindVertexArray(surface_vao_);
         gl_.DrawElements(GL_TRIANGLES, GLsizei(snapshot_.triangles.size()), GL_UNSIGNED_INT,
                          nullptr);
+        if (!draw_sides) continue;
+        gl_.Uniform1i(neutral, sides.field[int(settings.field)].empty() ? 1 : 0);
+        gl_.BindVertexArray(side_vao_);
+        gl_.DrawElements(GL_TRIANGLES, GLsizei(sides.triangles.size()), GL_UNSIGNED_INT, nullptr);
       }
   }
   draw_overlay(settings, width, height);

@@ -1,8 +1,9 @@
 #pragma once
 /// @file surface_renderer.h
 /// Draws a SurfaceSnapshot: the surface coloured by one field through the
-/// project's colormap, lit so that sulci read at a glance, optionally tiled
-/// 2 x 2 across the periodic box, with a colour bar and a caption. It draws
+/// project's colormap, lit so that sulci read at a glance, with the block's
+/// cut sides, optionally tiled 2 x 2 across the periodic box, with a colour
+/// bar and a caption. It draws
 /// into whatever framebuffer is bound (a GLFW window or an OSMesa buffer).
 
 #include <cstdint>
@@ -30,7 +31,11 @@ struct RenderSettings {
   bool tile = false;                       ///< draw the periodic cell 2 x 2
   bool color_bar = true;
   bool caption = true;  ///< step, stretch and U/U_ref in the top-left corner
-  int samples = 4;      ///< multisampling (0 or 1: none)
+  /// The block's cut side faces and base (SurfaceSnapshot::sides), as in the
+  /// paper's Fig. 1, so the depth of each sulcus shows in the cut. Coloured
+  /// by the same field where the volume defines it, neutral grey otherwise.
+  bool sides = true;
+  int samples = 4;  ///< multisampling (0 or 1: none)
 };
 
 class SurfaceRenderer {
@@ -58,16 +63,18 @@ class SurfaceRenderer {
 
  private:
   void upload_vertices(SurfaceField field);
+  void upload_side_vertices(SurfaceField field);
   /// Multisampled buffers of this size; false (and none kept) where they do not fit.
   bool ensure_msaa(int width, int height, int samples);
   void draw_overlay(const RenderSettings& settings, int width, int height);
 
   const GlApi& gl_;
   SurfaceSnapshot snapshot_;
-  std::vector<float> normal_, cavity_;
+  std::vector<float> normal_, cavity_, side_normal_;
   int uploaded_field_ = -1;
   GLuint surface_program_ = 0, overlay_program_ = 0;
   GLuint surface_vao_ = 0, surface_vbo_ = 0, surface_ibo_ = 0;
+  GLuint side_vao_ = 0, side_vbo_ = 0, side_ibo_ = 0;
   GLuint overlay_vao_ = 0, overlay_vbo_ = 0;
   GLuint colormap_texture_ = 0;
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;

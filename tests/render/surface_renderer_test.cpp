@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "common/atomic_file.h"
@@ -24,14 +25,17 @@
 namespace sulci {
 namespace {
 
+// block: frame the whole block (1), the surface (0), or as the settings say (-1).
 RgbaImage render(const SurfaceSnapshot& s, const RenderSettings& settings, CameraPreset view, int w,
-                 int h) {
+                 int h, int block = -1) {
   OffscreenContext context(w, h);
   SurfaceRenderer renderer(context.gl());
   renderer.set_surface(s);
-  const OrbitCamera cam =
-      OrbitCamera::framing(view, settings.tile ? 2 * s.box_x : s.box_x,
-                           settings.tile ? 2 * s.box_y : s.box_y, s.mean_height);
+  // As sulci render frames it: the whole block where the cut sides are drawn.
+  if (block < 0) block = settings.sides && !s.sides.empty();
+  const OrbitCamera cam = (block ? OrbitCamera::framing_whole_block : OrbitCamera::framing)(
+      view, settings.tile ? 2 * s.box_x : s.box_x, settings.tile ? 2 * s.box_y : s.box_y,
+      s.mean_height);
   renderer.draw(settings, cam, w, h);
   return {w, h, renderer.read_pixels(w, h)};
 }
@@ -173,9 +177,92 @@ TEST(GoldenImages, ShortSeededRun) {
   omp_set_num_threads(2);
   RenderSettings settings;
   settings.field = SurfaceField::kHeight;
+  settings.sides = false;  // this golden predates the cut sides (CutSides below has them)
   expect_matches_golden(
       render(make_surface_snapshot(sim), settings, CameraPreset::kOblique, 320, 240),
       "seeded_run_oblique", 16, 0.002);
+}
+
+// A layer with two grooves cut into it by a prescribed displacement (no
+// dynamics, so the golden does not move when the integrator changes): an
+// I-shaped groove along y at x = 0.35 L, which crosses the faces y = 0 and
+// y = L, and one along x at y = 0.6 L, which crosses x = 0 and x = L. Each
+// narrows and deepens towards the surface like a sulcus.
+Simulation& grooved_layer(MeshKind kind) {
+  static std::unique_ptr<Simulation> cached[2];
+  std::unique_ptr<Simulation>& sim = cached[kind == MeshKind::kHex ? 1 : 0];
+  if (sim) return *sim;
+  Scenario sc;
+  sc.mesh.kind = kind;
+  sc.mesh.nx = kind == MeshKind::kHex ? 30 : 28;
+  sc.mesh.ny = 28;
+  sc.mesh.nz = 9;
+  sc.load.lambda_x = sc.load.lambda_y = 0.6;
+  sc.perturbation.amplitude = 0.0;
+  sim = std::make_unique<Simulation>(sc);
+  DynamicState st = sim->state();
+  const TetMesh& m = sim->mesh();
+  double top = 0;
+  for (std::size_t n = 0; n < st.x.size() / 3; ++n) top = std::max(top, st.x[3 * n + 2]);
+  const double w = 1.2, depth = 0.45 * top;
+  for (std::size_t n = 0; n < st.x.size() / 3; ++n) {
+    double* p = &st.x[3 * n];
+    const double up = (p[2] / top) * (p[2] / top);
+    const double gx = p[0] - 0.35 * m.box_x, gy = p[1] - 0.6 * m.box_y;
+    const double bx = std::exp(-gx * gx / (w * w)), by = std::exp(-gy * gy / (w * w));
+    p[2] -= depth * up * std::max(bx, by);
+    p[0] -= 0.6 * gx * bx * up;  // the walls close in towards the cusp
+    p[1] -= 0.6 * gy * by * up;
+  }
+  sim->restore(st);
+  return *sim;
+}
+
+TEST(GoldenImages, CutSidesShowTheDepthOfEachGroove) {
+  omp_set_num_threads(1);
+  const SurfaceSnapshot rect = make_surface_snapshot(grooved_layer(MeshKind::kRect));
+  const SurfaceSnapshot hex = make_surface_snapshot(grooved_layer(MeshKind::kHex));
+  omp_set_num_threads(2);
+  RenderSettings settings;
+  settings.caption = settings.color_bar = false;
+  settings.auto_range = false;
+  settings.range_lo = 0.0f;
+  settings.range_hi = 16.0f;
+  expect_matches_golden(render(rect, settings, CameraPreset::kOblique, 320, 240),
+                        "cut_sides_oblique_stress", 16, 0.002);
+  settings.field = SurfaceField::kHeight;
+  settings.range_lo = -8.0f;
+  settings.range_hi = 0.5f;
+  expect_matches_golden(render(hex, settings, CameraPreset::kOblique, 320, 240),
+                        "cut_sides_oblique_height_hex", 16, 0.002);
+  settings.field = SurfaceField::kContact;
+  settings.auto_range = true;
+  settings.tile = true;
+  expect_matches_golden(render(rect, settings, CameraPreset::kOblique, 320, 240),
+                        "cut_sides_oblique_contact_tiled", 16, 0.002);
+}
+
+// With the sides on, the cut shows below the surface's front edge; off, the
+// background does; and the top view, which looks down on the block, is the
+// same either way.
+TEST(CutSides, AreDrawnOnlyWhenAskedAndHiddenFromAbove) {
+  omp_set_num_threads(1);
+  const SurfaceSnapshot s = make_surface_snapshot(grooved_layer(MeshKind::kRect));
+  omp_set_num_threads(2);
+  RenderSettings settings;
+  settings.caption = settings.color_bar = false;
+  settings.field = SurfaceField::kHeight;  // the sides run to the top of the colormap's range
+  settings.auto_range = false;
+  settings.range_lo = -12.0f;
+  settings.range_hi = 0.5f;
+  const RgbaImage with = render(s, settings, CameraPreset::kOblique, 160, 120, 1);
+  settings.sides = false;
+  const RgbaImage without = render(s, settings, CameraPreset::kOblique, 160, 120, 1);
+  EXPECT_GT(compare(with, without, 16).fraction_over, 0.05) << "the sides cover part of the view";
+  const RgbaImage top_without = render(s, settings, CameraPreset::kTop, 120, 120);
+  settings.sides = true;
+  const RgbaImage top_with = render(s, settings, CameraPreset::kTop, 120, 120);
+  EXPECT_LT(compare(top_with, top_without, 16).fraction_over, 0.01);
 }
 
 }  // namespace
