@@ -12,6 +12,8 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev
           libglfw3-dev libimgui-dev xvfb xauth parallel clang-format zlib1g-dev ffmpeg python3)
+# VTK's own reader checks the ParaView files in the tests.
+[ "${1:-}" = test ] && PACKAGES+=(python3-vtk9)
 [ "${1:-}" = check ] && PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)
 [ "${1:-}" = report ] && PACKAGES+=(gnuplot-nox)
 
@@ -69,7 +71,7 @@ else
   # The unit tests. The three long physics runs repeat code the quick tests
   # cover and the end-to-end scripts drive whole runs: under the sanitizers
   # they take minutes each.
-  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|HysteresisCycle|MoldedPattern|SulcifiedLayer|PaperBounds|cli_end_to_end|kill_and_resume|sweep_end_to_end|refine_from_end_to_end|gui_smoke|vtu_files_read_back|movie_end_to_end"
+  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|HysteresisCycle|MoldedPattern|SulcifiedLayer|PaperBounds|cli_end_to_end|kill_and_resume|sweep_end_to_end|refine_from_end_to_end|gui_smoke|vtu_files_read_back|vtu_files_read_by_vtk|movie_end_to_end"
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j "$jobs"
   ctest --preset tsan

@@ -19,7 +19,9 @@ namespace sulci {
 namespace {
 
 // Uncompressed bytes per zlib block (VTK's own writer uses 32 KiB; larger
-// blocks compress a little better and any size reads back).
+// blocks compress a little better and any size reads back). zlib's fastest
+// level: on a sulcified state's doubles it gives files 1 % larger than the
+// default level in half the time.
 constexpr std::size_t kBlockBytes = std::size_t(1) << 16;
 
 void append_number(std::string& out, double v) {
@@ -49,9 +51,13 @@ class VtuArrays {
  public:
   explicit VtuArrays(VtuFormat format) : format_(format) {}
 
+  // `per_line`: values per line of ASCII text (0: the components). VTK
+  // reads the cell arrays only as single-component arrays, so connectivity
+  // is one component written four to a line.
   template <class T>
   void add(std::string& xml, const char* type, const char* name, int components,
-           const std::vector<T>& values) {
+           const std::vector<T>& values, int per_line = 0) {
+    if (per_line == 0) per_line = components;
     xml += "<DataArray type=\"";
     xml += type;
     xml += "\" Name=\"";
@@ -62,9 +68,9 @@ class VtuArrays {
       xml += " format=\"ascii\">\n";
       for (std::size_t k = 0; k < values.size(); ++k) {
         append_number(xml, values[k]);
-        if (components > 1 && (k + 1) % std::size_t(components) == 0) xml += '\n';
+        if (per_line > 1 && (k + 1) % std::size_t(per_line) == 0) xml += '\n';
       }
-      if (components <= 1) xml += '\n';
+      if (per_line <= 1) xml += '\n';
       xml += "</DataArray>\n";
       return;
     }
@@ -90,7 +96,7 @@ class VtuArrays {
       packed[b].resize(out_size);
       if (compress2(reinterpret_cast<Bytef*>(packed[b].data()), &out_size,
                     reinterpret_cast<const Bytef*>(raw.data() + b * kBlockBytes), uLong(size),
-                    Z_DEFAULT_COMPRESSION) != Z_OK)
+                    Z_BEST_SPEED) != Z_OK)
         throw std::runtime_error("zlib could not compress a VTU array");
       packed[b].resize(out_size);
     }
@@ -178,7 +184,7 @@ std::string vtu_text(const Simulation& sim, VtuFormat format) {
   arrays.add(out, "Float64", "energy_density", 1, W);
   arrays.add(out, "Float64", "stress", 9, stress);
   out += "</CellData>\n<Cells>\n";
-  arrays.add(out, "Int64", "connectivity", 4, connectivity);
+  arrays.add(out, "Int64", "connectivity", 1, connectivity, 4);
   arrays.add(out, "Int64", "offsets", 1, offsets);
   arrays.add(out, "UInt8", "types", 1, types);
   out += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";

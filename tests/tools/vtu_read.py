@@ -149,6 +149,10 @@ def check_grid(path, grid):
         raise VtuError("%s: %d position values for %d points" % (path, len(positions), grid["points"]))
     if not all(math.isfinite(v) for v in positions):
         raise VtuError(path + ": a position is not finite")
+    for name in ("connectivity", "offsets", "types"):
+        # VTK's reader refuses cell arrays of more than one component.
+        if arrays[name][1] != 1:
+            raise VtuError("%s: %s has %d components; VTK reads only 1" % (path, name, arrays[name][1]))
     offsets, types, conn = arrays["offsets"][0], arrays["types"][0], arrays["connectivity"][0]
     if len(offsets) != grid["cells"] or len(types) != grid["cells"]:
         raise VtuError(path + ": offsets or types do not hold one value per cell")
