@@ -19,7 +19,9 @@ int export_command(const std::string& checkpoint, const std::string& vtu_path, V
     write_vtu(vtu_path, sim, format);
     std::fprintf(stderr, "sulci export: wrote %s (%zu tetrahedra, %s)\n", vtu_path.c_str(),
                  sim.mesh().tets.size(),
-                 format == VtuFormat::kAscii ? "ASCII" : "binary, zlib-compressed");
+                 format == VtuFormat::kAscii           ? "ASCII"
+                 : format == VtuFormat::kBinaryFloat32 ? "binary, zlib-compressed, Float32"
+                                                       : "binary, zlib-compressed");
     return 0;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "sulci export: %s\n", e.what());

@@ -84,6 +84,8 @@ int main(int argc, char** argv) {
                    "Also write DIR/vtu/state_NNNNNN.vtu every N steps (binary VTU) and the "
                    "collection DIR/series.pvd that lists them, so ParaView plays the run")
       ->check(sulci::decimal_integer());
+  run_cmd->add_flag("--vtu-float32", run.vtu_float32,
+                    "Those files' real arrays in single precision (about half the size)");
   run_cmd->footer("Scenario keys (JSON sections and --set names):\n" + sulci::scenario_key_help());
 
   sulci::ResumeOptions resume;
@@ -130,9 +132,11 @@ int main(int argc, char** argv) {
       "export", "Write a saved state (state.ckpt) as a VTK .vtu file for ParaView");
   export_cmd->add_option("state", export_ckpt, "Checkpoint written by sulci run")->required();
   export_cmd->add_option("--vtu", export_vtu, "VTU file to write")->required();
-  bool export_ascii = false;
+  bool export_ascii = false, export_float32 = false;
   export_cmd->add_flag("--ascii", export_ascii,
                        "Write every number as text (default: zlib-compressed binary arrays)");
+  export_cmd->add_flag("--float32", export_float32,
+                       "Round the real arrays to single precision (binary; about half the size)");
 
   sulci::RefineOptions refine;
   CLI::App* refine_cmd = app.add_subcommand(
@@ -259,10 +263,16 @@ int main(int argc, char** argv) {
     }
     if (movie_cmd->parsed()) return sulci::movie_command(movie_dir, movie_out, fps);
     if (sweep_cmd->parsed()) return sulci::sweep_command(sweep);
-    if (export_cmd->parsed())
-      return sulci::export_command(
-          export_ckpt, export_vtu,
-          export_ascii ? sulci::VtuFormat::kAscii : sulci::VtuFormat::kBinary);
+    if (export_cmd->parsed()) {
+      if (export_ascii && export_float32) {
+        std::fprintf(stderr, "sulci export: --ascii and --float32 exclude each other\n");
+        return 2;
+      }
+      return sulci::export_command(export_ckpt, export_vtu,
+                                   export_ascii     ? sulci::VtuFormat::kAscii
+                                   : export_float32 ? sulci::VtuFormat::kBinaryFloat32
+                                                    : sulci::VtuFormat::kBinary);
+    }
     if (refine_cmd->parsed()) return sulci::refine_command(refine);
     if (analyse_cmd->parsed()) {
       // -1 holds "not given" (mid-box), never a value to give.

@@ -103,22 +103,30 @@ struct RunContext {
   std::int64_t frames_every = 0;
   FrameOptions frame;
   std::int64_t vtu_every = 0;
+  bool vtu_float32 = false;
 };
 
 // vtu/series.json: how the run writes its time series, so resume goes on alike.
-std::string series_record_json(std::int64_t every) {
-  return "{\n  \"every\": " + std::to_string(every) + ",\n  \"format\": \"binary\"\n}\n";
+std::string series_record_json(std::int64_t every, bool float32) {
+  return "{\n  \"every\": " + std::to_string(every) + ",\n  \"format\": \"" +
+         (float32 ? "binary-float32" : "binary") + "\"\n}\n";
 }
 
-// Its "every"; 0 if the text is not a record this program writes.
-std::int64_t parse_series_record(const std::string& text) {
+// Its "every" and precision; every = 0 if the text is not a record this
+// program writes.
+std::int64_t parse_series_record(const std::string& text, bool* float32) {
   const std::string head = "{\n  \"every\": ";
   if (text.compare(0, head.size(), head) != 0) return 0;
   std::int64_t every = 0;
   std::size_t k = head.size();
   for (; k < text.size() && k < head.size() + 13 && text[k] >= '0' && text[k] <= '9'; ++k)
     every = every * 10 + (text[k] - '0');
-  return every > 0 && text == series_record_json(every) ? every : 0;
+  for (const bool single : {false, true})
+    if (every > 0 && text == series_record_json(every, single)) {
+      *float32 = single;
+      return every;
+    }
+  return 0;
 }
 
 // series.pvd: a VTK collection of the time series' files up to a step, each
@@ -206,11 +214,12 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     const std::string path = c.out_dir + "/vtu/" + vtu_file_name(index);
     try {
       sim.evaluate_forces();  // the self-contact flags of this state
-      const std::string bytes = vtu_text(sim);
+      const std::string bytes =
+          vtu_text(sim, c.vtu_float32 ? VtuFormat::kBinaryFloat32 : VtuFormat::kBinary);
       check_replaceable(path, kVtuSignature, "a VTK file");
       write_file_atomically(path, bytes);
       series.add(index, bytes);
-      series.set_record(series_record_json(c.vtu_every), c.vtu_every);
+      series.set_record(series_record_json(c.vtu_every, c.vtu_float32), c.vtu_every);
       write_file_atomically(c.out_dir + "/vtu/series.json", series.record_text());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
@@ -488,8 +497,9 @@ int run_command(const RunOptions& o) {
   StepTable stages(ProtocolRunner::csv_header());
   log.add(measure_state(*sim));
   FrameLedger ledger, series("vtu", "vtu", vtu_index_of);
-  return execute_run(*sim, *protocol, log, stages, ledger, series,
-                     {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame, o.vtu_every});
+  return execute_run(
+      *sim, *protocol, log, stages, ledger, series,
+      {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame, o.vtu_every, o.vtu_float32});
 }
 
 int resume_command(const ResumeOptions& o) {
@@ -636,7 +646,7 @@ int resume_command(const ResumeOptions& o) {
                  static_cast<long long>(c.scenario.run.steps));
   // Frames go on as the run drew them, or stop with --frames 0; a run that
   // drew none may start with --frames N.
-  RunContext context{who, o.dir, o.quiet, 0, {}, 0};
+  RunContext context{who, o.dir, o.quiet, 0, {}, 0, false};
   FrameLedger ledger, series("vtu", "vtu", vtu_index_of);
   std::string record_text;
   if (read_whole_file(o.dir + "/frames/frames.json", &record_text)) {
@@ -662,7 +672,7 @@ int resume_command(const ResumeOptions& o) {
   // The VTU time series likewise.
   std::string series_text;
   if (read_whole_file(o.dir + "/vtu/series.json", &series_text)) {
-    const std::int64_t series_every = parse_series_record(series_text);
+    const std::int64_t series_every = parse_series_record(series_text, &context.vtu_float32);
     error = "is not a record of a VTU time series";
     if (series_every == 0 || !series.load(o.dir, series_text, series_every, c.state.step, &error)) {
       std::fprintf(stderr, "%s: %s/vtu/series.json %s\n", who, o.dir.c_str(), error.c_str());

@@ -28,6 +28,7 @@ struct RunOptions {
   /// Write DIR/vtu/state_NNNNNN.vtu every this many steps and list them in
   /// DIR/series.pvd (0: none).
   std::int64_t vtu_every = 0;
+  bool vtu_float32 = false;  ///< those files' real arrays in single precision
 };
 
 /// With `from`, the run starts at step 0 from the checkpoint's positions at

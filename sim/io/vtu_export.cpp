@@ -166,7 +166,7 @@ std::string vtu_text(const Simulation& sim, VtuFormat format) {
   for (std::size_t t = 0; t < nc; ++t) offsets[t] = std::int64_t(4 * (t + 1));
   const std::vector<std::uint8_t> types(nc, 10);  // VTK_TETRA
 
-  const bool binary = format == VtuFormat::kBinary;
+  const bool binary = format != VtuFormat::kAscii;
   std::string out = kVtuSignature;
   out += binary ? " type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
                   "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
@@ -174,15 +174,24 @@ std::string vtu_text(const Simulation& sim, VtuFormat format) {
   out += "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(np) +
          "\" NumberOfCells=\"" + std::to_string(nc) + "\">\n";
   VtuArrays arrays(format);
+  // The real arrays in the precision asked for.
+  auto add_real = [&](const char* name, int components, const std::vector<double>& values) {
+    if (format != VtuFormat::kBinaryFloat32) {
+      arrays.add(out, "Float64", name, components, values);
+      return;
+    }
+    const std::vector<float> rounded(values.begin(), values.end());
+    arrays.add(out, "Float32", name, components, rounded);
+  };
   out += "<Points>\n";
-  arrays.add(out, "Float64", "positions", 3, positions);
+  add_real("positions", 3, positions);
   out += "</Points>\n<PointData Scalars=\"contact\" Vectors=\"displacement\">\n";
-  arrays.add(out, "Float64", "displacement", 3, displacement);
+  add_real("displacement", 3, displacement);
   arrays.add(out, "UInt8", "contact", 1, contact_flag);
   out += "</PointData>\n<CellData Scalars=\"J\">\n";
-  arrays.add(out, "Float64", "J", 1, J);
-  arrays.add(out, "Float64", "energy_density", 1, W);
-  arrays.add(out, "Float64", "stress", 9, stress);
+  add_real("J", 1, J);
+  add_real("energy_density", 1, W);
+  add_real("stress", 9, stress);
   out += "</CellData>\n<Cells>\n";
   arrays.add(out, "Int64", "connectivity", 1, connectivity, 4);
   arrays.add(out, "Int64", "offsets", 1, offsets);

@@ -19,8 +19,9 @@ class Simulation;
 
 /// How a .vtu file stores its arrays.
 enum class VtuFormat {
-  kBinary,  ///< appended raw data, zlib-compressed (the default)
-  kAscii,   ///< every number as text inside its DataArray
+  kBinary,         ///< appended raw data, zlib-compressed, doubles (the default)
+  kBinaryFloat32,  ///< the same with the real numbers rounded to Float32 (half the size)
+  kAscii,          ///< every number as text inside its DataArray
 };
 
 /// The .vtu file's bytes for the simulation's current state.

@@ -27,6 +27,13 @@ check "the reader finds the same grid in both (counts, indices in range, every v
 check "the binary file is smaller than the ASCII one" \
   test "$(stat -c %s binary.vtu)" -lt "$(stat -c %s ascii.vtu)"
 check "a mesh of 12 x 12 x 4 nodes has 5 x 12 x 12 x 3 tetrahedra" grep -qa 'NumberOfCells="2160"' binary.vtu
+# Single precision: the same grid to Float32's digits, in a smaller file.
+"$sulci" export run/state.ckpt --vtu single.vtu --float32 2>/dev/null
+check "--float32 writes Float32 arrays" grep -qa 'type="Float32" Name="stress"' single.vtu
+check "holding the same numbers to 2e-7" python3 "$reader" compare single.vtu ascii.vtu 2e-7
+check "but not to the doubles' 1e-8" bash -c "! python3 '$reader' compare single.vtu ascii.vtu >/dev/null 2>&1"
+check "in a smaller file than the doubles'" test "$(stat -c %s single.vtu)" -lt "$(stat -c %s binary.vtu)"
+expect_error 2 "exclude each other" "$sulci" export run/state.ckpt --vtu x.vtu --ascii --float32
 # A file cut short, or a block damaged, is found by the reader.
 head -c 20000 binary.vtu > cut.vtu
 check "the reader refuses a cut file" bash -c "! python3 '$reader' check cut.vtu 2>/dev/null"
@@ -43,6 +50,14 @@ check "the pvd's last entry is step 120" grep -q 'timestep="120" group="" part="
 "$sulci" export series/state.ckpt --vtu final.vtu --ascii 2>/dev/null
 check "the last file holds the run's final state (the ASCII export of its checkpoint)" \
   python3 "$reader" compare series/vtu/state_000006.vtu final.vtu
+
+# A series in single precision, resumed in single precision.
+"$sulci" run small.json --out single_full --quiet --vtu-every 40 --vtu-float32
+"$sulci" run small.json --out single_part --quiet --vtu-every 40 --vtu-float32 --set run.steps=50
+"$sulci" resume single_part --steps 120 --quiet
+check "a Float32 series records its precision" grep -q '"binary-float32"' single_part/vtu/series.json
+check "and resume goes on in it" diff -r single_full/vtu single_part/vtu
+check "its files hold Float32 arrays" grep -qa 'type="Float32" Name="J"' single_part/vtu/state_000003.vtu
 
 # A run cut short and resumed ends with the same files and collection.
 "$sulci" run small.json --out part --quiet --vtu-every 20 --set run.steps=50

@@ -5,7 +5,9 @@ It parses .vtu files the way VTK documents them, not the way Sulci writes
 them: ASCII arrays, or raw appended data with or without the zlib
 compressor and with UInt32 or UInt64 headers. Used by ctest:
 
-  vtu_read.py compare BINARY.vtu ASCII.vtu   the two files hold one grid
+  vtu_read.py compare BINARY.vtu ASCII.vtu [TOLERANCE]
+                                             the two files hold one grid (to a
+                                             relative TOLERANCE, default 1e-8)
   vtu_read.py check FILE.vtu                 a well-formed tetrahedral grid
   vtu_read.py series RUN/FILE.pvd [COUNT]    a collection whose files all read
 
@@ -173,7 +175,7 @@ def check_grid(path, grid):
             raise VtuError("%s: %s does not hold one value per point" % (path, name))
 
 
-def compare(binary_path, ascii_path):
+def compare(binary_path, ascii_path, tolerance=1e-8):
     b, a = read_vtu(binary_path), read_vtu(ascii_path)
     check_grid(binary_path, b)
     check_grid(ascii_path, a)
@@ -191,8 +193,8 @@ def compare(binary_path, ascii_path):
         if comps != other_comps or len(values) != len(other):
             raise VtuError(name + ": shapes differ")
         for k, (x, y) in enumerate(zip(values, other)):
-            # ASCII holds 9 significant digits.
-            if abs(x - y) > 1e-8 * max(1.0, abs(x), abs(y)):
+            # ASCII holds 9 significant digits (Float32 about 7).
+            if abs(x - y) > tolerance * max(1.0, abs(x), abs(y)):
                 raise VtuError("%s[%d]: binary %r, ASCII %r" % (name, k, x, y))
         compared += len(values)
     print("vtu_read: %s and %s hold the same %d points and %d cells (%d values compared)"
@@ -223,8 +225,8 @@ def series(pvd_path, want_count=None):
 
 def main(argv):
     try:
-        if len(argv) == 4 and argv[1] == "compare":
-            compare(argv[2], argv[3])
+        if len(argv) in (4, 5) and argv[1] == "compare":
+            compare(argv[2], argv[3], float(argv[4]) if len(argv) == 5 else 1e-8)
         elif len(argv) == 3 and argv[1] == "check":
             grid = read_vtu(argv[2])
             check_grid(argv[2], grid)
