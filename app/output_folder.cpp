@@ -66,16 +66,46 @@ FolderContents run_folder_contents() {
           true};
 }
 
-void remove_stale_temporaries(const std::string& dir, const FolderContents& contents) {
+namespace {
+
+// The file NAME a temporary NAME.tmp.PID stands for; empty for any other name.
+std::string temporary_target(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0 || at + 5 == name.size() ||
+      name.find_first_not_of("0123456789", at + 5) != std::string::npos)
+    return "";
+  return name.substr(0, at);
+}
+
+// Remove, in `folder`, the temporaries of the files `ours` names.
+template <class Ours>
+void remove_temporaries_in(const fs::path& folder, Ours ours) {
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    for (const std::string& f : contents.files)
-      if (name.size() > f.size() + 5 && name.compare(0, f.size() + 5, f + ".tmp.") == 0 &&
-          name.find_first_not_of("0123456789", f.size() + 5) == std::string::npos &&
-          entry.is_regular_file(ec))
-        fs::remove(entry.path(), ec);
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string target = temporary_target(entry.path().filename().string());
+    if (!target.empty() && ours(target) && entry.is_regular_file(ec)) fs::remove(entry.path(), ec);
   }
+}
+
+}  // namespace
+
+void remove_stale_temporaries(const std::string& dir, const FolderContents& contents) {
+  remove_temporaries_in(dir, [&](const std::string& target) {
+    for (const std::string& f : contents.files)
+      if (target == f) return true;
+    return false;
+  });
+  // The frames' and the time series' own folders, never through a link.
+  std::error_code ec;
+  const fs::path frames = fs::path(dir) / "frames", vtu = fs::path(dir) / "vtu";
+  if (contents.frames && fs::is_directory(fs::symlink_status(frames, ec)))
+    remove_temporaries_in(frames, [](const std::string& target) {
+      return frame_index_of(target) >= 0 || target == "frames.json";
+    });
+  if (contents.vtu && fs::is_directory(fs::symlink_status(vtu, ec)))
+    remove_temporaries_in(vtu, [](const std::string& target) {
+      return vtu_index_of(target) >= 0 || target == "series.json";
+    });
 }
 
 namespace {

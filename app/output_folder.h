@@ -47,7 +47,7 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
 void hold_output_folder(const std::string& dir);
 
 /// Remove the temporaries (NAME.tmp.PID) of `contents`' files that a killed
-/// run left in `dir`.
+/// run left in `dir`, and in its frames/ and vtu/ folders.
 void remove_stale_temporaries(const std::string& dir, const FolderContents& contents);
 
 }  // namespace sulci

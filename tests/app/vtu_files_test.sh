@@ -83,10 +83,15 @@ check "resume --vtu-every 0 writes no more files" test ! -e edited/vtu/state_000
 check "and its collection still lists the three" python3 "$reader" series edited/series.pvd 3
 
 # --force removes exactly the run's files: the series and its collection, not a stranger's file.
-touch series/vtu/notes.txt
+touch series/vtu/notes.txt series/vtu/state_000002.vtu.tmp.12345 series/vtu/notes.txt.tmp.1
 "$sulci" run small.json --out series --quiet --force --set run.steps=20  # no series this time
 check "--force removed the old series" test ! -e series/vtu/state_000001.vtu -a ! -e series/series.pvd
-check "and left a file the run did not write" test -e series/vtu/notes.txt
+check "and left a file the run did not write" test -e series/vtu/notes.txt -a -e series/vtu/notes.txt.tmp.1
+check "a killed write's temporary of the series went too" test ! -e series/vtu/state_000002.vtu.tmp.12345
+# Resume clears such a temporary as well.
+rm -rf edited && cp -r part_at_50 edited && touch edited/vtu/state_000004.vtu.tmp.999
+"$sulci" resume edited --steps 60 --quiet
+check "resume removes a temporary a killed run left in vtu/" test ! -e edited/vtu/state_000004.vtu.tmp.999
 expect_error 2 "allowed 0 (none) to 1e12" "$sulci" run small.json --out bad --vtu-every -3
 mkdir -p elsewhere linked && touch linked/energy.csv && ln -s ../elsewhere linked/vtu
 expect_error 2 "vtu\" is a symbolic link" "$sulci" run small.json --out linked --force --vtu-every 10
