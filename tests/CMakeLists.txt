@@ -49,6 +49,7 @@ add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/swee
 add_test(NAME vtu_files_read_back COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtu_files_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME vtu_files_read_by_vtk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtk_reader_test.sh $<TARGET_FILE:sulci>)
 set_tests_properties(vtu_files_read_by_vtk PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cut_sides_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cut_sides_test.sh $<TARGET_FILE:sulci>)
 add_test(NAME movie_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/movie_test.sh $<TARGET_FILE:sulci>)
 set_tests_properties(movie_end_to_end PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)
