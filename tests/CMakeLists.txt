@@ -18,6 +18,7 @@ add_executable(sim_tests
   sim/dynamics/newton_minimizer_test.cpp
   sim/analysis/sulcus_analysis_test.cpp
   sim/analysis/surface_analysis_test.cpp
+  sim/analysis/surface_snapshot_builder_test.cpp
   sim/protocol/sweep_spec_test.cpp
   sim/mesh/tet_mesh_test.cpp
   sim/mesh/state_refinement_test.cpp
@@ -59,6 +60,12 @@ target_link_libraries(png_probe PRIVATE sulci_common sulci_warnings)
 add_test(NAME gui_smoke_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/gui_smoke_test.sh $<TARGET_FILE:sulci> $<TARGET_FILE:png_probe>)
 add_test(NAME kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_test.sh $<TARGET_FILE:sulci> 20)
 add_test(NAME sweep_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME vtu_files_read_back COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtu_files_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME vtu_files_read_by_vtk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/vtk_reader_test.sh $<TARGET_FILE:sulci>)
+set_tests_properties(vtu_files_read_by_vtk PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cut_sides_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/cut_sides_test.sh $<TARGET_FILE:sulci>)
+add_test(NAME movie_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/movie_test.sh $<TARGET_FILE:sulci>)
+set_tests_properties(movie_end_to_end PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)
 
 # The module map and the format, checked on the tree itself.
