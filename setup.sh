@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
           libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev libgl-dev libstb-dev
-          libglfw3-dev libimgui-dev xvfb xauth parallel clang-format zlib1g-dev ffmpeg python3)
+          libglfw3-dev libimgui-dev xvfb xauth parallel clang-format zlib1g-dev ffmpeg python3
+          fonts-dejavu-core)
 # VTK's own reader checks the ParaView files in the tests.
 [ "${1:-}" = test ] && PACKAGES+=(python3-vtk9)
 [ "${1:-}" = check ] && PACKAGES+=(clang libclang-rt-14-dev libomp-14-dev)

@@ -305,6 +305,10 @@ void draw_display(GuiState& g) {
   tip("4x multisampling: nicer edges, but software OpenGL drops below 30 frames per second");
   bool reframe = ImGui::Checkbox("tile 2 x 2", &s.tile);
   tip("Draw the periodic cell four times so the pattern reads as continuous");
+  ImGui::SameLine();
+  reframe |= ImGui::Checkbox("cut sides", &s.sides);
+  tip("Draw the block's four cut side faces and its base, as in the paper's Fig. 1, so the "
+      "depth of each sulcus shows in the cut");
   if (ImGui::Button("Oblique view")) {
     g.preset = CameraPreset::kOblique;
     reframe = true;

@@ -296,7 +296,9 @@ check "and a checkpoint" test -s piped/state.ckpt
 # checkpoint, it resumes to the uninterrupted run's files.
 "$sulci" run small.json --out early --quiet --set output.checkpoint_every=0 --set output.checkpoint_seconds=0 &
 early=$!
-sleep 0.3
+# Killed as soon as the starting checkpoint is there (a loaded machine may
+# take seconds to get that far; without it the check below fails).
+for _ in $(seq 300); do [ -s early/state.ckpt ] && break; sleep 0.1; done
 kill -KILL $early 2>/dev/null
 wait $early 2>/dev/null
 check "a run killed before its first periodic checkpoint has a checkpoint" test -s early/state.ckpt
