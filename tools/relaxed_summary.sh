@@ -99,6 +99,17 @@ GP
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   printf "%s" "$rows" | sort -t'|' -k2,2n
   echo
+  # Whether the two finest resolutions agree (the issue's 0.01).
+  awk -F, 'NR > 1 && $6 != "-" { n++; h[n] = $1; u[n] = $6; s[n] = $4 }
+    END {
+      if (n < 2) { print "Fewer than two resolutions have brackets: nothing can be said about convergence yet."; exit }
+      du = u[n] - u[n - 1]; ds = s[n] - s[n - 1]
+      printf "The two finest resolutions here, h = %d a and %d a, differ by %.4f in the unfolding lambda and by %.4f in lambda* (upper ends of the brackets): ", h[n - 1], h[n], du, ds
+      if (du < 0) du = -du; if (ds < 0) ds = -ds
+      if (du <= 0.01 && ds <= 0.01) print "within 0.01."
+      else print "not within 0.01, so these thresholds have not converged with resolution; the paper gives 0.729 (unfolding) and 0.722 (lambda*) at h = 40 a on a larger box."
+    }' "$csv"
+  echo
   echo "![Thresholds against a / h](relaxed/thresholds.png)"
   echo
   echo "The table is also in [relaxed/thresholds.csv](relaxed/thresholds.csv)."

@@ -40,6 +40,10 @@ MD
 
 echo "## Resolution study: where a sulcified layer unfolds"
 echo
+echo "The thresholds read from relaxed stages only (Newton, every stage of the fine unloading"
+echo "relaxed to 1e-7 mu a^2) are in [relaxed_resolution.md](relaxed_resolution.md) (\`relaxed\`"
+echo "experiment); the capped runs below predate it."
+echo
 echo "A 3 h x 3 h cell (\`assets/scenarios/paper/resolution/\`), sulcified at"
 echo "lambda = 0.54 from noise 0.1 a, unloaded in steps of 0.01 (each stage"
 echo "capped at 125 h/a steps). Paper: 0.729 at h = 40 a."
