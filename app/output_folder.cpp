@@ -153,30 +153,24 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
       for (const std::string& f : contents.folders)
         if (fs::is_directory(fs::symlink_status(fs::path(dir) / f, ec)))
           remove_or_throw(fs::path(dir) / f, true);
-      // A link in place of frames/ points elsewhere: nothing there is ours.
-      if (contents.frames && fs::is_symlink(fs::symlink_status(fs::path(dir) / "frames", ec)))
-        throw OutputError("\"" + dir +
-                          "/frames\" is a symbolic link; --force removes only a run's own "
-                          "files, so remove the link first");
-      if (contents.frames && fs::is_directory(fs::path(dir) / "frames", ec)) {
-        for (const auto& e : fs::directory_iterator(fs::path(dir) / "frames", ec))
-          if ((frame_index_of(e.path().filename().string()) >= 0 ||
-               e.path().filename() == "frames.json") &&
+      // A series folder (frames/, vtu/): its numbered files and its record
+      // only; a link in its place points elsewhere, and nothing there is ours.
+      auto clear_series = [&](bool present, const char* folder,
+                              std::int64_t (*index_of)(const std::string&), const char* record) {
+        if (!present) return;
+        const fs::path sub = fs::path(dir) / folder;
+        if (fs::is_symlink(fs::symlink_status(sub, ec)))
+          throw OutputError("\"" + dir + "/" + folder +
+                            "\" is a symbolic link; --force removes only a run's own "
+                            "files, so remove the link first");
+        if (!fs::is_directory(sub, ec)) return;
+        for (const auto& e : fs::directory_iterator(sub, ec))
+          if ((index_of(e.path().filename().string()) >= 0 || e.path().filename() == record) &&
               e.is_regular_file(ec))
             remove_or_throw(e.path(), false);
-      }
-      // The time series likewise: its numbered files and its record only.
-      if (contents.vtu && fs::is_symlink(fs::symlink_status(fs::path(dir) / "vtu", ec)))
-        throw OutputError("\"" + dir +
-                          "/vtu\" is a symbolic link; --force removes only a run's own "
-                          "files, so remove the link first");
-      if (contents.vtu && fs::is_directory(fs::path(dir) / "vtu", ec)) {
-        for (const auto& e : fs::directory_iterator(fs::path(dir) / "vtu", ec))
-          if ((vtu_index_of(e.path().filename().string()) >= 0 ||
-               e.path().filename() == "series.json") &&
-              e.is_regular_file(ec))
-            remove_or_throw(e.path(), false);
-      }
+      };
+      clear_series(contents.frames, "frames", frame_index_of, "frames.json");
+      clear_series(contents.vtu, "vtu", vtu_index_of, "series.json");
       remove_stale_temporaries(dir, contents);
     }
   } else if (!fs::create_directories(dir, ec)) {
