@@ -112,14 +112,14 @@ if command -v ffmpeg > /dev/null; then
 fi
 # Without ffmpeg the button says what to install.
 timeout 120 xvfb-run -a -s "-screen 0 1280x800x24" env PATH=/nonexistent "$sulci" --scenario flat.json \
-  --script "record rec2; frames 3; record off; movie; frames 2; report no_ffmpeg.json; quit" > movie_log.txt 2>&1
+  --script "record rec2; steps 20; frames 3; record off; movie; frames 10; report no_ffmpeg.json; quit" > movie_log.txt 2>&1
 check "without ffmpeg the movie button says to install it" \
   "flat_json no_ffmpeg.json | grep -q 'needs ffmpeg, which is not installed: sudo apt-get install -y ffmpeg'"
 
 # --- Presentation mode, and presets that show what they run with.
 timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --presentation --font-scale 1.25 --script \
   "steps 200; screenshot presentation.png; report presentation.json; preset 1; frames 5; \
-   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 50; report fig4.json; quit" \
+   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 300; report fig4.json; quit" \
   > presentation_log.txt 2>&1
 rc=$?
 check "the presentation window exits cleanly (rc $rc)" "[ $rc -eq 0 ]"
