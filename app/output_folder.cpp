@@ -15,6 +15,14 @@ namespace sulci {
 
 namespace {
 
+// PREFIX, the index in at least six digits, SUFFIX: a series' file name.
+std::string numbered_file_name(const std::string& prefix, std::int64_t index,
+                               const std::string& suffix) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06lld", static_cast<long long>(index));
+  return prefix + digits + suffix;
+}
+
 // PREFIX + 6 to 12 digits + SUFFIX, as printed by %06lld; one name per index.
 std::int64_t numbered_index_of(const std::string& name, const std::string& prefix,
                                const std::string& suffix) {
@@ -28,10 +36,7 @@ std::int64_t numbered_index_of(const std::string& name, const std::string& prefi
     if (name[k] < '0' || name[k] > '9') return -1;
     index = index * 10 + (name[k] - '0');
   }
-  char canonical[48];
-  std::snprintf(canonical, sizeof canonical, "%s%06lld%s", prefix.c_str(),
-                static_cast<long long>(index), suffix.c_str());
-  return name == canonical ? index : -1;
+  return name == numbered_file_name(prefix, index, suffix) ? index : -1;
 }
 
 }  // namespace
@@ -41,9 +46,7 @@ std::int64_t frame_index_of(const std::string& name) {
 }
 
 std::string frame_file_name(std::int64_t index) {
-  char name[40];
-  std::snprintf(name, sizeof name, "frame_%06lld.png", static_cast<long long>(index));
-  return name;
+  return numbered_file_name("frame_", index, ".png");
 }
 
 std::int64_t vtu_index_of(const std::string& name) {
@@ -51,9 +54,7 @@ std::int64_t vtu_index_of(const std::string& name) {
 }
 
 std::string vtu_file_name(std::int64_t index) {
-  char name[40];
-  std::snprintf(name, sizeof name, "state_%06lld.vtu", static_cast<long long>(index));
-  return name;
+  return numbered_file_name("state_", index, ".vtu");
 }
 
 namespace fs = std::filesystem;
