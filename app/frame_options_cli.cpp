@@ -13,7 +13,8 @@ void FrameOptionsCli::add_to(CLI::App* app) {
   app->add_option("--field", field,
                   "Colour field: stress (largest compressive stress), height, energy, contact");
   app->add_option("--range", range,
-                  "Fixed colour range lo:hi (default: the data's 2nd to 98th percentile)");
+                  "Colour range: physical (default: 0 to 2 x the flat layer's value, marked on "
+                  "the bar; height +-0.25 h), percentile (the data's 2nd to 98th), or lo:hi");
   app->add_flag("--tile", tile, "Draw the periodic cell 2 x 2");
   app->add_flag("--no-colorbar", no_color_bar, "Leave out the colour bar");
   app->add_flag("--no-caption", no_caption, "Leave out the step / lambda / energy caption");
@@ -40,7 +41,8 @@ bool FrameOptionsCli::resolve(FrameOptions* out, std::string* error) const {
     return false;
   }
   if (!range.empty() && !parse_color_range(range, &o.settings)) {
-    *error = "--range = \"" + range + "\" is invalid: allowed lo:hi with finite numbers lo < hi";
+    *error = "--range = \"" + range +
+             "\" is invalid: allowed physical, percentile, or lo:hi with finite numbers lo < hi";
     return false;
   }
   o.settings.tile = tile;

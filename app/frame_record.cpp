@@ -14,6 +14,7 @@ std::string frame_record_json(const FrameRecord& r) {
   j["view"] = o.view == CameraPreset::kTop ? "top" : "oblique";
   j["field"] = surface_field_name(o.settings.field);
   j["auto_range"] = o.settings.auto_range;
+  j["physical_range"] = o.settings.physical_range;
   j["range_lo"] = o.settings.range_lo;
   j["range_hi"] = o.settings.range_hi;
   j["tile"] = o.settings.tile;
@@ -35,6 +36,9 @@ bool parse_frame_record(const std::string& text, FrameRecord* record, std::strin
     o.settings.auto_range = j.at("auto_range").get<bool>();
     o.settings.range_lo = j.at("range_lo").get<float>();
     o.settings.range_hi = j.at("range_hi").get<float>();
+    // Records written before the physical range lack the key: their frames
+    // keep the range they were drawn with.
+    o.settings.physical_range = j.value("physical_range", false);
     o.settings.tile = j.at("tile").get<bool>();
     o.settings.color_bar = j.at("color_bar").get<bool>();
     o.settings.caption = j.at("caption").get<bool>();
@@ -43,7 +47,7 @@ bool parse_frame_record(const std::string& text, FrameRecord* record, std::strin
     o.settings.sides = j.value("sides", false);
     o.frame_height = j.at("frame_height").get<double>();
     const bool sizes = o.width >= 1 && o.width <= 16384 && o.height >= 1 && o.height <= 16384;
-    const bool range = o.settings.auto_range ||
+    const bool range = o.settings.physical_range || o.settings.auto_range ||
                        (std::isfinite(o.settings.range_lo) && std::isfinite(o.settings.range_hi) &&
                         o.settings.range_lo < o.settings.range_hi);
     if (r.every < 1 || !sizes || !range || !std::isfinite(o.frame_height) ||

@@ -27,6 +27,11 @@ RgbaImage FrameRenderer::render(const SurfaceSnapshot& snapshot) {
 }
 
 bool parse_color_range(const std::string& text, RenderSettings* settings) {
+  if (text == "physical" || text == "percentile") {
+    settings->physical_range = text == "physical";
+    settings->auto_range = !settings->physical_range;
+    return true;
+  }
   const auto colon = text.find(':');
   if (colon == std::string::npos) return false;
   char* end = nullptr;
@@ -36,7 +41,7 @@ bool parse_color_range(const std::string& text, RenderSettings* settings) {
   const double hi = std::strtod(b.c_str(), &end);
   if (b.empty() || *end) return false;
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) return false;
-  settings->auto_range = false;
+  settings->physical_range = settings->auto_range = false;
   settings->range_lo = float(lo);
   settings->range_hi = float(hi);
   return true;

@@ -13,11 +13,21 @@
 
 namespace sulci {
 
+/// Default render settings with the colour range fixed by the homogeneous
+/// state (the window's default too).
+inline RenderSettings physical_settings() {
+  RenderSettings s;
+  s.physical_range = true;
+  s.auto_range = false;
+  return s;
+}
+
 /// How frames look; shared by `sulci render` and `sulci run --frames`.
 struct FrameOptions {
   int width = 1280, height = 720;
   CameraPreset view = CameraPreset::kOblique;
-  RenderSettings settings;
+  /// The colour range is the physical one unless a command line says otherwise.
+  RenderSettings settings = physical_settings();
   /// Mean surface height the camera is framed on (< 0: the first frame's).
   double frame_height = -1.0;
 };
@@ -39,7 +49,8 @@ class FrameRenderer {
   double framed_height_ = -1.0;
 };
 
-/// Parse "lo:hi" into a fixed colour range; false if malformed or lo >= hi.
+/// Parse "lo:hi" into a fixed colour range, or "physical" or "percentile";
+/// false if malformed or lo >= hi.
 bool parse_color_range(const std::string& text, RenderSettings* settings);
 
 }  // namespace sulci

@@ -55,7 +55,12 @@ struct SurfaceSnapshot {
   // Figures of the state, for overlays.
   std::int64_t step = 0;
   double lambda_x = 1, lambda_y = 1;
-  double energy_ratio = 1;  ///< U / U_ref
+  double energy_ratio = 1;         ///< U / U_ref
+  int sulci_I = -1, sulci_Y = -1;  ///< sulcus counts (-1: not counted)
+  /// The homogeneous state's values at this stretch (0: unknown), which a
+  /// colour range with a physical meaning is built from: its largest
+  /// compressive stress and its energy density.
+  float flat_stress = 0, flat_energy_density = 0;
 
   int grid_index(int i, int j) const { return j * (nx + 1) + i; }
   std::size_t vertex_count() const { return position.size() / 3; }

@@ -10,7 +10,7 @@ add_custom_command(
 
 # Drawing of surface snapshots: GL through a loaded function table, no GLFW, no ImGui.
 add_library(render STATIC
-  colormap.cpp gl_api.cpp orbit_camera.cpp surface_renderer.cpp text_quads.cpp
+  colormap.cpp gl_api.cpp orbit_camera.cpp surface_renderer.cpp text_quads.cpp view_annotations.cpp
   ${SHADER_HEADER})
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})

@@ -9,6 +9,7 @@
 #include "render/colormap.h"
 #include "render/shaders.h"
 #include "render/text_quads.h"
+#include "render/view_annotations.h"
 
 namespace sulci {
 
@@ -261,6 +262,10 @@ std::pair<float, float> SurfaceRenderer::data_range(SurfaceField field) const {
 }
 
 std::pair<float, float> SurfaceRenderer::color_range(const RenderSettings& s) const {
+  if (s.physical_range) {
+    const PhysicalRange r = physical_range(snapshot_, s.field);
+    return {r.lo, r.hi};
+  }
   if (!s.auto_range) return {s.range_lo, s.range_hi};
   if (s.field == SurfaceField::kContact) return {0.0f, 1.0f};
   // A (nearly) uniform field gets a small span around its value, so the bar
@@ -380,13 +385,21 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
       add_text(format_value(lo + (hi - lo) * float(k) / 4.0f, hi - lo), x1 + 6.0f * scale,
                y - 3.5f * scale, scale);
     }
-    if (std::isfinite(settings.bar_mark) && settings.bar_mark >= lo && settings.bar_mark <= hi) {
+    // The physical range marks the homogeneous state's value itself.
+    float mark = settings.bar_mark;
+    std::string mark_label = settings.bar_mark_label;
+    if (settings.physical_range) {
+      const PhysicalRange r = physical_range(snapshot_, settings.field);
+      mark = r.mark;
+      mark_label = r.label;
+    }
+    if (std::isfinite(mark) && mark >= lo && mark <= hi) {
       // A longer tick across the bar and its name to the left of it.
-      const float y = bottom - (bottom - top) * (settings.bar_mark - lo) / (hi - lo);
+      const float y = bottom - (bottom - top) * (mark - lo) / (hi - lo);
       add_quad(quads, x0 - 6.0f * scale, y - 1.0f * scale, x1 + 4.0f * scale, y + 1.0f * scale,
                white);
-      const float w = 6.0f * scale * float(settings.bar_mark_label.size());
-      add_text(settings.bar_mark_label, x0 - 9.0f * scale - w, y - 3.5f * scale, scale);
+      const float w = 6.0f * scale * float(mark_label.size());
+      add_text(mark_label, x0 - 9.0f * scale - w, y - 3.5f * scale, scale);
     }
     add_text(surface_field_label(settings.field), x0 - 60.0f * scale, top - 20.0f * scale, scale);
   }
@@ -397,11 +410,7 @@ void SurfaceRenderer::draw_overlay(const RenderSettings& settings, int width, in
     const float s = w > 0.0f ? std::min(scale, (float(width) - 20.0f * scale) / w) : scale;
     add_text(settings.caption_text, 10.0f * scale, 10.0f * scale, std::max(s, 0.5f));
   } else if (settings.caption && !snapshot_.triangles.empty()) {
-    char text[160];
-    std::snprintf(text, sizeof text, "step %lld   lambda %.3f x %.3f   U/Uref %.5f",
-                  static_cast<long long>(snapshot_.step), snapshot_.lambda_x, snapshot_.lambda_y,
-                  snapshot_.energy_ratio);
-    add_text(text, 10.0f * scale, 10.0f * scale, scale);
+    add_text(caption_text(snapshot_), 10.0f * scale, 10.0f * scale, scale);
   }
   if (quads.empty()) return;
   gl_.Disable(GL_DEPTH_TEST);

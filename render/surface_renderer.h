@@ -29,7 +29,10 @@ struct RenderSettings {
   SurfaceField field = SurfaceField::kCompressiveStress;
   bool auto_range = true;                  ///< colour range from the data (2nd to 98th percentile)
   float range_lo = 0.0f, range_hi = 1.0f;  ///< used when !auto_range
-  bool tile = false;                       ///< draw the periodic cell 2 x 2
+  /// Range and bar mark fixed by the homogeneous state (physical_range() in
+  /// render/view_annotations.h); overrides auto_range and range_lo/hi.
+  bool physical_range = false;
+  bool tile = false;  ///< draw the periodic cell 2 x 2
   bool color_bar = true;
   bool caption = true;  ///< step, stretch and U/U_ref in the top-left corner
   /// The block's cut side faces and base (SurfaceSnapshot::sides), as in the

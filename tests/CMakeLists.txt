@@ -53,6 +53,13 @@ target_include_directories(gui_widget_tests SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS}
 target_link_libraries(gui_widget_tests PRIVATE render sim PkgConfig::IMGUI GTest::gtest_main sulci_warnings)
 gtest_discover_tests(gui_widget_tests DISCOVERY_TIMEOUT 60)
 
+# Each window preset does what its text promises, on the window's layer (headless).
+add_executable(preset_outcome_tests app/preset_outcomes_test.cpp ${PROJECT_SOURCE_DIR}/app/gui/paper_presets.cpp)
+target_include_directories(preset_outcome_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(preset_outcome_tests PRIVATE SULCI_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(preset_outcome_tests PRIVATE sim GTest::gtest_main sulci_warnings)
+gtest_discover_tests(preset_outcome_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1500 LABELS presets)
+
 # A screenshot's colours in a rectangle, for the window's smoke test.
 add_executable(png_probe app/png_probe.cpp)
 target_include_directories(png_probe PRIVATE ${PROJECT_SOURCE_DIR})

@@ -28,6 +28,7 @@
 #include "common/atomic_file.h"
 #include "common/png_image.h"
 #include "render/surface_renderer.h"
+#include "render/view_annotations.h"
 
 namespace sulci {
 
@@ -35,15 +36,6 @@ namespace {
 
 void* glfw_proc(const char* name) {
   return reinterpret_cast<void*>(glfwGetProcAddress(name));
-}
-
-// The scenario the window opens with: small enough to sulcify within seconds.
-Scenario interactive_scenario() {
-  Scenario s;
-  s.mesh.nx = s.mesh.ny = 64;
-  s.mesh.nz = 9;
-  s.perturbation.amplitude = 1e-2;
-  return s;
 }
 
 // Whether ffmpeg is on the PATH (sulci movie runs it by name).
@@ -460,7 +452,7 @@ void draw_plots(GuiState& g, const GuiSnapshot& snap) {
 
 void write_report(GuiState& g, const GuiSnapshot& snap, const std::string& path, double shown_lx) {
   nlohmann::json j;
-  j["caption"] = g.settings.caption ? caption_text(snap) : "";
+  j["caption"] = g.settings.caption ? caption_text(snap.surface) : "";
   j["messages"] = g.log.all_lines();
   j["errors"] = g.log.errors().size();
   j["status_lines"] = g.log.status_lines();
@@ -469,8 +461,15 @@ void write_report(GuiState& g, const GuiSnapshot& snap, const std::string& path,
   j["range_mode"] = g.range_mode == ColorRangeMode::kPhysical     ? "physical"
                     : g.range_mode == ColorRangeMode::kPercentile ? "percentile"
                                                                   : "manual";
-  j["bar_mark"] = std::isfinite(g.settings.bar_mark) ? nlohmann::json(g.settings.bar_mark)
-                                                     : nlohmann::json(nullptr);
+  const float mark = g.settings.physical_range ? physical_range(snap.surface, g.settings.field).mark
+                                               : g.settings.bar_mark;
+  j["bar_mark"] = std::isfinite(mark) ? nlohmann::json(mark) : nlohmann::json(nullptr);
+  const SulcusCounts& c = snap.diagnostics.sulci;
+  j["sulci"] = {{"step", snap.diagnostics.step},
+                {"I", c.I},
+                {"Y", c.Y},
+                {"networks", c.networks},
+                {"junctions", c.junctions}};
   j["window"] = {g.fbw, g.fbh};
   j["view"] = {g.view_x, 0, g.view_w, g.view_h};
   j["presentation"] = g.presentation;
@@ -914,8 +913,8 @@ int run_gui(const GuiOptions& o) {
       }
 
       place_view(g, io, snap);
-      choose_color_range(g.range_mode, snap, g.manual_lo, g.manual_hi, g.settings);
-      g.settings.caption_text = caption_text(snap);
+      choose_color_range(g.range_mode, g.manual_lo, g.manual_hi, g.settings);
+      g.settings.caption_text = caption_text(snap.surface);
       renderer->draw(g.settings, g.camera, g.view_w, g.view_h);
       if (g.recording && fresh) {
         char name[64];

@@ -12,10 +12,21 @@ std::string asset_dir() {
   return SULCI_SOURCE_ASSETS;
 }
 
+Scenario interactive_scenario() {
+  Scenario s;
+  s.mesh.nx = s.mesh.ny = 64;
+  s.mesh.nz = 17;
+  s.perturbation.amplitude = 0.05;
+  s.dynamics.gamma = 0.1;
+  return s;
+}
+
 std::vector<Preset> teaching_presets(const Scenario& quick_start, std::string* error) {
   std::vector<Preset> out;
-  out.push_back({"Sulcify (lambda 0.54)",
-                 "Watch the flat surface fold into sulci within about a minute.", quick_start});
+  out.push_back(
+      {"Sulcify (lambda 0.54)",
+       "Within about 10 s the flat layer folds into sulci, most of them Y-shaped triple junctions.",
+       quick_start});
   const std::string dir = asset_dir() + "/scenarios/paper";
   std::string text;
   if (!read_whole_file(dir + "/index.json", &text)) {

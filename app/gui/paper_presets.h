@@ -21,6 +21,13 @@ struct Preset {
 /// The assets folder: $SULCI_ASSETS, else the source tree's assets/.
 std::string asset_dir();
 
+/// The scenario the window opens with: a 4h x 4h box at h = 16 a, fine
+/// enough through the thickness for the paper's Y's at 0.54 (at h = 8 a the
+/// same stretch grows mostly I's), from noise of 0.05 a under a tenth of the
+/// paper's damping, so that it sulcifies within seconds. The damping sets
+/// the path, not the minima.
+Scenario interactive_scenario();
+
 /// The quick start followed by the paper's presets. A missing or broken
 /// index leaves only the quick start and says why in *error.
 std::vector<Preset> teaching_presets(const Scenario& quick_start, std::string* error);

@@ -4,81 +4,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include "sim/core/homogeneous_state.h"
+#include <limits>
 
 namespace sulci {
 
-std::string caption_text(const GuiSnapshot& snap) {
-  const Diagnostics& d = snap.diagnostics;
-  char stretch[80];
-  if (std::abs(d.lambda_x - d.lambda_y) < 5e-4)
-    std::snprintf(stretch, sizeof stretch, "lambda %.3f", d.lambda_x);
-  else
-    std::snprintf(stretch, sizeof stretch, "lambda_x %.3f  lambda_y %.3f", d.lambda_x, d.lambda_y);
-  char text[200];
-  std::snprintf(text, sizeof text, "step %lld   %s   U/U_ref %.4f   %d I %d Y",
-                static_cast<long long>(d.step), stretch,
-                d.energy_ref != 0.0 ? d.energy / d.energy_ref : 0.0, d.sulci.I, d.sulci.Y);
-  return text;
-}
-
-double homogeneous_compressive_stress(const MaterialSpec& material, double lambda_x,
-                                      double lambda_y) {
-  const NeoHookean m{material.mu, material.K};
-  const double lz = vertical_stretch(m, lambda_x, lambda_y);
-  const Eigen::Matrix3d sigma =
-      m.cauchy_stress(Eigen::Vector3d(lambda_x, lambda_y, lz).asDiagonal());
-  return std::max(0.0, -std::min(sigma(0, 0), sigma(1, 1)));
-}
-
-void choose_color_range(ColorRangeMode mode, const GuiSnapshot& snap, float manual_lo,
-                        float manual_hi, RenderSettings& settings) {
+void choose_color_range(ColorRangeMode mode, float manual_lo, float manual_hi,
+                        RenderSettings& settings) {
   settings.bar_mark = std::numeric_limits<float>::quiet_NaN();
   settings.bar_mark_label.clear();
-  if (mode == ColorRangeMode::kPercentile) {
-    settings.auto_range = true;
-    return;
-  }
-  settings.auto_range = false;
+  settings.physical_range = mode == ColorRangeMode::kPhysical;
+  settings.auto_range = mode == ColorRangeMode::kPercentile;
   if (mode == ColorRangeMode::kManual) {
     settings.range_lo = manual_lo;
     settings.range_hi = manual_hi > manual_lo ? manual_hi : manual_lo + 1.0f;
-    return;
-  }
-  const Diagnostics& d = snap.diagnostics;
-  const MaterialSpec& mat = snap.scenario.material;
-  double hi = 1.0, mark = std::nan("");
-  const char* label = "";
-  switch (settings.field) {
-    case SurfaceField::kCompressiveStress:
-      mark = homogeneous_compressive_stress(mat, d.lambda_x, d.lambda_y);
-      hi = kPhysicalRangeMultiple * mark;
-      label = "flat";
-      break;
-    case SurfaceField::kEnergyDensity:
-      mark = homogeneous_energy_density(NeoHookean{mat.mu, mat.K}, d.lambda_x, d.lambda_y);
-      hi = kPhysicalRangeMultiple * mark;
-      label = "flat";
-      break;
-    case SurfaceField::kHeight: {
-      const double h = std::max(1e-6, double(snap.surface.mean_height));
-      settings.range_lo = float(-kHeightRangeFraction * h);
-      settings.range_hi = float(kHeightRangeFraction * h);
-      settings.bar_mark = 0.0f;
-      settings.bar_mark_label = "flat";
-      return;
-    }
-    case SurfaceField::kContact:
-      break;
-  }
-  // At lambda = 1 the homogeneous state is stress free: keep a span.
-  if (!(hi > 1e-6)) hi = 1e-6 + (std::isfinite(mark) ? mark : 0.0);
-  settings.range_lo = 0.0f;
-  settings.range_hi = float(hi);
-  if (std::isfinite(mark) && mark > 0.0) {
-    settings.bar_mark = float(mark);
-    settings.bar_mark_label = label;
   }
 }
 

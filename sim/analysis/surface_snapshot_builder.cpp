@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
+#include "sim/analysis/sulcus_analysis.h"
+#include "sim/core/homogeneous_state.h"
 #include "sim/dynamics/simulation.h"
 
 namespace sulci {
@@ -103,8 +105,9 @@ void add_side_faces(const Simulation& sim, SurfaceSnapshot& s) {
 }  // namespace
 
 SurfaceSnapshot make_surface_snapshot(Simulation& sim) {
-  // Diagnostics first: the force evaluation also refreshes the contact flags.
-  const Diagnostics d = sim.diagnostics();
+  // Diagnostics first: the force evaluation also refreshes the contact flags;
+  // with the sulcus counts, which the caption shows.
+  const Diagnostics d = measure_state(sim);
   return make_surface_snapshot(sim, d);
 }
 
@@ -184,6 +187,10 @@ SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& 
   s.lambda_x = d.lambda_x;
   s.lambda_y = d.lambda_y;
   s.energy_ratio = d.energy / d.energy_ref;
+  s.sulci_I = d.sulci.I;
+  s.sulci_Y = d.sulci.Y;
+  s.flat_stress = float(homogeneous_compressive_stress(mat, d.lambda_x, d.lambda_y));
+  s.flat_energy_density = float(homogeneous_energy_density(mat, d.lambda_x, d.lambda_y));
   return s;
 }
 

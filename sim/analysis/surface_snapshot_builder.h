@@ -9,10 +9,11 @@
 namespace sulci {
 
 /// Copy the surface of a simulation with every field (evaluates the forces
-/// once, for the figures and the contact flags).
+/// once, for the figures and the contact flags, and counts the sulci).
 SurfaceSnapshot make_surface_snapshot(Simulation& sim);
 
-/// The same, with diagnostics just computed by sim.diagnostics().
+/// The same, with diagnostics just computed by sim.diagnostics() or
+/// measure_state() (the counts are those of `fresh`).
 SurfaceSnapshot make_surface_snapshot(const Simulation& sim, const Diagnostics& fresh);
 
 }  // namespace sulci

@@ -1,5 +1,6 @@
 #include "sim/core/homogeneous_state.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sulci {
@@ -30,6 +31,14 @@ double homogeneous_energy_density(const NeoHookean& material, double lambda_x, d
   const double lz = vertical_stretch(material, lambda_x, lambda_y);
   const Eigen::Matrix3d F = Eigen::Vector3d(lambda_x, lambda_y, lz).asDiagonal();
   return material.energy_density(F);
+}
+
+double homogeneous_compressive_stress(const NeoHookean& material, double lambda_x,
+                                      double lambda_y) {
+  const double lz = vertical_stretch(material, lambda_x, lambda_y);
+  const Eigen::Matrix3d sigma =
+      material.cauchy_stress(Eigen::Vector3d(lambda_x, lambda_y, lz).asDiagonal());
+  return std::max(0.0, -std::min(sigma(0, 0), sigma(1, 1)));
 }
 
 }  // namespace sulci

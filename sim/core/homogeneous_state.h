@@ -15,4 +15,8 @@ double vertical_stretch(const NeoHookean& material, double lambda_x, double lamb
 /// Energy density of the homogeneous state diag(lambda_x, lambda_y, lambda_z).
 double homogeneous_energy_density(const NeoHookean& material, double lambda_x, double lambda_y);
 
+/// The homogeneous state's largest compressive principal Cauchy stress
+/// (positive = compression; 0 where neither lateral direction is compressed).
+double homogeneous_compressive_stress(const NeoHookean& material, double lambda_x, double lambda_y);
+
 }  // namespace sulci
