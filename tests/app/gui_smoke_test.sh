@@ -117,9 +117,10 @@ check "without ffmpeg the movie button says to install it" \
   "flat_json no_ffmpeg.json | grep -q 'needs ffmpeg, which is not installed: sudo apt-get install -y ffmpeg'"
 
 # --- Presentation mode, and presets that show what they run with.
-timeout 180 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --presentation --font-scale 1.25 --script \
+timeout 400 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --presentation --font-scale 1.25 --script \
   "steps 200; screenshot presentation.png; report presentation.json; preset 1; frames 5; \
-   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 300; report fig4.json; quit" \
+   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 300; report fig4.json; \
+   preset 7; frames 10; steps 1500; report k2.json; quit" \
   > presentation_log.txt 2>&1
 rc=$?
 check "the presentation window exits cleanly (rc $rc)" "[ $rc -eq 0 ]"
@@ -134,6 +135,12 @@ check "during the square mold preset the pattern control says square" \
   "flat_json square.json | grep -q '\"mold_pattern\": \"square\"' && flat_json square.json | grep -q '\"protocol_running\": true'"
 check "the plane-strain preset's caption gives lambda_x and lambda_y" \
   "flat_json fig4.json | grep -Eq '\"caption\": \"step [0-9]+ +lambda_x 0\.[0-9]+ +lambda_y 1\.000'"
+# Fig. 5a's promise in the window itself (headless, every preset: preset_outcome_tests).
+k2=$(flat_json k2.json | sed -n 's/.*"sulci": {\([^}]*\)}.*/\1/p')
+junctions=$(echo "$k2" | sed -n 's/.*"junctions": \([0-9]*\).*/\1/p')
+isolated=$(echo "$k2" | sed -n 's/.*"I": \([0-9]*\).*/\1/p')
+check "the K = 2 mu preset joins its sulci into a network within 1500 steps ($k2)" \
+  "[ \"\${junctions:-0}\" -ge 6 ] && [ \"\${isolated:-1}\" -eq 0 ]"
 
 # --- The script keeps to what the controls allow, with the range in the error.
 for bad in "lambda 0.05" "lambda 1.5" "lambdas 0.5 1.2" "cycle 0.2 0.7" "steps 2.5" "tile maybe" \

@@ -191,8 +191,11 @@ TEST(PresetOutcomes, CycleShowsHysteresis) {
   }
   EXPECT_GE(hysteretic, 2) << "stretches where unloading keeps sulci that loading did not have";
   // Flat while loading past the Biot point (lambda 0.666).
-  for (const ProtocolPoint& down : o.stages)
-    if (down.phase == "load" && down.state.lambda_x > 0.62) EXPECT_EQ(sulci(down.state), 0);
+  for (const ProtocolPoint& down : o.stages) {
+    if (down.phase == "load" && down.state.lambda_x > 0.62) {
+      EXPECT_EQ(sulci(down.state), 0) << "at lambda " << down.state.lambda_x;
+    }
+  }
 }
 
 // Fig. 5a: a compressible layer (K = 2 mu) forms a connected network.
