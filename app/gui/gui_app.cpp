@@ -178,7 +178,8 @@ void draw_status(GuiState& g, const GuiSnapshot& snap) {
   plain_line(
       "Sulci found from self-contact: I = a fold line without junction, Y = three arms "
       "meeting at a junction, network = junctions joined into loops",
-      "Sulci: %d I-shaped, %d Y-shaped, %d networks", d.sulci.I, d.sulci.Y, d.sulci.networks);
+      "Sulci: %d I-shaped, %d Y-shaped, %d network%s", d.sulci.I, d.sulci.Y, d.sulci.networks,
+      d.sulci.networks == 1 ? "" : "s");
   plain_line(
       "Residual: the largest unbalanced nodal force (mu a^2); kinetic: the nodes' kinetic "
       "energy (mu a^3). Both near 0 when the layer has settled",
