@@ -25,6 +25,7 @@
 #include "sim/io/energy_log.h"
 #include "sim/io/vtu_export.h"
 #include "sim/protocol/protocol_runner.h"
+#include "sim/protocol/run_driver.h"
 
 namespace sulci {
 
@@ -146,8 +147,8 @@ std::string series_pvd_text(const FrameLedger& series, std::int64_t up_to_step) 
 // every output.every steps and at the end of each stage, and writes
 // energy.csv, protocol.csv and state.ckpt at the end (and the tables every
 // few seconds).
-int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepTable& stages,
-                FrameLedger& ledger, FrameLedger& series, const RunContext& c) {
+int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, EnergyLog& log,
+                StepTable& stages, FrameLedger& ledger, FrameLedger& series, const RunContext& c) {
   // From here on an interruption ends the run with a final checkpoint.
   // The handlers (installed as the command starts, so a signal during
   // set-up is not lost either) stay until the final files are written, so
@@ -294,45 +295,35 @@ int execute_run(Simulation& sim, ProtocolRunner& protocol, EnergyLog& log, StepT
     write_csv(false);
     write_checkpoint();
   }
-  std::size_t faults_reported = 0, faults_seen = sim.faults().size();
-  while (sim.step_count() < scenario.run.steps && !protocol.done(sim)) {
-    double residual = 0.0;
-    bool stopped = false;
-    try {
-      residual = sim.advance(1);
-    } catch (const SimulationFault& e) {
-      std::fprintf(stderr, "\n%s: %s\n", c.who, e.what());
-      stopped = true;
-    }
-    for (; faults_reported < sim.faults().size(); ++faults_reported) {
-      const FaultEvent& f = sim.faults()[faults_reported];
+  RunDriver driver(sim, std::move(protocol));
+  const ProtocolRunner& runner = *driver.protocol();
+  while (sim.step_count() < scenario.run.steps && !driver.protocol_done()) {
+    const StepEvents e = driver.step();
+    if (e.stopped) std::fprintf(stderr, "\n%s: %s\n", c.who, e.stop_message.c_str());
+    for (const FaultEvent& f : e.faults)
       std::fprintf(
           stderr,
           "\n%s: step %lld: %s; rolled back to step %lld, time step now %g x dynamics.dt_factor\n",
           c.who, static_cast<long long>(f.step), f.reason.c_str(),
           static_cast<long long>(f.rolled_back_to), f.new_dt_scale);
-    }
-    // A rollback (or the last one, when the run gave up) returns to a state
-    // whose rows are already written: drop the later ones and take no step.
-    const bool rolled_back = sim.faults().size() > faults_seen || stopped;
-    faults_seen = sim.faults().size();
+    // A rollback returns to a state whose rows are already written: drop the later ones.
+    const bool rolled_back = e.rolled_back, stopped = e.stopped;
     if (rolled_back) {
       log.truncate_after(sim.step_count());
       stages.truncate_after(sim.step_count());
       if (c.vtu_every > 0) write_pvd();
     }
-    const bool stage_ended = !rolled_back && protocol.after_step(sim, residual);
-    if (stage_ended && staged) {
-      const ProtocolPoint& p = protocol.points().back();
+    if (e.stage_ended && staged) {
+      const ProtocolPoint& p = *e.stage_ended;
       stages.add_row(ProtocolRunner::format_point(p));
       if (!c.quiet)
         std::fprintf(stderr,
                      "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n",
-                     c.who, static_cast<long long>(p.stage + 1), protocol.stages().size(),
+                     c.who, static_cast<long long>(p.stage + 1), runner.stages().size(),
                      p.phase.c_str(), p.state.lambda_x, p.relaxed ? "relaxed" : "capped",
                      static_cast<long long>(p.steps), p.state.energy / p.state.energy_ref);
     }
-    const bool converged = protocol.done(sim);
+    const bool converged = e.finished;
     const bool interrupted = g_signal.load() != 0;
     const bool at_output =
         sim.step_count() % scenario.output.every == 0 || sim.step_count() == scenario.run.steps;
@@ -498,7 +489,7 @@ int run_command(const RunOptions& o) {
   log.add(measure_state(*sim));
   FrameLedger ledger, series("vtu", "vtu", vtu_index_of);
   return execute_run(
-      *sim, *protocol, log, stages, ledger, series,
+      *sim, std::move(protocol), log, stages, ledger, series,
       {"sulci run", o.out_dir, o.quiet, o.frames_every, o.frame, o.vtu_every, o.vtu_float32});
 }
 
@@ -711,7 +702,7 @@ int resume_command(const ResumeOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;
   }
-  return execute_run(*sim, *protocol, log, stages, ledger, series, context);
+  return execute_run(*sim, std::move(protocol), log, stages, ledger, series, context);
 }
 
 }  // namespace sulci

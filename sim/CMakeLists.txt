@@ -27,6 +27,7 @@ add_library(sim STATIC
   analysis/surface_analysis.cpp
   analysis/surface_snapshot_builder.cpp
   protocol/protocol_runner.cpp
+  protocol/run_driver.cpp
   protocol/sweep_spec.cpp
   protocol/cell_side_scan.cpp
   io/checkpoint.cpp

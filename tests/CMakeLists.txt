@@ -12,6 +12,7 @@ add_executable(sim_tests
   sim/contact/mold_stamp_test.cpp
   sim/protocol/paper_bounds_test.cpp
   sim/protocol/protocol_runner_test.cpp
+  sim/protocol/run_driver_test.cpp
   sim/scenario/scenario_test.cpp
   sim/protocol/cell_side_scan_test.cpp
   sim/dynamics/simulation_test.cpp

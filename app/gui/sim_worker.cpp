@@ -15,7 +15,7 @@
 namespace sulci {
 
 SimulationWorker::SimulationWorker(const Scenario& scenario)
-    : sim_(std::make_unique<Simulation>(scenario)), scenario_(scenario) {
+    : sim_(std::make_unique<Simulation>(scenario)), driver_(*sim_), scenario_(scenario) {
   publish(0.0);
   thread_ = std::thread([this] { loop(); });
 }
@@ -34,7 +34,7 @@ void SimulationWorker::apply(SimCommand& command) {
         Scenario next = a->scenario;
         next.load = at_current_stretch().load;
         sim_ = std::make_unique<Simulation>(next);
-        protocol_.reset();
+        driver_.rebase(*sim_);
         history_.clear();
         messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " +
                             std::to_string(m.ny) + " x " + std::to_string(m.nz) + " mesh");
@@ -53,7 +53,7 @@ void SimulationWorker::apply(SimCommand& command) {
     } else if (auto* r = std::get_if<ResetSimulation>(&command)) {
       if (r->seed >= 0) scenario_.perturbation.seed = r->seed;
       sim_ = std::make_unique<Simulation>(at_current_stretch());
-      protocol_.reset();
+      driver_.rebase(*sim_);
       history_.clear();
     } else if (auto* s = std::get_if<SaveCheckpoint>(&command)) {
       save_checkpoint(s->path, *sim_);
@@ -63,23 +63,23 @@ void SimulationWorker::apply(SimCommand& command) {
       auto loaded = std::make_unique<Simulation>(c.scenario);
       loaded->restore(c.state, &c.last_good);
       sim_ = std::move(loaded);
-      protocol_.reset();
+      driver_.rebase(*sim_);
       scenario_ = c.scenario;
       ++scenario_replaced_;
       history_.clear();
       messages_.push_back("loaded " + l->path);
     } else if (auto* p = std::get_if<StartProtocol>(&command)) {
-      if (!protocol_) live_dynamics_ = scenario_.dynamics;
+      if (!driver_.protocol()) live_dynamics_ = scenario_.dynamics;
       sim_->update_parameters(p->scenario);
       scenario_ = p->scenario;
-      protocol_ = std::make_unique<ProtocolRunner>(*sim_, ProtocolRunner::Start::kNow);
+      driver_.set_protocol(std::make_unique<ProtocolRunner>(*sim_, ProtocolRunner::Start::kNow));
       protocol_kind_ = scenario_.protocol.kind;
       mold_lowering_ = -1;
       paused = false;
-      messages_.push_back(mode_name(protocol_kind_) +
-                          " started: " + std::to_string(protocol_->stages().size()) + " stages");
+      messages_.push_back(mode_name(protocol_kind_) + " started: " +
+                          std::to_string(driver_.protocol()->stages().size()) + " stages");
     } else if (std::holds_alternative<StopProtocol>(command)) {
-      if (protocol_) end_protocol("stopped");
+      if (driver_.protocol()) end_protocol("stopped");
     } else if (auto* m = std::get_if<PressMold>(&command)) {
       Scenario next = scenario_;
       next.mold = m->mold;
@@ -115,9 +115,9 @@ Scenario SimulationWorker::at_current_stretch() const {
 
 void SimulationWorker::end_protocol(const std::string& how) {
   messages_.push_back(mode_name(protocol_kind_) + " " + how);
-  last_points_ = protocol_->points();
+  last_points_ = driver_.protocol()->points();
   ++protocols_ended_;
-  protocol_.reset();
+  driver_.set_protocol(nullptr);
   // Live stepping stays dynamic: Newton served the protocol only.
   if (scenario_.dynamics.integrator != live_dynamics_.integrator) {
     scenario_.dynamics = live_dynamics_;
@@ -137,12 +137,13 @@ void SimulationWorker::publish(double steps_per_second) {
     history_.push_back({d.time, std::sqrt(d.lambda_x * d.lambda_y), d.energy / d.energy_ref});
   if (history_.size() > 4000) history_.erase(history_.begin(), history_.begin() + 2000);
   g.history = history_;
-  g.protocol_running = protocol_ != nullptr;
+  const ProtocolRunner* protocol = driver_.protocol();
+  g.protocol_running = protocol != nullptr;
   g.protocol_kind = protocol_kind_;
-  g.protocol_points = protocol_ ? protocol_->points() : last_points_;
+  g.protocol_points = protocol ? protocol->points() : last_points_;
   g.protocol_stage = sim_->state().protocol_stage;
-  g.protocol_stages = protocol_ ? std::int64_t(protocol_->stages().size()) : 0;
-  g.newton_running = protocol_ && scenario_.dynamics.integrator == Integrator::kNewton;
+  g.protocol_stages = protocol ? std::int64_t(protocol->stages().size()) : 0;
+  g.newton_running = protocol && scenario_.dynamics.integrator == Integrator::kNewton;
   g.newton = sim_->last_newton();
   g.newton_iterations = sim_->state().protocol_stage_steps;
   g.mold_pressed = sim_->mold() != nullptr;
@@ -155,7 +156,6 @@ void SimulationWorker::publish(double steps_per_second) {
 
 void SimulationWorker::loop() {
   using clock = std::chrono::steady_clock;
-  std::size_t faults_seen = 0;
   auto last_publish = clock::now();
   std::int64_t steps_since = 0;
   bool dirty = false;
@@ -167,20 +167,23 @@ void SimulationWorker::loop() {
     }
     for (SimCommand& c : commands_.drain()) {
       apply(c);
-      // Faults already reported stay reported; a new simulation has none.
-      faults_seen = std::min(faults_seen, sim_->faults().size());
       dirty = true;
     }
     const bool stepping = !paused || single_steps > 0;
     if (stepping) {
-      try {
-        const double residual = sim_->advance(1);
-        if (mold_lowering_ >= 0 && !protocol_) {
+      // The window's own mold lowering, while no protocol drives the mold.
+      const bool lowering = mold_lowering_ >= 0 && !driver_.protocol();
+      const StepEvents e = driver_.step();
+      if (e.stopped) {
+        messages_.push_back("paused: " + e.stop_message);
+        paused = true;
+      } else {
+        if (lowering) {
           sim_->set_mold_depth(double(++mold_lowering_) / kMoldLoweringSteps);
           if (mold_lowering_ >= kMoldLoweringSteps) mold_lowering_ = -1;
         }
-        if (protocol_ && protocol_->after_step(*sim_, residual)) {
-          const ProtocolPoint& p = protocol_->points().back();
+        if (e.stage_ended) {
+          const ProtocolPoint& p = *e.stage_ended;
           char text[200];
           std::snprintf(text, sizeof text,
                         "%s: lambda_x %.4f %s after %lld steps, U/U_ref %.5f, %d I, %d Y",
@@ -189,16 +192,12 @@ void SimulationWorker::loop() {
                         p.state.sulci.I, p.state.sulci.Y);
           messages_.push_back(text);
         }
-        if (protocol_ && protocol_->done(*sim_)) end_protocol("finished");
-      } catch (const SimulationFault& e) {
-        messages_.push_back(std::string("paused: ") + e.what());
-        paused = true;
+        if (e.finished) end_protocol("finished");
       }
       if (single_steps > 0) --single_steps;
       ++steps_since;
       dirty = true;
-      for (; faults_seen < sim_->faults().size(); ++faults_seen) {
-        const FaultEvent& f = sim_->faults()[faults_seen];
+      for (const FaultEvent& f : e.faults) {
         char text[320];
         std::snprintf(text, sizeof text,
                       "step %lld: %s; rolled back to step %lld with the time step cut to %.3g "

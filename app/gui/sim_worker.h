@@ -19,6 +19,7 @@
 #include "sim/dynamics/diagnostics.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/protocol/protocol_runner.h"
+#include "sim/protocol/run_driver.h"
 #include "sim/scenario/scenario.h"
 
 namespace sulci {
@@ -124,7 +125,8 @@ class SimulationWorker {
   void publish(double steps_per_second);
 
   std::unique_ptr<Simulation> sim_;
-  std::unique_ptr<ProtocolRunner> protocol_;
+  /// Steps sim_ (rebased whenever sim_ is replaced) and owns the protocol being run.
+  RunDriver driver_;
   std::vector<ProtocolPoint> last_points_;
   ProtocolKind protocol_kind_ = ProtocolKind::kSteps;
   /// The dynamics live stepping uses; a protocol run by Newton's method
