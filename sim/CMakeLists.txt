@@ -26,6 +26,7 @@ add_library(sim STATIC
   analysis/sulcus_analysis.cpp
   analysis/surface_analysis.cpp
   analysis/surface_snapshot_builder.cpp
+  analysis/state_mirror.cpp
   protocol/protocol_runner.cpp
   protocol/run_driver.cpp
   protocol/sweep_spec.cpp

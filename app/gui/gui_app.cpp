@@ -902,7 +902,9 @@ int run_gui(const GuiOptions& o) {
 
       const Diagnostics& d = snap.diagnostics;
       // The state owns the stretch: show it, or what was just asked for.
-      if (g.asked_lx >= 0.0 && snap.serial > g.asked_serial + 1) g.asked_lx = -1.0;
+      // Up to three snapshots of states from before the ask may still come
+      // (one published, one being measured, one waiting for the figure thread).
+      if (g.asked_lx >= 0.0 && snap.serial > g.asked_serial + 3) g.asked_lx = -1.0;
       const double shown_lx = g.asked_lx >= 0.0 ? g.asked_lx : d.lambda_x;
       handle_input(g, io, shown_lx);
       draw_panel(g, io, snap, shown_lx);

@@ -8,15 +8,16 @@
 #include <cstdio>
 
 #include "common/atomic_file.h"
-#include "sim/analysis/sulcus_analysis.h"
-#include "sim/analysis/surface_snapshot_builder.h"
+#include "sim/analysis/state_mirror.h"
 #include "sim/io/checkpoint.h"
 
 namespace sulci {
 
 SimulationWorker::SimulationWorker(const Scenario& scenario)
     : sim_(std::make_unique<Simulation>(scenario)), driver_(*sim_), scenario_(scenario) {
-  publish(0.0);
+  // The first snapshot is there before the window draws.
+  maker_.make_now(snapshot_job(0.0));
+  maker_.start();
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -35,7 +36,7 @@ void SimulationWorker::apply(SimCommand& command) {
         next.load = at_current_stretch().load;
         sim_ = std::make_unique<Simulation>(next);
         driver_.rebase(*sim_);
-        history_.clear();
+        history_restarts_ = true;
         messages_.push_back("restarted on a " + std::to_string(m.nx) + " x " +
                             std::to_string(m.ny) + " x " + std::to_string(m.nz) + " mesh");
       } else {
@@ -54,7 +55,7 @@ void SimulationWorker::apply(SimCommand& command) {
       if (r->seed >= 0) scenario_.perturbation.seed = r->seed;
       sim_ = std::make_unique<Simulation>(at_current_stretch());
       driver_.rebase(*sim_);
-      history_.clear();
+      history_restarts_ = true;
     } else if (auto* s = std::get_if<SaveCheckpoint>(&command)) {
       save_checkpoint(s->path, *sim_);
       messages_.push_back("saved " + s->path);
@@ -66,7 +67,7 @@ void SimulationWorker::apply(SimCommand& command) {
       driver_.rebase(*sim_);
       scenario_ = c.scenario;
       ++scenario_replaced_;
-      history_.clear();
+      history_restarts_ = true;
       messages_.push_back("loaded " + l->path);
     } else if (auto* p = std::get_if<StartProtocol>(&command)) {
       if (!driver_.protocol()) live_dynamics_ = scenario_.dynamics;
@@ -125,18 +126,16 @@ void SimulationWorker::end_protocol(const std::string& how) {
   }
 }
 
-void SimulationWorker::publish(double steps_per_second) {
-  GuiSnapshot& g = snapshots_.back();
-  g.diagnostics = measure_state(*sim_);
-  g.surface = make_surface_snapshot(*sim_, g.diagnostics);
+SnapshotJob SimulationWorker::snapshot_job(double steps_per_second) {
+  // Only copies here: the figures are measured on the figure thread.
+  SnapshotJob job;
+  job.copy = copy_state(*sim_);
+  job.clear_history = history_restarts_;
+  history_restarts_ = false;
+  GuiSnapshot& g = job.head;
   g.scenario = scenario_;
   g.scenario_replaced = scenario_replaced_;
   g.steps_per_second = steps_per_second;
-  const Diagnostics& d = g.diagnostics;
-  if (history_.empty() || history_.back().time != d.time)
-    history_.push_back({d.time, std::sqrt(d.lambda_x * d.lambda_y), d.energy / d.energy_ref});
-  if (history_.size() > 4000) history_.erase(history_.begin(), history_.begin() + 2000);
-  g.history = history_;
   const ProtocolRunner* protocol = driver_.protocol();
   g.protocol_running = protocol != nullptr;
   g.protocol_kind = protocol_kind_;
@@ -150,8 +149,7 @@ void SimulationWorker::publish(double steps_per_second) {
   g.protocols_ended = protocols_ended_;
   g.messages = std::move(messages_);
   messages_.clear();
-  g.serial = ++serial_;
-  snapshots_.publish();
+  return job;
 }
 
 void SimulationWorker::loop() {
@@ -209,11 +207,11 @@ void SimulationWorker::loop() {
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    // A snapshot costs about one force evaluation: at most ~8 a second.
+    // A snapshot's copy is cheap, its figures (off this thread) are not: ~8 a second.
     const auto now = clock::now();
     const double since = std::chrono::duration<double>(now - last_publish).count();
     if (dirty && (since > 0.12 || !stepping || !messages_.empty())) {
-      publish(since > 0 ? double(steps_since) / since : 0.0);
+      maker_.submit(snapshot_job(since > 0 ? double(steps_since) / since : 0.0));
       last_publish = now;
       steps_since = 0;
       dirty = false;

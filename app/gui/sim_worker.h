@@ -1,8 +1,9 @@
 #pragma once
 /// @file sim_worker.h
 /// The GUI's simulation thread: it owns the Simulation, applies queued
-/// commands between steps, steps in batches, and publishes a snapshot of the
-/// surface and its figures after each batch. Pause, single step and exit
+/// commands between steps, steps in batches, and after each batch hands a
+/// copy of the state to the figure thread (app/gui/snapshot_maker.h), which
+/// publishes the snapshot of the surface and its figures. Pause, single step and exit
 /// are atomics; commands and snapshots are the only other things shared.
 
 #include <atomic>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "app/command_queue.h"
+#include "app/gui/gui_snapshot.h"
+#include "app/gui/snapshot_maker.h"
 #include "app/snapshot_exchange.h"
 #include "common/surface_snapshot.h"
 #include "sim/dynamics/diagnostics.h"
@@ -75,35 +78,6 @@ using SimCommand = std::variant<ApplyScenario, SetStretch, SetMaterial, SetDynam
 /// Steps over which a mold pressed from the window lowers its ridges.
 inline constexpr int kMoldLoweringSteps = 600;
 
-/// One point of the energy history.
-struct HistoryPoint {
-  double time, lambda, energy_ratio;
-};
-
-/// What the drawing thread gets after each batch.
-struct GuiSnapshot {
-  SurfaceSnapshot surface;
-  Diagnostics diagnostics;
-  Scenario scenario;  ///< the parameters in force (its load: where the run started)
-  /// Counts the times the worker replaced its scenario by one the window did
-  /// not send (a loaded checkpoint): the window then takes it as its own.
-  std::int64_t scenario_replaced = 0;
-  double steps_per_second = 0;
-  std::vector<HistoryPoint> history;
-  std::vector<std::string> messages;  ///< errors and notices since the previous snapshot
-  bool protocol_running = false;
-  ProtocolKind protocol_kind = ProtocolKind::kSteps;  ///< of the current or last protocol
-  std::int64_t protocol_stage = 0, protocol_stages = 0;
-  std::vector<ProtocolPoint> protocol_points;  ///< of the current or last protocol
-  /// A protocol relaxing by Newton's method, and its last iteration.
-  bool newton_running = false;
-  NewtonReport newton;
-  std::int64_t newton_iterations = 0;  ///< in the current stage
-  bool mold_pressed = false;
-  std::int64_t protocols_ended = 0;  ///< protocols finished or stopped so far
-  std::int64_t serial = 0;           ///< counts published snapshots
-};
-
 class SimulationWorker {
  public:
   /// Builds the simulation (throws ScenarioError) and starts the thread.
@@ -122,7 +96,8 @@ class SimulationWorker {
  private:
   void loop();
   void apply(SimCommand& command);
-  void publish(double steps_per_second);
+  /// The next snapshot's job: a copy of the state and the controls' figures.
+  SnapshotJob snapshot_job(double steps_per_second);
 
   std::unique_ptr<Simulation> sim_;
   /// Steps sim_ (rebased whenever sim_ is replaced) and owns the protocol being run.
@@ -141,9 +116,10 @@ class SimulationWorker {
   Scenario scenario_;
   CommandQueue<SimCommand> commands_;
   SnapshotExchange<GuiSnapshot> snapshots_;
-  std::vector<HistoryPoint> history_;
+  /// Measures the copied states and publishes the snapshots, off this thread.
+  SnapshotMaker maker_{snapshots_};
+  bool history_restarts_ = false;  ///< a new simulation since the last snapshot
   std::vector<std::string> messages_;
-  std::int64_t serial_ = 0;
   std::atomic<bool> exit_{false};
   std::atomic<int> threads_{0};
   std::thread thread_;

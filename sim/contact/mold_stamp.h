@@ -65,6 +65,8 @@ class MoldStamp {
   /// How far the ridges are lowered, 0 (touching the flat top) to 1 (full depth).
   void set_pressed(double fraction) { pressed_ = fraction; }
   double pressed() const { return pressed_; }
+  /// Height of the stamp's flat underside.
+  double top() const { return top_; }
 
   const std::vector<MoldSegment>& segments() const { return segments_; }
   /// Unit cells along x and y that the box holds.

@@ -141,7 +141,10 @@ void Simulation::compute_forces(ElasticTally* tally, ContactTally* contact_tally
 
 void Simulation::press_mold() {
   const double lz = vertical_stretch(params_.material, state_.lambda_x, state_.lambda_y);
-  const double top = (mesh_.nz - 1) * mesh_.a * lz;
+  press_mold_at((mesh_.nz - 1) * mesh_.a * lz);
+}
+
+void Simulation::press_mold_at(double top) {
   try {
     mold_ = std::make_unique<MoldStamp>(mold_geometry(scenario_), mesh_, top);
   } catch (const std::invalid_argument& e) {

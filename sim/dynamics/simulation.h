@@ -173,6 +173,9 @@ class Simulation {
   /// at the homogeneous state's top at the current stretch; throws
   /// ScenarioError when mold.pattern is "none" or cannot fit the box.
   void press_mold();
+  /// The same with the flat underside at `top` (a copy of another
+  /// simulation's pressed mold, which may have been pressed at another stretch).
+  void press_mold_at(double top);
   /// Lower the pressed mold's ridges to this fraction (0 to 1) of mold.depth.
   void set_mold_depth(double fraction);
   /// Lift the mold off; the layer keeps its shape and relaxes from there.
