@@ -26,7 +26,9 @@ add_library(sim STATIC
   analysis/sulcus_analysis.cpp
   analysis/surface_analysis.cpp
   analysis/surface_snapshot_builder.cpp
+  analysis/state_mirror.cpp
   protocol/protocol_runner.cpp
+  protocol/run_driver.cpp
   protocol/sweep_spec.cpp
   protocol/cell_side_scan.cpp
   io/checkpoint.cpp

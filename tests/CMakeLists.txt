@@ -12,6 +12,7 @@ add_executable(sim_tests
   sim/contact/mold_stamp_test.cpp
   sim/protocol/paper_bounds_test.cpp
   sim/protocol/protocol_runner_test.cpp
+  sim/protocol/run_driver_test.cpp
   sim/scenario/scenario_test.cpp
   sim/protocol/cell_side_scan_test.cpp
   sim/dynamics/simulation_test.cpp
@@ -19,6 +20,7 @@ add_executable(sim_tests
   sim/analysis/sulcus_analysis_test.cpp
   sim/analysis/surface_analysis_test.cpp
   sim/analysis/surface_snapshot_builder_test.cpp
+  sim/analysis/state_mirror_test.cpp
   sim/protocol/sweep_spec_test.cpp
   sim/mesh/tet_mesh_test.cpp
   sim/mesh/state_refinement_test.cpp
