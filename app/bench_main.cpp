@@ -115,8 +115,15 @@ void relax_rows(const char* name, const sulci::Scenario& base, const sulci::Dyna
       static_cast<long long>(d0.contacts), d0.residual, d0.energy / d0.energy_ref, pass * 1e3, cap);
   std::printf("%-8s %10s %10s %10s %12s %10s %10s %12s %12s\n", "method", "steps", "s to 1e-3",
               "passes", "steps", "s to 1e-6", "passes", "CG/iter", "U/U_ref");
+  // SULCI_BENCH_METHODS (e.g. "newton,fire") runs a subset while iterating.
+  const char* methods = std::getenv("SULCI_BENCH_METHODS");
+  // SULCI_BENCH_VERBOSE prints each Newton iteration.
+  const bool verbose = std::getenv("SULCI_BENCH_VERBOSE") != nullptr;
   for (const sulci::Integrator integrator :
        {sulci::Integrator::kNewton, sulci::Integrator::kFire, sulci::Integrator::kDamped}) {
+    if (methods && !std::string(methods).empty() &&
+        std::string(methods).find(sulci::mode_name(integrator)) == std::string::npos)
+      continue;
     sulci::Scenario s = base;
     s.dynamics.integrator = integrator;
     sulci::Simulation sim(s);
@@ -140,6 +147,12 @@ void relax_rows(const char* name, const sulci::Scenario& base, const sulci::Dyna
         solve += nr.solve_seconds;
         search += nr.search_seconds;
         ++iterations;
+        if (verbose)
+          std::printf(
+              "  it %4lld t %6.1f E %.8f r %9.3g -> %9.3g cg %4d trials %2d step %.3g%s%s\n",
+              static_cast<long long>(iterations), elapsed(), nr.energy, nr.residual_before,
+              nr.residual, nr.cg_iterations, nr.line_search_trials, nr.step,
+              nr.truncated ? " truncated" : "", nr.projected ? " projected" : "");
       }
       const bool below = r <= targets[t] && (newton || sim.diagnostics().residual <= targets[t]);
       if (!below) continue;
@@ -189,11 +202,28 @@ int bench_relax(double cap, const std::string& only) {
       "sulci_bench --relax: wall seconds (2 threads) and force-pass equivalents to reach a "
       "largest nodal force of 1e-3 and 1e-6 mu a^2\n");
   if (only.empty() || only == "default") {
+    // SULCI_BENCH_STATE names a checkpoint of the grown state: read where
+    // it exists, written where not (growing it takes a minute).
     sulci::Scenario s;
-    sulci::Simulation grow(s);
-    omp_set_num_threads(2);
-    while (grow.step_count() < 6000) grow.advance(6000 - grow.step_count());
-    relax_rows("default scenario at step 6000", s, grow.state(), cap);
+    const char* cache = std::getenv("SULCI_BENCH_STATE");
+    sulci::DynamicState start;
+    bool cached = false;
+    if (cache && *cache) {
+      try {
+        const sulci::Checkpoint c = sulci::load_checkpoint(cache);
+        start = c.state;
+        cached = start.step == 6000;
+      } catch (const std::exception&) {
+      }
+    }
+    if (!cached) {
+      sulci::Simulation grow(s);
+      omp_set_num_threads(2);
+      while (grow.step_count() < 6000) grow.advance(6000 - grow.step_count());
+      start = grow.state();
+      if (cache && *cache) sulci::save_checkpoint(cache, grow);
+    }
+    relax_rows("default scenario at step 6000", s, start, cap);
   }
   if (only.empty() || only == "thick") {
     sulci::Scenario s;

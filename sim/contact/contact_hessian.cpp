@@ -102,4 +102,19 @@ PairHessian pair_hessian(bool vertex_triangle, const Eigen::Vector3d (&x)[4],
   return out;
 }
 
+Eigen::Matrix<double, 12, 12> pair_entering_block(bool vertex_triangle,
+                                                  const Eigen::Vector3d (&x)[4],
+                                                  const ContactParams& params) {
+  PairBatchResult r;
+  evaluate_one_pair(vertex_triangle, x, nullptr, r);
+  const double d = r.distance[0];
+  if (!(d > 0.0)) return Mat12::Zero();
+  Eigen::Vector3d diff = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 4; ++k) diff += r.weight[k][0] * x[k];
+  Vec12 gd;
+  for (int k = 0; k < 4; ++k) gd.segment<3>(3 * k) = r.weight[k][0] * diff / d;
+  const double curvature = 2.0 * params.stiffness / (params.range * params.range);
+  return curvature * gd * gd.transpose();
+}
+
 }  // namespace sulci

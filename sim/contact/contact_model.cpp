@@ -581,4 +581,24 @@ void ContactModel::pairs_in_range(const double* x, std::vector<PairInRange>& out
     }
 }
 
+void ContactModel::pairs_entering(const double* x, double reach,
+                                  std::vector<PairInRange>& out) const {
+  out.clear();
+  const std::int32_t first = mesh_.first_surface_node();
+  const std::int64_t nvt = std::int64_t(vt_.size());
+  for (const std::int32_t i : near_) {
+    const Candidate& q = candidate(i);
+    PairInRange p;
+    p.vertex_triangle = i < nvt;
+    for (int k = 0; k < 4; ++k) {
+      p.node[k] = first + q.node[k];
+      p.corner[k] = Eigen::Map<const Vec3>(x + 3 * std::size_t(p.node[k])) +
+                    Vec3(q.period[k][0] * mesh_.box_x, q.period[k][1] * mesh_.box_y, 0.0);
+    }
+    PairBatchResult r;
+    evaluate_one_pair(p.vertex_triangle, p.corner, nullptr, r);
+    if (r.distance[0] >= params_.range && r.distance[0] < reach) out.push_back(p);
+  }
+}
+
 }  // namespace sulci

@@ -86,6 +86,10 @@ class ContactModel {
   /// The pairs within range at positions x, which must be those of the last
   /// add_forces() call, in the order their forces were added.
   void pairs_in_range(const double* x, std::vector<PairInRange>& out) const;
+  /// The near pairs past the range but closer than `reach` at positions x
+  /// (those of the last add_forces() call), in candidate order: the pairs a
+  /// step may bring into range (the Newton minimizer anticipates them).
+  void pairs_entering(const double* x, double reach, std::vector<PairInRange>& out) const;
 
   /// Per surface node (index n - first_surface_node), 1 if it took part in a
   /// contact in the last evaluation.

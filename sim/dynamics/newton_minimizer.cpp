@@ -91,15 +91,25 @@ void NewtonMinimizer::build_pattern(const std::vector<ContactModel::PairInRange>
     column.insert(column.end(), base.begin() + std::ptrdiff_t(b), base.end());
     start[i + 1] = std::int64_t(column.size());
   }
+  // The projected matrix takes the pattern only when it is needed.
   exact_.set_pattern(start, column);
-  surrogate_.set_pattern(start, column);
-  projected_.set_pattern(std::move(start), std::move(column));
+  surrogate_.set_pattern(std::move(start), std::move(column));
 }
 
-void NewtonMinimizer::assemble(const EnergyTerms& terms, const double* x) {
+void NewtonMinimizer::assemble(const EnergyTerms& terms, const double* x, double entering_margin) {
   pairs_.clear();
-  if (terms.contact) terms.contact->pairs_in_range(x, pairs_);
-  build_pattern(pairs_);
+  entering_.clear();
+  if (terms.contact) {
+    terms.contact->pairs_in_range(x, pairs_);
+    const ContactParams& p = terms.contact->params();
+    const double margin = std::min(entering_margin, p.near_skin);
+    if (margin > 0.0) terms.contact->pairs_entering(x, p.range + margin, entering_);
+  }
+  std::vector<ContactModel::PairInRange> all;
+  all.reserve(pairs_.size() + entering_.size());
+  all.insert(all.end(), pairs_.begin(), pairs_.end());
+  all.insert(all.end(), entering_.begin(), entering_.end());
+  build_pattern(all);
   fill(terms, x, false);
   multigrid_->setup(surrogate_);
   projected_ready_ = false;
@@ -107,6 +117,7 @@ void NewtonMinimizer::assemble(const EnergyTerms& terms, const double* x) {
 
 void NewtonMinimizer::assemble_projected(const EnergyTerms& terms, const double* x) {
   if (projected_ready_) return;
+  projected_.set_pattern(exact_.row_start(), exact_.column());
   fill(terms, x, true);
   projected_ready_ = true;
 }
@@ -159,6 +170,23 @@ void NewtonMinimizer::fill(const EnergyTerms& terms, const double* x, bool proje
           const std::int32_t i = pairs_[p].node[a] - first, j = pairs_[p].node[b] - first;
           add_block(one.block(i, j), blocks[p], a, b);
           if (two) add_block(two->block(i, j), second[p], a, b);
+        }
+  }
+  // Pairs just past the range carry the curvature they would have in it:
+  // without it the model misses the pairs a step brings into range (the
+  // penalty's second derivative jumps from 0 to 2 K a^2 / d_c^2 there).
+  if (!entering_.empty()) {
+    std::vector<Eigen::Matrix<double, 12, 12>> blocks(entering_.size());
+    const ContactParams params = terms.contact->params();
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t p = 0; p < entering_.size(); ++p)
+      blocks[p] = pair_entering_block(entering_[p].vertex_triangle, entering_[p].corner, params);
+    for (std::size_t p = 0; p < entering_.size(); ++p)
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+          const std::int32_t i = entering_[p].node[a] - first, j = entering_[p].node[b] - first;
+          add_block(one.block(i, j), blocks[p], a, b);
+          if (two) add_block(two->block(i, j), blocks[p], a, b);
         }
   }
   // The mold's Gauss-Newton blocks serve every matrix.
@@ -229,6 +257,11 @@ NewtonReport NewtonMinimizer::iterate(const EnergyTerms& terms, std::vector<doub
   const double f2 = ordered_dot(f, f, n);
   const std::int64_t crossings = terms.contact ? count_surface_intersections(mesh_, x.data()) : 0;
   auto t0 = std::chrono::steady_clock::now();
+  // No entering pairs (assemble()'s margin): with the margin at the depth
+  // where one pair's force matches the largest nodal force, the 24 x 24 x 7
+  // sulcified test layer took 157 iterations to 1e-8 instead of 97, and on
+  // the default state at step 6000 halved the iterations per second for
+  // twice the energy drop per iteration (README, "Minimisers side by side").
   assemble(terms, x.data());
   report.assemble_seconds = seconds_since(t0);
   // Inexact Newton: the linear solve's tolerance shrinks with the force,

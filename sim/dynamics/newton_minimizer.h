@@ -85,7 +85,10 @@ class NewtonMinimizer {
   /// preconditioner, built on a PSD surrogate that needs no
   /// eigen-decomposition (element_hessian.h; the contact pairs'
   /// Gauss-Newton blocks).
-  void assemble(const EnergyTerms& terms, const double* x);
+  /// Contact pairs past the range by less than `entering_margin` (at most
+  /// the contact model's near skin) join the Hessian and the preconditioner
+  /// with the Gauss-Newton block they would carry in range.
+  void assemble(const EnergyTerms& terms, const double* x, double entering_margin = 0.0);
   /// The projected Hessian at the same x (made at most once per assemble()).
   void assemble_projected(const EnergyTerms& terms, const double* x);
   const BlockSparseMatrix& hessian() const { return exact_; }
@@ -120,6 +123,7 @@ class NewtonMinimizer {
   bool projected_ready_ = false;
   std::unique_ptr<LatticeMultigrid> multigrid_;
   std::vector<ContactModel::PairInRange> pairs_;
+  std::vector<ContactModel::PairInRange> entering_;  ///< pairs just past the range
   std::vector<double> batch_energy_, mold_blocks_;
   std::vector<double> r_, z_, p_, q_;  ///< CG work vectors
 };

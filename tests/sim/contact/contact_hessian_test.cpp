@@ -117,5 +117,25 @@ TEST(ContactHessian, PairsOutOfRangeGiveNothing) {
   EXPECT_EQ(h.hessian.norm(), 0.0);
 }
 
+TEST(ContactHessian, EnteringBlockIsTheGaussNewtonBlockInRangeAndContinuesPastIt) {
+  for (const Pair& p : pairs()) {
+    const PairHessian h = pair_hessian(p.vertex_triangle, p.x, kParams, false);
+    const Mat12 e = pair_entering_block(p.vertex_triangle, p.x, kParams);
+    EXPECT_LT((e - h.gauss_newton).norm(), 1e-12 * h.gauss_newton.norm()) << p.what;
+  }
+  // Past the range: rank one, the penalty's curvature 2 K / d_c^2 along the
+  // unit gradient of the separation (|grad d|^2 = 1 + |w|^2 of the triangle's
+  // weights: here a vertex over a corner, so 2).
+  const Vec3 x[4] = {Vec3(0, 0, 0.4), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  const Mat12 e = pair_entering_block(true, x, kParams);
+  const double curvature = 2.0 * kParams.stiffness / (kParams.range * kParams.range);
+  EXPECT_NEAR(e.trace(), 2.0 * curvature, 1e-9 * curvature);
+  EXPECT_NEAR(e(2, 2), curvature, 1e-9 * curvature);
+  EXPECT_NEAR(e(2, 5), -curvature, 1e-9 * curvature);
+  const Eigen::SelfAdjointEigenSolver<Mat12> eig(e);
+  EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * curvature);
+  EXPECT_EQ(pair_hessian(true, x, kParams, false).hessian.norm(), 0.0);
+}
+
 }  // namespace
 }  // namespace sulci

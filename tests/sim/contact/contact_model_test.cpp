@@ -214,6 +214,32 @@ TEST(ContactModel, WholeModelForcesAreMinusGradientOnAFoldAcrossTheSeam) {
   EXPECT_GT(checked, 10) << "the fold must load the seam nodes";
 }
 
+TEST(ContactModel, EnteringPairsArePastTheRangeAndWithinTheReach) {
+  Scenario s = testing::small_layer(8, 6, 4, 0.7, 0.0);
+  Simulation sim(s);
+  const DynamicState base = folded_state(sim);
+  ContactModel c(sim.mesh(), ContactParams{30.0, 0.6, 0.3, 0.1});
+  std::vector<double> f(base.x.size(), 0.0);
+  ContactTally tally;
+  c.add_forces(base.x.data(), f.data(), &tally);
+  ASSERT_GT(tally.contacts, 0);
+  std::vector<ContactModel::PairInRange> entering, in_range;
+  c.pairs_entering(base.x.data(), 0.6 + 0.1, entering);
+  c.pairs_in_range(base.x.data(), in_range);
+  ASSERT_GT(entering.size(), 0u) << "the fold must have pairs just past the range";
+  for (const ContactModel::PairInRange& p : entering) {
+    PairBatchResult r;
+    evaluate_one_pair(p.vertex_triangle, p.corner, nullptr, r);
+    EXPECT_GE(r.distance[0], 0.6);
+    EXPECT_LT(r.distance[0], 0.7);
+  }
+  // A smaller reach keeps a subset; none of them is in range.
+  std::vector<ContactModel::PairInRange> fewer;
+  c.pairs_entering(base.x.data(), 0.6 + 0.05, fewer);
+  EXPECT_LT(fewer.size(), entering.size());
+  EXPECT_EQ(std::int64_t(in_range.size()), tally.contacts);
+}
+
 // Every pair in range, by brute force over all vertex-triangle and edge-edge
 // pairs (nearest images as the model takes them): energy and count.
 ContactTally brute_force_contacts(const TetMesh& m, const ContactModel& c,

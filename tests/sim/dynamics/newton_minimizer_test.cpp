@@ -90,6 +90,8 @@ TEST(Newton, RelaxesASulcifiedLayerToTightToleranceWithoutInversionOrIntersectio
   sim.set_dynamics(dyn);
   const std::vector<double> r = newton_residuals(sim, 1e-8, 300);
   EXPECT_LE(r.back(), 1e-8) << "after " << r.size() << " iterations";
+  // 97 iterations measured (2026-12-17); 157 with the entering pairs in the model.
+  EXPECT_LE(r.size(), 120u);
   const Diagnostics d = sim.diagnostics();
   EXPECT_LE(d.residual, 1e-8);
   EXPECT_EQ(d.inverted, 0);
