@@ -53,6 +53,10 @@ bool movie_tool_available() {
   return false;
 }
 
+// The window draws at most this many frames a second (the frame-rate
+// benchmark excepted), so that drawing leaves the cores to the simulation.
+constexpr int kMaxFramesPerSecond = 30;
+
 // The lambda slider's range; the script and the arrow keys keep to it.
 constexpr double kLambdaLo = 0.3, kLambdaHi = 1.0;
 
@@ -882,6 +886,7 @@ int run_gui(const GuiOptions& o) {
     int fps_frames = 0;
 
     while (exit_code == 0 && !glfwWindowShouldClose(window)) {
+      const auto frame_start = std::chrono::steady_clock::now();
       glfwPollEvents();
       const bool fresh = worker->snapshots().take();
       const GuiSnapshot& snap = worker->snapshots().front();
@@ -945,6 +950,12 @@ int run_gui(const GuiOptions& o) {
       glfwSwapBuffers(window);
       ++frames;
       ++fps_frames;
+      // At most kMaxFramesPerSecond: without a vsync (Xvfb, software GL) the
+      // drawing would otherwise take a core from the simulation. The frame
+      // rate benchmark measures the drawing itself, uncapped.
+      if (o.benchmark_seconds <= 0)
+        std::this_thread::sleep_until(frame_start +
+                                      std::chrono::microseconds(1000000 / kMaxFramesPerSecond));
       const auto now = std::chrono::steady_clock::now();
       const double since = std::chrono::duration<double>(now - fps_clock).count();
       if (since > 0.5) {
