@@ -119,7 +119,7 @@ check "without ffmpeg the movie button says to install it" \
 # --- Presentation mode, and presets that show what they run with.
 timeout 400 xvfb-run -a -s "-screen 0 1280x800x24" "$sulci" --presentation --font-scale 1.25 --script \
   "steps 200; screenshot presentation.png; report presentation.json; preset 1; frames 5; \
-   report fig1.json; preset 2; frames 30; report square.json; preset 4; steps 300; report fig4.json; \
+   report fig1.json; preset 2; frames 2; report square.json; preset 4; steps 300; report fig4.json; \
    preset 7; frames 10; steps 1500; report k2.json; quit" \
   > presentation_log.txt 2>&1
 rc=$?
@@ -131,6 +131,7 @@ check "the presentation panel is wider than the normal one ($(number presentatio
   "awk -v a=\"\$(number presentation.json panel_width)\" -v b=\"$panel\" 'BEGIN { exit !(a > b) }'"
 check "the Fig. 1 preset's panel shows its ramp: to 0.76 by 0.01" \
   "[ \"\$(number fig1.json target)\" = 0.76 ] && [ \"\$(number fig1.json increment)\" = 0.01 ]"
+# Two frames in: the small molded layer can finish its whole protocol within a second.
 check "during the square mold preset the pattern control says square" \
   "flat_json square.json | grep -q '\"mold_pattern\": \"square\"' && flat_json square.json | grep -q '\"protocol_running\": true'"
 check "the plane-strain preset's caption gives lambda_x and lambda_y" \
