@@ -3,6 +3,7 @@
 /// Requests from the UI to the simulation thread (set lambda, reset, ...),
 /// pushed from any thread and drained by the simulation thread between steps.
 
+#include <cstdint>
 #include <deque>
 #include <mutex>
 #include <vector>
@@ -15,6 +16,13 @@ class CommandQueue {
   void push(Command c) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.push_back(std::move(c));
+    ++pushed_;
+  }
+
+  /// How many commands were pushed since construction.
+  std::int64_t pushed() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pushed_;
   }
 
   /// Everything pushed so far, oldest first; the queue is left empty.
@@ -29,6 +37,7 @@ class CommandQueue {
  private:
   std::mutex mutex_;
   std::deque<Command> pending_;
+  std::int64_t pushed_ = 0;
 };
 
 }  // namespace sulci

@@ -38,15 +38,15 @@ int main(int argc, char** argv) {
   // No subcommand: the interactive window.
   sulci::GuiOptions gui;
   app.add_option("--scenario", gui.scenario_path,
-                 "Scenario for the window (default: a 64 x 64 x 9 layer at lambda 0.54)");
+                 "Scenario for the window (default: a 64 x 64 x 17 layer at lambda 0.54)");
   app.add_option("--script", gui.script,
                  "Scripted window actions, e.g. \"steps 200; lambda 0.6; screenshot a.png; save "
                  "s.ckpt; quit\"");
   app.add_option("--benchmark-fps", gui.benchmark_seconds,
                  "Measure frames per second for this many seconds, then exit");
   app.add_option("--benchmark-sulci", gui.benchmark_sulci_seconds,
-                 "Print the seconds from launch until the first sulcus is counted (giving up "
-                 "after this many seconds), then exit");
+                 "Print the seconds from launch until the first sulcus is counted and until "
+                 "the Y's outnumber the I's (giving up after this many seconds), then exit");
   app.add_option("--window-width", gui.width, "Window width (default: the screen's, at most 1920)")
       ->check(sulci::decimal_integer());
   app.add_option("--window-height", gui.height,

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "app/gui/frame_pacing.h"
 #include "app/gui/gui_script.h"
 #include "app/gui/message_log.h"
 #include "app/gui/paper_presets.h"
@@ -55,7 +56,6 @@ bool movie_tool_available() {
 
 // The window draws at most this many frames a second (the frame-rate
 // benchmark excepted), so that drawing leaves the cores to the simulation.
-constexpr int kMaxFramesPerSecond = 30;
 
 // The lambda slider's range; the script and the arrow keys keep to it.
 constexpr double kLambdaLo = 0.3, kLambdaHi = 1.0;
@@ -512,10 +512,16 @@ struct ScriptPlayer {
   std::vector<ScriptStep> steps;
   std::size_t pos = 0;
   std::int64_t wait_until_step = -1, wait_frames = 0;
+  /// After a preset: the commands its snapshot must show applied.
+  std::int64_t wait_applied = -1;
 
   void play(GuiState& g, const GuiSnapshot& snap, double shown_lx) {
     const Diagnostics& d = snap.diagnostics;
     using V = ScriptVerb;
+    // A preset builds a new layer, which can take longer than any number of
+    // frames: what follows it sees the preset's own state.
+    if (snap.commands_applied < wait_applied) return;
+    wait_applied = -1;
     while (pos < steps.size()) {
       const ScriptStep& s = steps[pos];
       const double a = s.numbers.empty() ? 0.0 : s.numbers[0];
@@ -544,12 +550,15 @@ struct ScriptPlayer {
           break;
         case V::kPreset: {
           const auto k = static_cast<std::size_t>(std::llround(a));
-          if (k < g.presets.size())
+          if (k < g.presets.size()) {
             load_preset(g, g.presets[k]);
-          else
-            g.log.add("error: no preset " + std::to_string(k) + ": there are " +
-                      std::to_string(g.presets.size()) + ", numbered 0 to " +
-                      std::to_string(int(g.presets.size()) - 1));
+            wait_applied = g.worker->commands().pushed();
+            ++pos;
+            return;
+          }
+          g.log.add("error: no preset " + std::to_string(k) + ": there are " +
+                    std::to_string(g.presets.size()) + ", numbered 0 to " +
+                    std::to_string(int(g.presets.size()) - 1));
           break;
         }
         case V::kField:
@@ -772,10 +781,22 @@ ImFont* load_font(ImGuiIO& io, float pixels) {
   return io.Fonts->AddFontDefault(&config);
 }
 
+// What the frame just drawn saw of the person at the window (frame_pacing.h).
+FrameActivity activity(const ImGuiIO& io, const ScriptPlayer& script, const GuiState& g) {
+  FrameActivity a;
+  a.input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+            io.MouseWheelH != 0 || ImGui::IsAnyMouseDown() || ImGui::IsAnyItemActive() ||
+            !io.InputQueueCharacters.empty();
+  for (const bool down : io.KeysDown) a.input = a.input || down;
+  a.must_be_busy = script.pos < script.steps.size() || g.recording;
+  return a;
+}
+
 }  // namespace
 
 int run_gui(const GuiOptions& o) {
   const auto launch = std::chrono::steady_clock::now();
+  bool first_sulcus_said = false;  // --benchmark-sulci's first line is printed
   Scenario scenario = interactive_scenario();
   try {
     if (!o.scenario_path.empty()) scenario = load_scenario_file(o.scenario_path);
@@ -884,6 +905,7 @@ int run_gui(const GuiOptions& o) {
     const auto start = std::chrono::steady_clock::now();
     auto fps_clock = start;
     int fps_frames = 0;
+    FramePacer pacer;
 
     while (exit_code == 0 && !glfwWindowShouldClose(window)) {
       const auto frame_start = std::chrono::steady_clock::now();
@@ -950,12 +972,16 @@ int run_gui(const GuiOptions& o) {
       glfwSwapBuffers(window);
       ++frames;
       ++fps_frames;
-      // At most kMaxFramesPerSecond: without a vsync (Xvfb, software GL) the
-      // drawing would otherwise take a core from the simulation. The frame
-      // rate benchmark measures the drawing itself, uncapped.
-      if (o.benchmark_seconds <= 0)
-        std::this_thread::sleep_until(frame_start +
-                                      std::chrono::microseconds(1000000 / kMaxFramesPerSecond));
+      // Paced (frame_pacing.h): without a vsync (Xvfb, software GL) the
+      // drawing would otherwise take a core from the simulation. Input wakes
+      // the wait at once. The frame rate benchmark draws uncapped.
+      if (o.benchmark_seconds <= 0) {
+        const double started = std::chrono::duration<double>(frame_start - start).count();
+        const double wait =
+            started + pacer.interval(started, activity(io, script, g)) -
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (wait > 0) glfwWaitEventsTimeout(wait);
+      }
       const auto now = std::chrono::steady_clock::now();
       const double since = std::chrono::duration<double>(now - fps_clock).count();
       if (since > 0.5) {
@@ -963,19 +989,28 @@ int run_gui(const GuiOptions& o) {
         fps_frames = 0;
         fps_clock = now;
       }
-      // Time to the first sulcus, from launch: what a lecture's audience waits.
+      // Time to the first sulcus and to a Y majority, from launch: what a
+      // lecture's audience waits for.
       if (o.benchmark_sulci_seconds > 0) {
         const double seconds = std::chrono::duration<double>(now - launch).count();
         const int counted = d.sulci.I + d.sulci.Y + d.sulci.networks;
-        if (counted > 0 || seconds > o.benchmark_sulci_seconds) {
-          if (counted > 0)
-            std::printf(
-                "sulci benchmark: first sulcus counted %.2f s after launch, at step %lld (%d I, "
-                "%d Y, %d networks; %d x %d x %d nodes, lambda %.3f)\n",
-                seconds, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y, d.sulci.networks,
-                snap.surface.nx, snap.surface.ny, int(snap.scenario.mesh.nz), d.lambda_x);
-          else
-            std::printf("sulci benchmark: no sulcus within %.1f s of launch (step %lld)\n", seconds,
+        const auto say = [&](const char* what) {
+          std::printf(
+              "sulci benchmark: %s %.2f s after launch, at step %lld (%d I, %d Y, %d networks; "
+              "%d x %d x %d nodes, lambda %.3f)\n",
+              what, seconds, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y, d.sulci.networks,
+              snap.surface.nx, snap.surface.ny, int(snap.scenario.mesh.nz), d.lambda_x);
+          std::fflush(stdout);
+        };
+        if (counted > 0 && !first_sulcus_said) {
+          say("first sulcus counted");
+          first_sulcus_said = true;
+        }
+        if (d.sulci.Y > d.sulci.I) say("Y's outnumber I's");
+        if (d.sulci.Y > d.sulci.I || seconds > o.benchmark_sulci_seconds) {
+          if (seconds > o.benchmark_sulci_seconds)
+            std::printf("sulci benchmark: %s within %.1f s of launch (step %lld)\n",
+                        first_sulcus_said ? "no Y majority" : "no sulcus", seconds,
                         static_cast<long long>(d.step));
           glfwSetWindowShouldClose(window, GLFW_TRUE);
         }

@@ -42,6 +42,8 @@ struct GuiSnapshot {
   bool mold_pressed = false;
   std::int64_t protocols_ended = 0;  ///< protocols finished or stopped so far
   std::int64_t serial = 0;           ///< counts published snapshots
+  /// Commands applied before this snapshot's state (CommandQueue::pushed() counts them in).
+  std::int64_t commands_applied = 0;
 };
 
 }  // namespace sulci

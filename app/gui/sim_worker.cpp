@@ -135,6 +135,7 @@ SnapshotJob SimulationWorker::snapshot_job(double steps_per_second) {
   GuiSnapshot& g = job.head;
   g.scenario = scenario_;
   g.scenario_replaced = scenario_replaced_;
+  g.commands_applied = commands_applied_;
   g.steps_per_second = steps_per_second;
   const ProtocolRunner* protocol = driver_.protocol();
   g.protocol_running = protocol != nullptr;
@@ -165,6 +166,7 @@ void SimulationWorker::loop() {
     }
     for (SimCommand& c : commands_.drain()) {
       apply(c);
+      ++commands_applied_;
       dirty = true;
     }
     const bool stepping = !paused || single_steps > 0;

@@ -109,6 +109,7 @@ class SimulationWorker {
   DynamicsSpec live_dynamics_;
   void end_protocol(const std::string& how);
   std::int64_t scenario_replaced_ = 0;
+  std::int64_t commands_applied_ = 0;
   /// scenario_ with its load at the layer's stretch (restarts, saved scenarios).
   Scenario at_current_stretch() const;
   std::int64_t protocols_ended_ = 0;

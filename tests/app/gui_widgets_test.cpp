@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/gui/frame_pacing.h"
 #include "app/gui/message_log.h"
 #include "app/gui/widgets.h"
 
@@ -83,6 +84,25 @@ TEST(MessageLog, ARollbackIsAWarningNotAnError) {
   EXPECT_EQ(log.errors().size(), 1u);
   ASSERT_EQ(log.notices().size(), 1u);
   EXPECT_TRUE(log.notices()[0].warning);
+}
+
+}  // namespace
+}  // namespace sulci
+
+namespace sulci {
+namespace {
+
+TEST(FramePacer, FullRateOnlyWhileTheControlsAreUsed) {
+  FramePacer p;
+  // Nobody at the window: about as often as snapshots come.
+  EXPECT_DOUBLE_EQ(p.interval(0.0, {}), FramePacer::kIdleInterval);
+  // Input: full rate, and for kLinger seconds after it.
+  EXPECT_DOUBLE_EQ(p.interval(1.0, {true, false}), FramePacer::kBusyInterval);
+  EXPECT_DOUBLE_EQ(p.interval(1.0 + 0.5 * FramePacer::kLinger, {}), FramePacer::kBusyInterval);
+  EXPECT_DOUBLE_EQ(p.interval(1.0 + 1.01 * FramePacer::kLinger, {}), FramePacer::kIdleInterval);
+  // A script or a recording counts every frame.
+  EXPECT_DOUBLE_EQ(p.interval(100.0, {false, true}), FramePacer::kBusyInterval);
+  EXPECT_LT(FramePacer::kBusyInterval, FramePacer::kIdleInterval);
 }
 
 }  // namespace
