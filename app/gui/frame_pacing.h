@@ -10,7 +10,7 @@ namespace sulci {
 /// What the last frame saw of the person at the window.
 struct FrameActivity {
   bool input = false;         ///< the mouse moved or a key, button or wheel was used
-  bool must_be_busy = false;  ///< a script plays or frames are recorded: every frame counts
+  bool must_be_busy = false;  ///< frames are recorded: every new picture counts
 };
 
 class FramePacer {

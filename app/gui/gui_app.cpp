@@ -782,13 +782,13 @@ ImFont* load_font(ImGuiIO& io, float pixels) {
 }
 
 // What the frame just drawn saw of the person at the window (frame_pacing.h).
-FrameActivity activity(const ImGuiIO& io, const ScriptPlayer& script, const GuiState& g) {
+FrameActivity activity(const ImGuiIO& io, const GuiState& g) {
   FrameActivity a;
   a.input = io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
             io.MouseWheelH != 0 || ImGui::IsAnyMouseDown() || ImGui::IsAnyItemActive() ||
             !io.InputQueueCharacters.empty();
   for (const bool down : io.KeysDown) a.input = a.input || down;
-  a.must_be_busy = script.pos < script.steps.size() || g.recording;
+  a.must_be_busy = g.recording;
   return a;
 }
 
@@ -978,7 +978,7 @@ int run_gui(const GuiOptions& o) {
       if (o.benchmark_seconds <= 0) {
         const double started = std::chrono::duration<double>(frame_start - start).count();
         const double wait =
-            started + pacer.interval(started, activity(io, script, g)) -
+            started + pacer.interval(started, activity(io, g)) -
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (wait > 0) glfwWaitEventsTimeout(wait);
       }

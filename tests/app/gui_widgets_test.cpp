@@ -100,7 +100,7 @@ TEST(FramePacer, FullRateOnlyWhileTheControlsAreUsed) {
   EXPECT_DOUBLE_EQ(p.interval(1.0, {true, false}), FramePacer::kBusyInterval);
   EXPECT_DOUBLE_EQ(p.interval(1.0 + 0.5 * FramePacer::kLinger, {}), FramePacer::kBusyInterval);
   EXPECT_DOUBLE_EQ(p.interval(1.0 + 1.01 * FramePacer::kLinger, {}), FramePacer::kIdleInterval);
-  // A script or a recording counts every frame.
+  // A recording counts every frame.
   EXPECT_DOUBLE_EQ(p.interval(100.0, {false, true}), FramePacer::kBusyInterval);
   EXPECT_LT(FramePacer::kBusyInterval, FramePacer::kIdleInterval);
 }
