@@ -15,6 +15,7 @@
 #include "app/render_command.h"
 #include "app/run_command.h"
 #include "app/scan_command.h"
+#include "app/stability_command.h"
 #include "app/sweep_command.h"
 #include "sim/scenario/scenario.h"
 
@@ -220,6 +221,23 @@ int main(int argc, char** argv) {
       ->check(sulci::decimal_integer());
   scan_cmd->add_flag("--force", scan.force, "Write into an output folder that already holds files");
 
+  sulci::StabilityOptions stability;
+  CLI::App* stability_cmd = app.add_subcommand(
+      "stability",
+      "Where the scenario's flat layer turns linearly unstable (its Biot point): the lowest "
+      "eigenvalue of the flat state's Hessian crosses zero");
+  stability_cmd->add_option("scenario", stability.scenario_path, "Scenario file (JSON)")
+      ->required();
+  stability_cmd->add_option("--set", stability.overrides,
+                            "Override a scenario key: section.key=value (repeatable)");
+  stability_cmd->add_option("--ratio", stability.ratio,
+                            "Loading path lambda_y = 1 + RATIO (lambda_x - 1): 1 equal "
+                            "compression (default), 0 plane strain");
+  stability_cmd->add_option("--tolerance", stability.tolerance,
+                            "Width of the bracket on lambda_x (default 1e-4)");
+  stability_cmd->add_option("--threads", stability.threads, "Worker threads (default: all cores)")
+      ->check(sulci::decimal_integer());
+
   sulci::CollectOptions collect;
   CLI::App* collect_cmd =
       app.add_subcommand("collect", "Merge the results of a sweep's jobs into one CSV table");
@@ -291,6 +309,7 @@ int main(int argc, char** argv) {
       return sulci::analyse_command(analyse);
     }
     if (scan_cmd->parsed()) return sulci::scan_command(scan);
+    if (stability_cmd->parsed()) return sulci::stability_command(stability);
     if (collect_cmd->parsed()) return sulci::collect_command(collect);
     if (!(gui.benchmark_seconds >= 0) || !(gui.benchmark_sulci_seconds >= 0) ||
         gui.benchmark_seconds > 1e6 || gui.benchmark_sulci_seconds > 1e6 || gui.threads < 0) {

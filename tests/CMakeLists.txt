@@ -21,6 +21,7 @@ add_executable(sim_tests
   sim/analysis/surface_analysis_test.cpp
   sim/analysis/surface_snapshot_builder_test.cpp
   sim/analysis/state_mirror_test.cpp
+  sim/analysis/flat_stability_test.cpp
   sim/protocol/sweep_spec_test.cpp
   sim/mesh/tet_mesh_test.cpp
   sim/mesh/state_refinement_test.cpp

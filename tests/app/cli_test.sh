@@ -75,6 +75,16 @@ check "analysis.json holds the anisotropy" grep -q '"anisotropy"' analysed/analy
 expect_error 2 "--map-scale = 0 is invalid" "$sulci" analyse full/state.ckpt --out analysed2 --map-scale 0
 expect_error 2 "already holds files" "$sulci" analyse full/state.ckpt --out analysed
 
+# The flat layer's Biot point: a bracket that holds the sign change, and bad input named.
+"$sulci" stability small.json --tolerance 1e-3 > stability.json 2>/dev/null
+stable=$(sed -n 's/.*"stable_lambda_x": \([0-9.]*\).*/\1/p' stability.json)
+unstable=$(sed -n 's/.*"unstable_lambda_x": \([0-9.]*\).*/\1/p' stability.json)
+check "stability brackets the 16 x 16 x 5 layer's Biot point ($unstable to $stable) within 1e-3, below the continuum 0.666" \
+  awk -v s="$stable" -v u="$unstable" 'BEGIN { exit !(u < s && s - u <= 1e-3 && u > 0.45 && s < 0.666) }'
+expect_error 2 "--ratio = 2 is invalid: allowed 0 (plane strain) to 1" "$sulci" stability small.json --ratio 2
+expect_error 2 "--tolerance = nan is invalid: allowed 1e-7 to 0.1" "$sulci" stability small.json --tolerance nan
+expect_error 2 "rectangular mesh only" "$sulci" stability small.json --set mesh.kind=hex --set mesh.nx=18
+
 # A side scan runs each cell and names the lowest.
 "$sulci" scan ramp.json --sides 1.5,2,2.5 --out scan --set protocol.kind=relax --set protocol.max_steps=20 \
   2> scan.log || true

@@ -1,0 +1,59 @@
+#include "app/stability_command.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "sim/analysis/flat_stability.h"
+#include "sim/scenario/scenario.h"
+
+namespace sulci {
+
+int stability_command(const StabilityOptions& o) {
+  const char* who = "sulci stability";
+  if (!(o.ratio >= 0.0 && o.ratio <= 1.0)) {
+    std::fprintf(stderr, "%s: --ratio = %g is invalid: allowed 0 (plane strain) to 1 (equal)\n",
+                 who, o.ratio);
+    return 2;
+  }
+  if (!(o.tolerance >= 1e-7 && o.tolerance <= 0.1)) {
+    std::fprintf(stderr, "%s: --tolerance = %g is invalid: allowed 1e-7 to 0.1\n", who,
+                 o.tolerance);
+    return 2;
+  }
+  if (o.threads < 0 || o.threads > 1024) {
+    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
+                 who, o.threads);
+    return 2;
+  }
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  try {
+    Scenario s = load_scenario_file(o.scenario_path);
+    apply_overrides(s, o.overrides);
+    const auto start = std::chrono::steady_clock::now();
+    const FlatLayerStability f(s);
+    const StabilityThreshold t = f.threshold(o.ratio, o.tolerance);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double ly_stable = 1.0 + o.ratio * (t.stable - 1.0);
+    const double ly_unstable = 1.0 + o.ratio * (t.unstable - 1.0);
+    std::printf(
+        "{\"mesh\": [%lld, %lld, %lld], \"h_over_a\": %lld, \"K\": %g, \"ratio\": %g,\n"
+        " \"stable_lambda_x\": %.6f, \"unstable_lambda_x\": %.6f,\n"
+        " \"stable_lambda_x_sqrt_lambda_y\": %.6f, \"unstable_lambda_x_sqrt_lambda_y\": %.6f,\n"
+        " \"lowest_mode\": {\"waves_x\": %d, \"waves_y\": %d, \"eigenvalue\": %.6g}, "
+        "\"seconds\": %.1f}\n",
+        static_cast<long long>(s.mesh.nx), static_cast<long long>(s.mesh.ny),
+        static_cast<long long>(s.mesh.nz), static_cast<long long>(s.mesh.nz - 1), s.material.K,
+        o.ratio, t.stable, t.unstable, t.stable * std::sqrt(ly_stable),
+        t.unstable * std::sqrt(ly_unstable), t.mode.mx, t.mode.my, t.mode.eigenvalue, seconds);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s: %s\n", who, e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace sulci
