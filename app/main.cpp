@@ -235,6 +235,9 @@ int main(int argc, char** argv) {
                             "compression (default), 0 plane strain");
   stability_cmd->add_option("--tolerance", stability.tolerance,
                             "Width of the bracket on lambda_x (default 1e-4)");
+  stability_cmd->add_option("--wave", stability.wave,
+                            "Only the wave MX,MY (waves along x and y in the box), e.g. 1,0: with "
+                            "a deep layer, the half-space's threshold at that wavelength");
   stability_cmd->add_option("--threads", stability.threads, "Worker threads (default: all cores)")
       ->check(sulci::decimal_integer());
 

@@ -33,7 +33,16 @@ int stability_command(const StabilityOptions& o) {
     Scenario s = load_scenario_file(o.scenario_path);
     apply_overrides(s, o.overrides);
     const auto start = std::chrono::steady_clock::now();
-    const FlatLayerStability f(s);
+    FlatLayerStability f(s);
+    if (!o.wave.empty()) {
+      int mx = -1, my = -1;
+      char end = 0;
+      if (std::sscanf(o.wave.c_str(), "%d,%d%c", &mx, &my, &end) != 2)
+        throw ScenarioError("--wave \"" + o.wave +
+                            "\" is invalid: allowed MX,MY, two whole numbers of waves along x "
+                            "and y, e.g. 1,0");
+      f.set_waves({{mx, my}});
+    }
     const StabilityThreshold t = f.threshold(o.ratio, o.tolerance);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,6 +16,7 @@ struct StabilityOptions {
   double ratio = 1.0;       ///< 1 equibiaxial, 0 plane strain
   double tolerance = 1e-4;  ///< width of the bracket on lambda_x
   int threads = 0;
+  std::string wave;  ///< "MX,MY": that wave only (empty: all of the box's)
 };
 
 /// Returns 0 done, 2 bad input.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 #include <utility>
 
 #include "sim/dynamics/newton_minimizer.h"
@@ -118,7 +119,7 @@ FlatLayerStability::FlatLayerStability(const Scenario& scenario)
 StabilityMode FlatLayerStability::lowest(double lambda_x, double lambda_y) const {
   const std::vector<Coupling> cs = couplings(small_, lambda_x, lambda_y);
   const int nz = int(small_.mesh.nz);
-  const std::vector<std::pair<int, int>> waves = distinct_waves(nx_, ny_);
+  const std::vector<std::pair<int, int>> waves = waves_.empty() ? distinct_waves(nx_, ny_) : waves_;
   std::vector<double> lowest(waves.size());
   // Waves are independent: each thread takes whole ones; the minimum is
   // then found in wave order, the same on any thread count.
@@ -136,7 +137,7 @@ StabilityMode FlatLayerStability::lowest(double lambda_x, double lambda_y) const
 bool FlatLayerStability::stable(double lambda_x, double lambda_y) const {
   const std::vector<Coupling> cs = couplings(small_, lambda_x, lambda_y);
   const int nz = int(small_.mesh.nz);
-  const std::vector<std::pair<int, int>> waves = distinct_waves(nx_, ny_);
+  const std::vector<std::pair<int, int>> waves = waves_.empty() ? distinct_waves(nx_, ny_) : waves_;
   int failed = 0;
 #pragma omp parallel for schedule(dynamic) reduction(+ : failed)
   for (std::size_t w = 0; w < waves.size(); ++w) {
@@ -145,6 +146,16 @@ bool FlatLayerStability::stable(double lambda_x, double lambda_y) const {
     failed += llt.info() != Eigen::Success;
   }
   return failed == 0;
+}
+
+void FlatLayerStability::set_waves(std::vector<std::pair<int, int>> waves) {
+  for (const auto& [mx, my] : waves)
+    if (mx < 0 || my < 0 || mx >= nx_ / kCell || my >= ny_ / kCell)
+      throw ScenarioError("wave (" + std::to_string(mx) + ", " + std::to_string(my) +
+                          ") is not one of the box's: allowed 0 to " +
+                          std::to_string(nx_ / kCell - 1) + " along x and 0 to " +
+                          std::to_string(ny_ / kCell - 1) + " along y");
+  waves_ = std::move(waves);
 }
 
 StabilityThreshold FlatLayerStability::threshold(double ratio, double tolerance,

@@ -13,6 +13,7 @@
 /// Hermitian matrix over a 2 x 2 block of columns, 12 (n_z - 1) rows. The
 /// eigenvalues of all of them are those of the whole box's Hessian.
 
+#include <utility>
 #include <vector>
 
 #include "sim/scenario/scenario.h"
@@ -52,12 +53,18 @@ class FlatLayerStability {
   /// unstable), until the bracket is narrower than `tolerance`.
   StabilityThreshold threshold(double ratio, double tolerance, double lowest_lambda = 0.3) const;
 
+  /// Look at these waves only (mx, my as in StabilityMode; empty: all of
+  /// the box's). One short wave of a deep layer is the half-space's problem
+  /// at that wavelength. Throws ScenarioError for a wave the box lacks.
+  void set_waves(std::vector<std::pair<int, int>> waves);
+
   /// Every eigenvalue of every wave at (lambda_x, lambda_y), sorted (for tests).
   std::vector<double> spectrum(double lambda_x, double lambda_y) const;
 
  private:
-  Scenario small_;  ///< the 4 x 4 column box of the scenario's lattice
-  int nx_, ny_;     ///< the scenario's columns: its box's waves
+  Scenario small_;                          ///< the 4 x 4 column box of the scenario's lattice
+  int nx_, ny_;                             ///< the scenario's columns: its box's waves
+  std::vector<std::pair<int, int>> waves_;  ///< set_waves(); empty: all
 };
 
 }  // namespace sulci

@@ -84,6 +84,8 @@ check "stability brackets the 16 x 16 x 5 layer's Biot point ($unstable to $stab
 expect_error 2 "--ratio = 2 is invalid: allowed 0 (plane strain) to 1" "$sulci" stability small.json --ratio 2
 expect_error 2 "--tolerance = nan is invalid: allowed 1e-7 to 0.1" "$sulci" stability small.json --tolerance nan
 expect_error 2 "rectangular mesh only" "$sulci" stability small.json --set mesh.kind=hex --set mesh.nx=18
+expect_error 2 "allowed MX,MY" "$sulci" stability small.json --wave 1
+expect_error 2 "allowed 0 to 7 along x" "$sulci" stability small.json --wave 8,0
 
 # A side scan runs each cell and names the lowest.
 "$sulci" scan ramp.json --sides 1.5,2,2.5 --out scan --set protocol.kind=relax --set protocol.max_steps=20 \

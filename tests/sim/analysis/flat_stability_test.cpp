@@ -87,6 +87,21 @@ TEST(FlatStability, FinerLatticesApproachTheContinuumBiotPointFromTheStableSide)
   EXPECT_LT(fine, std::pow(0.544, 2.0 / 3.0));
 }
 
+TEST(FlatStability, OneShortWaveOfADeepLayerIsTheHalfSpacesProblem) {
+  // Wavelength 8 a and 16 a over layers as deep as a wavelength: the
+  // lattice stiffens the shorter wave, so it turns unstable later.
+  FlatLayerStability short_wave(testing::small_layer(8, 8, 9, 0.54, 0.0));
+  FlatLayerStability long_wave(testing::small_layer(16, 16, 17, 0.54, 0.0));
+  short_wave.set_waves({{1, 0}});
+  long_wave.set_waves({{1, 0}});
+  const double at8 = short_wave.threshold(1.0, 1e-3).unstable;
+  const double at16 = long_wave.threshold(1.0, 1e-3).unstable;
+  EXPECT_LT(at8, at16);
+  EXPECT_LT(at16, std::pow(0.544, 2.0 / 3.0));
+  EXPECT_EQ(long_wave.lowest(at16, at16).mx, 1);
+  EXPECT_THROW(long_wave.set_waves({{8, 0}}), ScenarioError);
+}
+
 TEST(FlatStability, HexagonalMeshIsRefused) {
   Scenario s = testing::small_layer(12, 12, 5, 0.54, 0.0);
   s.mesh.kind = MeshKind::kHex;
