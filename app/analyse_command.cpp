@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <string>
 
+#include "app/morphology_output.h"
 #include "app/output_folder.h"
 #include "common/atomic_file.h"
 #include "common/png_image.h"
 #include "render/colormap.h"
 #include "sim/analysis/sulcus_analysis.h"
+#include "sim/analysis/sulcus_morphology.h"
 #include "sim/analysis/surface_analysis.h"
 #include "sim/core/homogeneous_state.h"
 #include "sim/io/checkpoint.h"
@@ -41,11 +43,11 @@ int analyse_command(const AnalyseOptions& o) {
                    o.profile_y, m.box_y / h);
       return 2;
     }
-    prepare_output_folder(
-        o.out_dir, o.force,
-        {{"analysis.json", "profile.csv", "energy_map.csv", "energy_map.png", "energy_depth.csv"},
-         {},
-         false});
+    prepare_output_folder(o.out_dir, o.force,
+                          {{"analysis.json", "profile.csv", "energy_map.csv", "energy_map.png",
+                            "energy_depth.csv", "skeleton.png"},
+                           {},
+                           false});
     char buf[512];
 
     const double spacing = dominant_spacing(sim), anisotropy = surface_anisotropy(sim);
@@ -54,11 +56,20 @@ int analyse_command(const AnalyseOptions& o) {
         "{\n  \"step\": %lld,\n  \"lambda_x\": %.17g,\n  \"lambda_y\": %.17g,\n  \"energy_ratio\": "
         "%.17g,\n"
         "  \"contacts\": %lld,\n  \"sulci_I\": %d,\n  \"sulci_Y\": %d,\n  \"networks\": %d,\n"
-        "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g,\n  \"anisotropy\": %.6g\n}\n",
+        "  \"junctions\": %d,\n  \"spacing_over_h\": %.6g,\n  \"anisotropy\": %.6g,\n",
         static_cast<long long>(d.step), d.lambda_x, d.lambda_y, d.energy / d.energy_ref,
         static_cast<long long>(d.contacts), d.sulci.I, d.sulci.Y, d.sulci.networks,
         d.sulci.junctions, spacing, anisotropy);
-    write_file_atomically(o.out_dir + "/analysis.json", buf);
+    // The morphology of the same skeleton the counts come from.
+    const std::vector<std::uint8_t> mask = sulcus_mask(sim);
+    const SulcusAnalysis skeleton = analyse_sulci(mask, m.nx, m.ny);
+    const double cell_x = m.box_x / m.nx, cell_y = m.box_y / m.ny;
+    const SulcusMorphology morphology = measure_morphology(skeleton, m.nx, m.ny, cell_x, cell_y);
+    write_file_atomically(
+        o.out_dir + "/analysis.json",
+        std::string(buf) + "  \"morphology\": " + morphology_json(morphology, h) + "\n}\n");
+    write_png(o.out_dir + "/skeleton.png",
+              skeleton_image(mask, skeleton, morphology, m.nx, m.ny, o.map_scale));
 
     const double y = o.profile_y < 0 ? 0.5 * m.box_y : o.profile_y * h;
     std::string profile = "x_over_h,z_over_h\n";

@@ -4,7 +4,9 @@
 /// analysis.json (sulcus counts, dominant spacing in h, U/U_ref),
 /// profile.csv (the surface along a line, Fig. 2a, b), energy_map.csv and
 /// energy_map.png (depth-averaged energy density in material coordinates,
-/// Fig. 3a, b) and energy_depth.csv (energy density against depth, Fig. 3c).
+/// Fig. 3a, b), energy_depth.csv (energy density against depth, Fig. 3c) and
+/// skeleton.png (the sulci's skeleton, junctions coloured by kind; their
+/// morphology is in analysis.json).
 
 #include <string>
 

@@ -28,6 +28,7 @@ add_library(sim STATIC
   analysis/surface_snapshot_builder.cpp
   analysis/state_mirror.cpp
   analysis/flat_stability.cpp
+  analysis/sulcus_morphology.cpp
   protocol/protocol_runner.cpp
   protocol/run_driver.cpp
   protocol/sweep_spec.cpp

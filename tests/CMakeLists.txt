@@ -22,6 +22,7 @@ add_executable(sim_tests
   sim/analysis/surface_snapshot_builder_test.cpp
   sim/analysis/state_mirror_test.cpp
   sim/analysis/flat_stability_test.cpp
+  sim/analysis/sulcus_morphology_test.cpp
   sim/protocol/sweep_spec_test.cpp
   sim/mesh/tet_mesh_test.cpp
   sim/mesh/state_refinement_test.cpp

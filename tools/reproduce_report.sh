@@ -411,6 +411,12 @@ if [ -n "$stable" ] && [ -n "$unstable" ]; then
   echo "wavelengths and the clamped base holds back the long ones. Growth just past the threshold takes"
   echo "thousands of steps; stages relaxed to a force tolerance stop long before it shows, which is why"
   echo "the cycles below stay flat well past it."
+  b3=$(awk -F, '$1 == "box3" && $2 == "iso" { printf "%.4f", ($7 + $8) / 2 }' docs/biot/thresholds.csv 2>/dev/null)
+  if [ -n "$b3" ]; then
+    echo "This layer's linear threshold, computed from the lowest eigenvalue of the flat state's"
+    echo "Hessian (\`sulci stability\`), is lambda = $b3; against resolution, bulk modulus and"
+    echo "loading path, and the continuum limit: [biot_point.md](biot_point.md)."
+  fi
   echo
 fi
 for pair in "cycle_rect rectangular" "cycle_hex hexagonal"; do

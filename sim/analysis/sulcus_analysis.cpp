@@ -6,36 +6,14 @@
 #include <map>
 #include <set>
 
+#include "sim/analysis/periodic_raster.h"
 #include "sim/dynamics/simulation.h"
 
 namespace sulci {
 
 namespace {
 
-// A periodic grid of bytes with its eight neighbours in cyclic order
-// N, NE, E, SE, S, SW, W, NW (y grows "north").
-struct Grid {
-  int nx, ny;
-  std::vector<std::uint8_t> v;
-  int at(int i, int j) const { return ((j % ny + ny) % ny) * nx + (i % nx + nx) % nx; }
-  std::array<int, 8> neighbours(int c) const {
-    const int i = c % nx, j = c / nx;
-    return {at(i, j + 1), at(i + 1, j + 1), at(i + 1, j), at(i + 1, j - 1),
-            at(i, j - 1), at(i - 1, j - 1), at(i - 1, j), at(i - 1, j + 1)};
-  }
-  // 0 -> 1 transitions around c: the number of separate branches that meet there.
-  int crossings(int c) const {
-    const auto nb = neighbours(c);
-    int a = 0;
-    for (int k = 0; k < 8; ++k) a += !v[nb[k]] && v[nb[(k + 1) % 8]];
-    return a;
-  }
-  int count(int c) const {
-    int b = 0;
-    for (int n : neighbours(c)) b += v[n] != 0;
-    return b;
-  }
-};
+using Grid = PeriodicRaster;
 
 void dilate(Grid& g) {
   std::vector<std::uint8_t> out = g.v;

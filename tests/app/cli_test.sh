@@ -66,8 +66,9 @@ expect_error 4 "cannot" "$sulci" export ramp_full/state.ckpt --vtu /nonexistent-
 
 # Analysis of a saved state: every file, numbers in them.
 "$sulci" analyse full/state.ckpt --out analysed 2>/dev/null
-check "analyse writes its five files" test -s analysed/analysis.json -a -s analysed/profile.csv -a -s analysed/energy_map.csv \
-  -a -s analysed/energy_map.png -a -s analysed/energy_depth.csv
+check "analyse writes its six files" test -s analysed/analysis.json -a -s analysed/profile.csv -a -s analysed/energy_map.csv \
+  -a -s analysed/energy_map.png -a -s analysed/energy_depth.csv -a -s analysed/skeleton.png
+check "analysis.json holds the junctions' kinds and the Y's bond order" grep -q '"Y_psi6"' analysed/analysis.json
 check "the energy map has one row per column cell" test "$(wc -l < analysed/energy_map.csv)" -eq 257
 check "the depth profile has one row per element layer" test "$(wc -l < analysed/energy_depth.csv)" -eq 5
 check "analysis.json holds the spacing" grep -q '"spacing_over_h"' analysed/analysis.json

@@ -1,0 +1,182 @@
+#!/usr/bin/env bash
+# The flat layer's linear threshold (the discrete Biot point) against
+# resolution, bulk modulus and loading path, from `sulci stability`
+# (sim/analysis/flat_stability.h). Each case is one JSON in $RUNS, kept
+# when present, so an interrupted study resumes; writes docs/biot_point.md
+# and its table docs/biot/thresholds.csv.
+#   tools/biot_study.sh        (SULCI=build/release/app/sulci RUNS=build/biot)
+#   REPORT_ONLY=1 tools/biot_study.sh    (the page from the cases done so far)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+SULCI=${SULCI:-build/release/app/sulci}
+RUNS=${RUNS:-build/biot}
+OUT=docs/biot
+DOC=docs/biot_point.md
+mkdir -p "$RUNS" "$OUT"
+
+# case NAME NX NZ RATIO K [WAVE]: one threshold, bracketed to 1e-4 in lambda_x.
+case_() {
+  local name=$1 nx=$2 nz=$3 ratio=$4 K=$5 wave=${6:-}
+  [ -s "$RUNS/$name.json" ] && return 0
+  [ -n "${REPORT_ONLY:-}" ] && return 0
+  local scenario=$RUNS/$name.scenario.json
+  echo "{\"mesh\": {\"nx\": $nx, \"ny\": $nx, \"nz\": $nz}, \"material\": {\"K\": $K}}" > "$scenario"
+  echo "biot study: $name" >&2
+  "$SULCI" stability "$scenario" --ratio "$ratio" --tolerance 1e-4 ${wave:+--wave "$wave"} \
+    > "$RUNS/$name.tmp"
+  mv "$RUNS/$name.tmp" "$RUNS/$name.json"
+}
+
+# The layer in a 4h x 4h box, h = (nz - 1) a: every wave of the box.
+for h in 4 8 12 16 24 32; do
+  case_ box_iso_h${h}_K30 $((4 * h)) $((h + 1)) 1 30
+  case_ box_ps_h${h}_K30 $((4 * h)) $((h + 1)) 0 30
+done
+# The 3h x 3h box of the cycle's runs (docs/reproduction.md's flat-layer table).
+case_ box3_iso_h12_K30 36 13 1 30
+for K in 2 5 1000; do
+  for h in 8 16; do
+    case_ box_iso_h${h}_K$K $((4 * h)) $((h + 1)) 1 "$K"
+    case_ box_ps_h${h}_K$K $((4 * h)) $((h + 1)) 0 "$K"
+  done
+done
+# The half-space at wavelength L a: wave (1, 0) of an L-column box over a
+# layer 2 L deep (at L = 16, depths L, 2 L and 4 L give 0.63582, 0.63616, 0.63616).
+for K in 30 2 5 1000; do
+  for L in 8 16 32 64; do
+    case_ half_iso_L${L}_K$K "$L" $((2 * L + 1)) 1 "$K" 1,0
+    case_ half_ps_L${L}_K$K "$L" $((2 * L + 1)) 0 "$K" 1,0
+  done
+done
+for K in 30 1000; do
+  case_ half_iso_L128_K$K 128 257 1 "$K" 1,0
+  case_ half_ps_L128_K$K 128 257 0 "$K" 1,0
+done
+
+# The table: one row per case done.
+num() { sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" "$1" | head -1; }
+{
+  echo "kind,path,K,resolution,nx,nz,stable_lambda_x,unstable_lambda_x,stable_lxsqrtly,unstable_lxsqrtly,waves_x,waves_y,seconds"
+  for f in "$RUNS"/box_*.json "$RUNS"/box3_*.json "$RUNS"/half_*.json; do
+    [ -e "$f" ] || continue
+    case $f in *.scenario.json) continue ;; esac
+    name=$(basename "$f" .json)
+    IFS=_ read -r kind path res K <<< "$name"
+    mesh=$(sed -n 's/.*"mesh": \[\([0-9]*\), [0-9]*, \([0-9]*\)\].*/\1,\2/p' "$f")
+    echo "$kind,$path,${K#K},${res#[hL]},$mesh,$(num "$f" stable_lambda_x),$(num "$f" unstable_lambda_x),$(num "$f" stable_lambda_x_sqrt_lambda_y),$(num "$f" unstable_lambda_x_sqrt_lambda_y),$(num "$f" waves_x),$(num "$f" waves_y),$(num "$f" seconds)"
+  done
+} > "$OUT/thresholds.csv"
+
+# row KIND PATH K RES: "lambda_x lambda_x sqrt(lambda_y) mode seconds" (bracket mid-points).
+row() {
+  awk -F, -v k="$1" -v p="$2" -v K="$3" -v r="$4" '$1 == k && $2 == p && $3 == K && $4 == r {
+    printf "%.4f %.4f (%d,%d) %.1f\n", ($7 + $8) / 2, ($9 + $10) / 2, $11, $12, $13 }' "$OUT/thresholds.csv"
+}
+# extrapolate KIND PATH K RES1 RES2 RES3 COLUMN: the quadratic in a/res
+# through the three points, at a/res = 0 (blank when a case is missing).
+extrapolate() {
+  awk -F, -v k="$1" -v p="$2" -v K="$3" -v r1="$4" -v r2="$5" -v r3="$6" -v c="$7" '
+    $1 == k && $2 == p && $3 == K { y[$4] = ($c + $(c + 1)) / 2 }
+    END {
+      if (!(r1 in y) || !(r2 in y) || !(r3 in y)) exit
+      x1 = 1 / r1; x2 = 1 / r2; x3 = 1 / r3
+      v = y[r1] * x2 * x3 / ((x1 - x2) * (x1 - x3)) + y[r2] * x1 * x3 / ((x2 - x1) * (x2 - x3)) \
+        + y[r3] * x1 * x2 / ((x3 - x1) * (x3 - x2))
+      printf "%.4f", v }' "$OUT/thresholds.csv"
+}
+cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
+  local r
+  r=$(row "$@")
+  echo "${r:+$(echo "$r" | cut -d' ' -f2)}"
+}
+
+{
+  echo "# The flat layer's linear threshold (the discrete Biot point)"
+  echo
+  echo "Written by \`tools/biot_study.sh\` from \`sulci stability\` (one JSON per case in"
+  echo "\`$RUNS\`, the table in [biot/thresholds.csv](biot/thresholds.csv)). Each threshold is the"
+  echo "stretch at which the lowest eigenvalue of the flat, homogeneously compressed layer's exact"
+  echo "Hessian (elastic energy, no contact: the flat surface touches nothing) crosses zero, found by"
+  echo "bisection on lambda_x to 1e-4 with a Cholesky factorisation per wave: the rectangular"
+  echo "lattice's 5-tetrahedron split repeats every 2 columns, so the Hessian is reduced by Bloch"
+  echo "waves to one dense Hermitian matrix of 12 (nz - 1) rows per wave of the periodic box"
+  echo "(\`sim/analysis/flat_stability.h\`; a test checks that the Bloch matrices' eigenvalues are the"
+  echo "whole box's dense spectrum to 1e-9). Two loading paths: equal compression (lambda_y ="
+  echo "lambda_x) and plane strain (lambda_y = 1). The paper's continuum value is Biot's"
+  echo "incompressible half-space, lambda_x sqrt(lambda_y) = 0.544 on every path (lambda = 0.666 for"
+  echo "equal compression). Values are lambda_x sqrt(lambda_y), bracket mid-points."
+  echo
+  echo "## The layer in a 4h x 4h box, every wave of the box (K = 30 mu)"
+  echo
+  echo "| h / a | nodes | equal: lambda | equal: lambda^1.5 | lowest wave | plane strain: lambda_x | lowest wave | seconds (equal, 2 threads) |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  for h in 4 8 12 16 24 32; do
+    read -r li yi mi si < <(row box iso 30 "$h"; echo "- - - -") || true
+    read -r lp _ mp _ < <(row box ps 30 "$h"; echo "- - - -") || true
+    echo "| $h | $((4 * h)) x $((4 * h)) x $((h + 1)) | $li | $yi | $mi | $lp | $mp | $si |"
+  done
+  echo
+  ei=$(extrapolate box iso 30 16 24 32 9)
+  ep=$(extrapolate box ps 30 12 16 24 9)
+  echo "The threshold climbs toward the continuum from the stable side: the coarse lattice is"
+  echo "stiffer than the continuum at the short waves, and the clamped base holds back the long"
+  echo "ones (the lowest wave fits 2 to 4 times in the box: wavelengths of h to 2 h). A quadratic in a/h"
+  echo "through the three finest points gives ${ei:-(not yet run)} for equal compression (h = 16, 24, 32 a)"
+  echo "and ${ep:-(not yet run)} for plane strain (h = 12, 16, 24 a). The lowest wave changes with"
+  echo "h, so the sequence is not smooth and the extrapolation is good to about 0.01, not better."
+  echo
+  echo "## The half-space at one wavelength (wave (1, 0) of an L a wide box, 2 L a deep)"
+  echo
+  echo "| L / a | equal, K = 2 | 5 | 30 | 1000 | plane strain, K = 2 | 5 | 30 | 1000 |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  for L in 8 16 32 64 128; do
+    line="| $L |"
+    for p in iso ps; do
+      for K in 2 5 30 1000; do
+        v=$(cell half "$p" "$K" "$L")
+        line="$line ${v:--} |"
+      done
+    done
+    echo "$line"
+  done
+  echo
+  echo "Extrapolated to L / a -> infinity (a quadratic in a / L through L = 32, 64, 128 a where"
+  echo "run, else 16, 32, 64 a):"
+  echo
+  echo "| K / mu | equal compression | plane strain |"
+  echo "| --- | --- | --- |"
+  for K in 2 5 30 1000; do
+    vi=$(extrapolate half iso "$K" 32 64 128 9)
+    [ -n "$vi" ] || vi=$(extrapolate half iso "$K" 16 32 64 9)
+    vp=$(extrapolate half ps "$K" 32 64 128 9)
+    [ -n "$vp" ] || vp=$(extrapolate half ps "$K" 16 32 64 9)
+    echo "| $K | ${vi:--} | ${vp:--} |"
+  done
+  echo
+  echo "The successive differences fall by about 4 per halving of a / L (second order). At"
+  echo "K = 1000 mu linear tetrahedra lock (the volume constraint stiffens them), so its coarse"
+  echo "values lie far below and converge more slowly; its extrapolation stands for the"
+  echo "incompressible limit, to compare with Biot's 0.5437. The compressibility correction asked"
+  echo "for, K = 30 mu against that limit, is at most about 0.002 in lambda_x sqrt(lambda_y), the"
+  echo "size of the gap between the two paths at K = 30 mu: at the paper's K the continuum"
+  echo "threshold is Biot's to within 0.003 (lambda = 0.666 for equal compression). A compressible"
+  echo "layer (K = 2 mu, Fig. 5) needs more compression, and there lambda_x sqrt(lambda_y) no"
+  echo "longer collapses the paths: about 0.45 for equal compression, 0.53 in plane strain."
+  echo
+  echo "## Why relaxed loading stays flat until the threshold, and past it"
+  echo
+  echo "Above the threshold every eigenvalue of the flat state's Hessian is positive: the flat"
+  echo "layer is a local minimum, and any small perturbation relaxes back to it, although beyond"
+  echo "the T-point (lambda_x sqrt(lambda_y) = 0.647) a sulcified state has less energy. A sulcus"
+  echo "is a nonlinear fold that must be nucleated over an energy barrier, which noise of 1e-3 a"
+  echo "cannot cross. So loading stays flat until the lowest eigenvalue turns negative. Past it"
+  echo "the flat state is a saddle, but its forces still vanish: a stage relaxed to a force"
+  echo "tolerance from the flat state ends at once, and a perturbation grows at a rate set by the"
+  echo "square root of that small negative eigenvalue (a few 1e-5 mu a just past the threshold), so"
+  b3=$(row box3 iso 30 12 | cut -d' ' -f1)
+  echo "the damped dynamics needs thousands of steps to show it (the table in"
+  echo "[reproduction.md](reproduction.md#where-the-flat-layer-gives-way-on-this-lattice): in"
+  echo "the 36 x 36 x 13 layer, whose computed threshold is lambda = ${b3:-(not yet run)}, noise of"
+  echo "0.01 a showed no growth within 8000 damped steps at 0.62 and grew at 0.60)."
+} > "$DOC"
+echo "biot study: wrote $DOC and $OUT/thresholds.csv"
