@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,8 +37,13 @@ int stability_command(const StabilityOptions& o) {
     FlatLayerStability f(s);
     if (!o.wave.empty()) {
       int mx = -1, my = -1;
-      char end = 0;
-      if (std::sscanf(o.wave.c_str(), "%d,%d%c", &mx, &my, &end) != 2)
+      const char* const first = o.wave.data();
+      const char* const last = first + o.wave.size();
+      const auto x = std::from_chars(first, last, mx);
+      const auto y = x.ec == std::errc() && x.ptr != last && *x.ptr == ','
+                         ? std::from_chars(x.ptr + 1, last, my)
+                         : std::from_chars_result{x.ptr, std::errc::invalid_argument};
+      if (y.ec != std::errc() || y.ptr != last)
         throw ScenarioError("--wave \"" + o.wave +
                             "\" is invalid: allowed MX,MY, two whole numbers of waves along x "
                             "and y, e.g. 1,0");

@@ -84,6 +84,13 @@ extrapolate() {
         + y[r3] * x1 * x2 / ((x3 - x1) * (x3 - x2))
       printf "%.4f", v }' "$OUT/thresholds.csv"
 }
+# richardson KIND PATH K RES1 RES2 COLUMN: second-order Richardson from
+# resolutions RES1 < RES2 = 2 RES1: y2 + (y2 - y1) / 3.
+richardson() {
+  awk -F, -v k="$1" -v p="$2" -v K="$3" -v r1="$4" -v r2="$5" -v c="$6" '
+    $1 == k && $2 == p && $3 == K { y[$4] = ($c + $(c + 1)) / 2 }
+    END { if ((r1 in y) && (r2 in y)) printf "%.4f", y[r2] + (y[r2] - y[r1]) / 3 }' "$OUT/thresholds.csv"
+}
 cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
   local r
   r=$(row "$@")
@@ -140,43 +147,56 @@ cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
     echo "$line"
   done
   echo
-  echo "Extrapolated to L / a -> infinity (a quadratic in a / L through L = 32, 64, 128 a where"
-  echo "run, else 16, 32, 64 a):"
+  echo "Extrapolated to L / a -> infinity two ways: a quadratic in a / L through the three finest"
+  echo "wavelengths run (32, 64, 128 a where run, else 16, 32, 64 a), and second-order Richardson"
+  echo "from the two finest, y(2L) + (y(2L) - y(L)) / 3:"
   echo
-  echo "| K / mu | equal compression | plane strain |"
-  echo "| --- | --- | --- |"
+  echo "| K / mu | equal: quadratic | equal: Richardson | plane strain: quadratic | plane strain: Richardson |"
+  echo "| --- | --- | --- | --- | --- |"
   for K in 2 5 30 1000; do
-    vi=$(extrapolate half iso "$K" 32 64 128 9)
-    [ -n "$vi" ] || vi=$(extrapolate half iso "$K" 16 32 64 9)
-    vp=$(extrapolate half ps "$K" 32 64 128 9)
-    [ -n "$vp" ] || vp=$(extrapolate half ps "$K" 16 32 64 9)
-    echo "| $K | ${vi:--} | ${vp:--} |"
+    qi=$(extrapolate half iso "$K" 32 64 128 9)
+    ri=$(richardson half iso "$K" 64 128 9)
+    [ -n "$qi" ] || qi=$(extrapolate half iso "$K" 16 32 64 9)
+    [ -n "$ri" ] || ri=$(richardson half iso "$K" 32 64 9)
+    qp=$(extrapolate half ps "$K" 32 64 128 9)
+    rp=$(richardson half ps "$K" 64 128 9)
+    [ -n "$qp" ] || qp=$(extrapolate half ps "$K" 16 32 64 9)
+    [ -n "$rp" ] || rp=$(richardson half ps "$K" 32 64 9)
+    echo "| $K | ${qi:--} | ${ri:--} | ${qp:--} | ${rp:--} |"
   done
   echo
-  echo "The successive differences fall by about 4 per halving of a / L (second order). At"
-  echo "K = 1000 mu linear tetrahedra lock (the volume constraint stiffens them), so its coarse"
-  echo "values lie far below and converge more slowly; its extrapolation stands for the"
-  echo "incompressible limit, to compare with Biot's 0.5437. The compressibility correction asked"
-  echo "for, K = 30 mu against that limit, is at most about 0.002 in lambda_x sqrt(lambda_y), the"
-  echo "size of the gap between the two paths at K = 30 mu: at the paper's K the continuum"
-  echo "threshold is Biot's to within 0.003 (lambda = 0.666 for equal compression). A compressible"
-  echo "layer (K = 2 mu, Fig. 5) needs more compression, and there lambda_x sqrt(lambda_y) no"
-  echo "longer collapses the paths: about 0.45 for equal compression, 0.53 in plane strain."
+  echo "For K = 2 to 30 mu the successive differences fall by about 4 per halving of a / L"
+  echo "(second order), and the two estimates agree to about 0.001. At K = 1000 mu linear"
+  echo "tetrahedra lock (the volume constraint stiffens them): the coarse values lie far below,"
+  echo "the differences fall by 2 and then 4 per halving, and the estimates differ by a few"
+  echo "thousandths. It stands for the incompressible limit, Biot's 0.5437, which it matches only"
+  echo "to about +-0.003. The compressibility correction asked for (K = 30 mu against that limit)"
+  echo "is therefore not resolved beyond +-0.003: at the paper's K the continuum threshold is"
+  echo "Biot's 0.544 in lambda_x sqrt(lambda_y) (lambda = 0.666 for equal compression) to within"
+  echo "that. A direct solution of the compressible half-space's determinant would settle it;"
+  echo "this lattice computation does not. A compressible layer (K = 2 mu, Fig. 5) needs more"
+  echo "compression, and there lambda_x sqrt(lambda_y) no longer collapses the paths: about 0.45"
+  echo "for equal compression (Fig. 5's path), 0.53 in plane strain."
   echo
   echo "## Why relaxed loading stays flat until the threshold, and past it"
   echo
   echo "Above the threshold every eigenvalue of the flat state's Hessian is positive: the flat"
-  echo "layer is a local minimum, and any small perturbation relaxes back to it, although beyond"
-  echo "the T-point (lambda_x sqrt(lambda_y) = 0.647) a sulcified state has less energy. A sulcus"
-  echo "is a nonlinear fold that must be nucleated over an energy barrier, which noise of 1e-3 a"
-  echo "cannot cross. So loading stays flat until the lowest eigenvalue turns negative. Past it"
-  echo "the flat state is a saddle, but its forces still vanish: a stage relaxed to a force"
-  echo "tolerance from the flat state ends at once, and a perturbation grows at a rate set by the"
-  echo "square root of that small negative eigenvalue (a few 1e-5 mu a just past the threshold), so"
+  echo "layer is a local minimum of the discrete energy, and a small smooth perturbation relaxes"
+  echo "back to it, although beyond the T-point (lambda_x sqrt(lambda_y) = 0.647) a sulcified"
+  echo "state has less energy. In the continuum a crease needs no nucleation barrier (the paper,"
+  echo "after Hohlfeld and Mahadevan), but only a non-smooth perturbation finds that path; noise"
+  echo "on a lattice of finite spacing cannot make the singular fold, so loading stays flat until"
+  echo "the lowest eigenvalue turns negative. Past it the flat state is a saddle whose forces"
+  echo "still vanish: a stage relaxed to a force tolerance from the flat state ends at once, and"
+  echo "under the damped dynamics (damping c = gamma m per node) a mode of Hessian eigenvalue"
+  echo "-e is overdamped for e << c^2 / m and grows at the rate e / c. Just past the threshold"
+  echo "e is a few 1e-5 mu a (the tables' lowest modes), an e-folding time of about 3e4, some"
+  echo "1e6 steps; well past it, e ~ 1e-2 gives about 100 time units, some 5000 steps."
   b3=$(row box3 iso 30 12 | cut -d' ' -f1)
-  echo "the damped dynamics needs thousands of steps to show it (the table in"
-  echo "[reproduction.md](reproduction.md#where-the-flat-layer-gives-way-on-this-lattice): in"
+  echo "The damped runs agree (the table in"
+  echo "[reproduction.md](reproduction.md#where-the-flat-layer-gives-way-on-this-lattice)): in"
   echo "the 36 x 36 x 13 layer, whose computed threshold is lambda = ${b3:-(not yet run)}, noise of"
-  echo "0.01 a showed no growth within 8000 damped steps at 0.62 and grew at 0.60)."
+  echo "0.01 a showed no growth within 8000 damped steps at 0.62 and grew at 0.60 (first seen at"
+  echo "step 6500)."
 } > "$DOC"
 echo "biot study: wrote $DOC and $OUT/thresholds.csv"

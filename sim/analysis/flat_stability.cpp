@@ -1,5 +1,7 @@
 #include "sim/analysis/flat_stability.h"
 
+#include <omp.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <algorithm>
@@ -102,6 +104,7 @@ std::vector<std::pair<int, int>> distinct_waves(int nx, int ny) {
 
 FlatLayerStability::FlatLayerStability(const Scenario& scenario)
     : small_(scenario), nx_(int(scenario.mesh.nx)), ny_(int(scenario.mesh.ny)) {
+  validate(scenario);
   if (scenario.mesh.kind != MeshKind::kRect)
     throw ScenarioError(
         "the flat layer's stability is computed for the rectangular mesh only (mesh.kind "
@@ -111,6 +114,16 @@ FlatLayerStability::FlatLayerStability(const Scenario& scenario)
   if (m.side_x > 0) m.side_x *= double(kSmall) / double(m.nx);
   if (m.side_y > 0) m.side_y *= double(kSmall) / double(m.ny);
   m.nx = m.ny = kSmall;
+  // Each thread holds a dense complex matrix of 12 (nz - 1) rows and its
+  // solver's workspace (about three such matrices).
+  const double rows = 12.0 * double(m.nz - 1);
+  const double bytes = 3.0 * 16.0 * rows * rows * std::max(1, omp_get_max_threads());
+  if (bytes > 0.8 * available_memory_bytes())
+    throw ScenarioError("the stability analysis of " + std::to_string(m.nz) +
+                        " node layers needs about " + std::to_string(int(bytes / 1e9 + 0.5)) +
+                        " GB for its dense matrices (" +
+                        std::to_string(int(available_memory_bytes() / 1e9)) +
+                        " GB available): allowed fewer layers or threads");
   small_.perturbation.amplitude = 0.0;
   small_.protocol = ProtocolSpec{};
   small_.mold = MoldSpec{};
@@ -169,6 +182,7 @@ StabilityThreshold FlatLayerStability::threshold(double ratio, double tolerance,
                         std::to_string(lowest_lambda) + ": no threshold above it");
   while (t.stable - t.unstable > tolerance) {
     const double mid = 0.5 * (t.stable + t.unstable);
+    if (mid == t.stable || mid == t.unstable) break;  // the doubles' own resolution
     (stable(mid, lambda_y(mid)) ? t.stable : t.unstable) = mid;
   }
   t.mode = lowest(t.unstable, lambda_y(t.unstable));

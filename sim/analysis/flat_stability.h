@@ -11,7 +11,11 @@
 /// box of the same lattice gives every coupling, and each wave vector
 /// (m_x / n_x, m_y / n_y) of the scenario's periodic box gives one dense
 /// Hermitian matrix over a 2 x 2 block of columns, 12 (n_z - 1) rows. The
-/// eigenvalues of all of them are those of the whole box's Hessian.
+/// eigenvalues of all of them are those of the whole box's Hessian. A wave
+/// (mx, my) labels four waves of the box: mx or mx + n_x / 2 waves along x
+/// (the second zig-zags column by column on top of the first), and the
+/// same along y; its lowest eigenvalue belongs to whichever is softest,
+/// which for the smooth modes that turn unstable is the first.
 
 #include <utility>
 #include <vector>
@@ -36,8 +40,9 @@ struct StabilityThreshold {
 class FlatLayerStability {
  public:
   /// The scenario's lattice (rectangular mesh), box and material; its load,
-  /// perturbation and protocol are not used. Throws ScenarioError for the
-  /// hexagonal mesh.
+  /// perturbation and protocol are not used. Throws ScenarioError for an
+  /// invalid scenario, the hexagonal mesh, or dense matrices (one per
+  /// thread) that would not fit in the available memory.
   explicit FlatLayerStability(const Scenario& scenario);
 
   /// The lowest eigenvalue of the flat layer's Hessian at stretch
@@ -50,7 +55,8 @@ class FlatLayerStability {
 
   /// Bisection on lambda_x along lambda_y = 1 + ratio (lambda_x - 1), from
   /// the undeformed layer (stable) down to `lowest_lambda` (which must be
-  /// unstable), until the bracket is narrower than `tolerance`.
+  /// unstable), until the bracket is narrower than `tolerance` (or than
+  /// doubles resolve).
   StabilityThreshold threshold(double ratio, double tolerance, double lowest_lambda = 0.3) const;
 
   /// Look at these waves only (mx, my as in StabilityMode; empty: all of

@@ -65,6 +65,35 @@ Reached follow(const PeriodicRaster& g, const std::vector<std::uint8_t>& junctio
   return at;
 }
 
+// Follow an arm out of junction cluster `id` from its first branch cell:
+// each step to the neighbouring branch cell farthest from the centre
+// (ci, cj), if that is farther than the cell it leaves, for up to `steps`
+// steps or until the next junction is reached.
+Reached follow_arm(const PeriodicRaster& g, const std::vector<std::uint8_t>& junction,
+                   const std::vector<int>& cluster_of, int id, Reached start, double ci, double cj,
+                   int steps) {
+  const auto distance2 = [&](int i, int j) { return (i - ci) * (i - ci) + (j - cj) * (j - cj); };
+  Reached at = start;
+  for (int s = 0; s < steps; ++s) {
+    double best = distance2(at.i, at.j);
+    Reached next = at;
+    bool other_junction = false;
+    for (int n = 0; n < 8; ++n) {
+      const int i = at.i + PeriodicRaster::kDi[n], j = at.j + PeriodicRaster::kDj[n];
+      const int m = g.at(i, j);
+      if (junction[std::size_t(m)] && cluster_of[std::size_t(m)] != id) other_junction = true;
+      if (!g.v[std::size_t(m)] || junction[std::size_t(m)]) continue;
+      if (distance2(i, j) > best) {
+        best = distance2(i, j);
+        next = {m, i, j};
+      }
+    }
+    if (other_junction || next.cell == at.cell) break;
+    at = next;
+  }
+  return at;
+}
+
 JunctionKind kind_of(const std::vector<double>& gaps) {
   if (gaps.size() == 4) return JunctionKind::kCrossing;
   if (gaps.size() != 3) return JunctionKind::kOther;
@@ -77,6 +106,7 @@ JunctionKind kind_of(const std::vector<double>& gaps) {
 // The arms of one cluster: its neighbouring branch cells, grouped where
 // they touch, each group followed out along its branch.
 JunctionShape shape_of(const PeriodicRaster& g, const std::vector<std::uint8_t>& junction,
+                       const std::vector<int>& cluster_of, int id,
                        const std::vector<Reached>& cluster, double sx, double sy) {
   JunctionShape s;
   double ci = 0.0, cj = 0.0;
@@ -88,9 +118,8 @@ JunctionShape shape_of(const PeriodicRaster& g, const std::vector<std::uint8_t>&
   cj /= double(cluster.size());
   s.x = std::fmod(ci + g.nx, double(g.nx));
   s.y = std::fmod(cj + g.ny, double(g.ny));
-  // Branch cells next to the cluster, with the cluster cell they were met from.
+  // Branch cells next to the cluster.
   std::vector<Reached> starts;
-  std::vector<int> entered_from;
   for (const Reached& r : cluster)
     for (int n = 0; n < 8; ++n) {
       const int m = g.at(r.i + PeriodicRaster::kDi[n], r.j + PeriodicRaster::kDj[n]);
@@ -98,7 +127,6 @@ JunctionShape shape_of(const PeriodicRaster& g, const std::vector<std::uint8_t>&
       if (std::any_of(starts.begin(), starts.end(), [m](const Reached& q) { return q.cell == m; }))
         continue;
       starts.push_back({m, r.i + PeriodicRaster::kDi[n], r.j + PeriodicRaster::kDj[n]});
-      entered_from.push_back(r.cell);
     }
   // Start cells side by side are one arm; diagonal ones are two, as in the
   // crossing number that made the junction.
@@ -125,7 +153,7 @@ JunctionShape shape_of(const PeriodicRaster& g, const std::vector<std::uint8_t>&
   std::vector<double> angles;
   for (int k = 0; k < arms; ++k) {
     const std::size_t first = std::size_t(std::find(arm.begin(), arm.end(), k) - arm.begin());
-    const Reached end = follow(g, junction, starts[first], entered_from[first], kArmLength);
+    const Reached end = follow_arm(g, junction, cluster_of, id, starts[first], ci, cj, kArmLength);
     angles.push_back(std::atan2((end.j - cj) * sy, (end.i - ci) * sx) * kDegrees);
   }
   std::sort(angles.begin(), angles.end());
@@ -172,8 +200,9 @@ SulcusMorphology measure_morphology(const SulcusAnalysis& a, int nx, int ny, dou
   const PeriodicRaster g{nx, ny, a.skeleton};
   SulcusMorphology m;
   std::vector<int> cluster_of;
-  for (const auto& cluster : clusters(g, a.junction, cluster_of)) {
-    m.junctions.push_back(shape_of(g, a.junction, cluster, sx, sy));
+  const auto all = clusters(g, a.junction, cluster_of);
+  for (std::size_t id = 0; id < all.size(); ++id) {
+    m.junctions.push_back(shape_of(g, a.junction, cluster_of, int(id), all[id], sx, sy));
     switch (m.junctions.back().kind) {
       case JunctionKind::kY:
         ++m.Y;
