@@ -36,6 +36,17 @@ TEST(SulcusMorphology, ThreeArmsAt120DegreesAreAY) {
   for (const double g : m.junctions[0].gaps) EXPECT_NEAR(g, 120.0, 12.0);
   EXPECT_NEAR(m.junctions[0].x, 24.0, 1.5);
   EXPECT_NEAR(m.junctions[0].y, 24.0, 1.5);
+  // Arms at 80, 200 and 320 degrees off a thick core: each arm's first cells
+  // touch several of the junction's; its direction comes from further out.
+  for (const double turn : {-10.0, 10.0, 25.0}) {
+    std::vector<std::uint8_t> thick = rays(24, 24, {90 + turn, 210 + turn, 330 + turn}, 14);
+    for (int j = 23; j <= 25; ++j)
+      for (int i = 23; i <= 25; ++i) thick[std::size_t(j * kN + i)] = 1;
+    const SulcusMorphology t = of(thick);
+    ASSERT_EQ(t.junctions.size(), 1u) << turn;
+    EXPECT_EQ(t.Y, 1) << turn;
+    for (const double g : t.junctions[0].gaps) EXPECT_NEAR(g, 120.0, 15.0) << turn;
+  }
 }
 
 TEST(SulcusMorphology, AStemOffALineIsATAndTwoLinesCrossing) {
