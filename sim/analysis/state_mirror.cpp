@@ -14,13 +14,20 @@ StateCopy copy_state(const Simulation& sim) {
 StateFigures StateMirror::measure(const StateCopy& copy) {
   // A new mesh needs a new simulation; new parameters only re-derive.
   std::string parameters = to_json(copy.scenario);
+  // Copies of one run follow each other: the contact lists are kept.
+  bool fresh = false;
   if (!sim_ || !(sim_->scenario().mesh == copy.scenario.mesh)) {
     sim_ = std::make_unique<Simulation>(copy.scenario);
+    fresh = true;
   } else if (parameters != parameters_) {
     sim_->update_parameters(copy.scenario);
+    fresh = true;
   }
   parameters_ = std::move(parameters);
-  sim_->restore(copy.state);
+  if (fresh)
+    sim_->restore(copy.state);
+  else
+    sim_->follow(copy.state);
   // restore() presses a mold at the current stretch; the original's may
   // have been pressed at another one, so its underside is taken as it is.
   if (copy.state.mold_pressed && sim_->mold() && sim_->mold()->top() != copy.mold_top)

@@ -410,4 +410,15 @@ void Simulation::restore(const DynamicState& state, const DynamicState* last_goo
   if (contact_) contact_->invalidate();
 }
 
+void Simulation::follow(const DynamicState& state) {
+  if (state.x.size() != state_.x.size() || state.v.size() != state_.v.size())
+    throw ScenarioError("state has " + std::to_string(state.x.size() / 3) +
+                        " nodes but the mesh has " + std::to_string(state_.x.size() / 3));
+  set_stretch(state.lambda_x, state.lambda_y);
+  state_ = state;
+  last_good_ = state_;
+  faults_.clear();
+  sync_mold();
+}
+
 }  // namespace sulci

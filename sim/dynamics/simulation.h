@@ -148,6 +148,12 @@ class Simulation {
   /// target (so a resumed run rolls back where the uninterrupted one would);
   /// otherwise the state itself is.
   void restore(const DynamicState& state, const DynamicState* last_good = nullptr);
+  /// restore() a later state of the same run (a mirror's next copy) without
+  /// dropping the contact lists: the next force evaluation checks every node
+  /// against the positions the lists were made at and searches again for
+  /// those that moved past the skin, as after a step (all of them after a
+  /// large jump), so any positions give the same pairs.
+  void follow(const DynamicState& state);
 
   /// The state a fault rolls back to (empty before the first step).
   const DynamicState& last_good() const { return last_good_; }

@@ -46,6 +46,19 @@ TEST(StateMirror, FiguresOfTheCopyAreTheOriginals) {
     SCOPED_TRACE("rough, compressed");
     expect_same_figures(live, mirror);
   }
+  // The same run later, and after a jump back to the flat layer: the mirror
+  // keeps its contact lists and updates them from the new positions.
+  live.advance(200);
+  {
+    SCOPED_TRACE("200 steps later");
+    expect_same_figures(live, mirror);
+  }
+  live.reset_homogeneous(false);
+  {
+    SCOPED_TRACE("back to the flat layer");
+    expect_same_figures(live, mirror);
+  }
+  live.advance(100);
   // New material and stretch: the mirror takes the parameters.
   MaterialSpec stiffer = s.material;
   stiffer.K = 20.0;
