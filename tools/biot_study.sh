@@ -125,6 +125,8 @@ cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
   echo
   ei=$(extrapolate box iso 30 16 24 32 9)
   ep=$(extrapolate box ps 30 12 16 24 9)
+  echo "(Wall seconds on this 2-core machine; h = 32 a ran beside other studies.)"
+  echo
   echo "The threshold climbs toward the continuum from the stable side: the coarse lattice is"
   echo "stiffer than the continuum at the short waves, and the clamped base holds back the long"
   echo "ones (the lowest wave fits 2 to 4 times in the box: wavelengths of h to 2 h). A quadratic in a/h"
@@ -165,18 +167,26 @@ cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
     echo "| $K | ${qi:--} | ${ri:--} | ${qp:--} | ${rp:--} |"
   done
   echo
+  # The estimates the text quotes: Richardson from the finest pair run.
+  best() { local v; v=$(richardson half "$1" "$2" 64 128 9); [ -n "$v" ] || v=$(richardson half "$1" "$2" 32 64 9); echo "${v:-nan}"; }
+  q1000i=$(extrapolate half iso 1000 32 64 128 9) q1000p=$(extrapolate half ps 1000 32 64 128 9)
+  r1000i=$(best iso 1000) r1000p=$(best ps 1000) r30i=$(best iso 30) r30p=$(best ps 30)
+  di=$(awk -v a="$r30i" -v b="$r1000i" 'BEGIN { printf "%+.4f", a - b }')
+  dp=$(awk -v a="$r30p" -v b="$r1000p" 'BEGIN { printf "%+.4f", a - b }')
   echo "For K = 2 to 30 mu the successive differences fall by about 4 per halving of a / L"
   echo "(second order), and the two estimates agree to about 0.001. At K = 1000 mu linear"
-  echo "tetrahedra lock (the volume constraint stiffens them): the coarse values lie far below,"
-  echo "the differences fall by 2 and then 4 per halving, and the estimates differ by a few"
-  echo "thousandths. It stands for the incompressible limit, Biot's 0.5437, which it matches only"
-  echo "to about +-0.003. The compressibility correction asked for (K = 30 mu against that limit)"
-  echo "is therefore not resolved beyond +-0.003: at the paper's K the continuum threshold is"
+  echo "tetrahedra lock (the volume constraint stiffens them): the coarse values lie far below and"
+  echo "the differences do not yet fall at a steady rate, so its two estimates differ more"
+  echo "(quadratic ${q1000i:-?} and ${q1000p:-?}, Richardson $r1000i and $r1000p for the two paths)."
+  echo "It stands for the incompressible limit: Biot's 0.5437 lies within that spread. The"
+  echo "compressibility correction asked for, K = 30 mu against K = 1000 mu (Richardson), is $di"
+  echo "for equal compression and $dp in plane strain: no larger than K = 1000 mu's own spread, so"
+  echo "this lattice computation does not resolve it. At the paper's K the continuum threshold is"
   echo "Biot's 0.544 in lambda_x sqrt(lambda_y) (lambda = 0.666 for equal compression) to within"
-  echo "that. A direct solution of the compressible half-space's determinant would settle it;"
-  echo "this lattice computation does not. A compressible layer (K = 2 mu, Fig. 5) needs more"
-  echo "compression, and there lambda_x sqrt(lambda_y) no longer collapses the paths: about 0.45"
-  echo "for equal compression (Fig. 5's path), 0.53 in plane strain."
+  echo "about 0.003; a direct solution of the compressible half-space's determinant would settle"
+  echo "the sign. A compressible layer (K = 2 mu, Fig. 5) needs more compression, and there"
+  echo "lambda_x sqrt(lambda_y) no longer collapses the paths: about 0.45 for equal compression"
+  echo "(Fig. 5's path), 0.53 in plane strain."
   echo
   echo "## Why relaxed loading stays flat until the threshold, and past it"
   echo
