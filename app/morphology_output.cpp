@@ -9,13 +9,16 @@ std::string morphology_json(const SulcusMorphology& m, double h) {
   std::string directions;
   for (std::size_t k = 0; k < m.directions.size(); ++k)
     directions += (k ? ", " : "") + std::to_string(m.directions[k]);
+  // JSON has no NaN: psi_6 of too few Y's is null.
+  char psi6[32] = "null";
+  if (!std::isnan(m.psi6)) std::snprintf(psi6, sizeof psi6, "%.4f", m.psi6);
   char buf[640];
   std::snprintf(buf, sizeof buf,
                 "{\"Y\": %d, \"T\": %d, \"crossings\": %d, \"other\": %d,\n"
                 "    \"directions_15deg_from_x\": [%s], \"axis_share\": %.4f,\n"
-                "    \"Y_nearest_over_h\": %.4f, \"Y_nearest_std_over_h\": %.4f, \"Y_psi6\": %.4f}",
+                "    \"Y_nearest_over_h\": %.4f, \"Y_nearest_std_over_h\": %.4f, \"Y_psi6\": %s}",
                 m.Y, m.T, m.crossings, m.other, directions.c_str(), m.axis_share,
-                m.nearest_mean / h, m.nearest_std / h, m.psi6);
+                m.nearest_mean / h, m.nearest_std / h, psi6);
   return buf;
 }
 

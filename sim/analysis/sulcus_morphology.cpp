@@ -170,6 +170,8 @@ CentreArrangement centre_arrangement(const std::vector<std::pair<double, double>
                                      double box_x, double box_y) {
   CentreArrangement out;
   if (centres.size() < 2) return out;
+  // psi_6 needs six neighbours: with fewer it measures nothing.
+  if (centres.size() < 7) out.psi6 = NAN;
   double sum = 0.0, sum2 = 0.0, psi = 0.0;
   for (std::size_t p = 0; p < centres.size(); ++p) {
     // Distance and bond angle to every other centre's nearest periodic image.
@@ -192,7 +194,7 @@ CentreArrangement centre_arrangement(const std::vector<std::pair<double, double>
   const double n = double(centres.size());
   out.nearest_mean = sum / n;
   out.nearest_std = std::sqrt(std::max(0.0, sum2 / n - out.nearest_mean * out.nearest_mean));
-  out.psi6 = psi / n;
+  if (!std::isnan(out.psi6)) out.psi6 = psi / n;
   return out;
 }
 

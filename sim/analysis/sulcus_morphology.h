@@ -44,8 +44,8 @@ struct SulcusMorphology {
   double axis_share = 0.0;
   /// Y centres: mean and standard deviation of the nearest-neighbour
   /// distance (in the units of sx and sy), and the mean of the local
-  /// six-fold bond order |psi_6| over their (up to) six nearest neighbours
-  /// (1 on a triangular lattice; 0 when fewer than two Y's).
+  /// six-fold bond order |psi_6| over their six nearest neighbours (1 on a
+  /// triangular lattice; NaN with fewer than seven Y's, 0 with fewer than two).
   double nearest_mean = 0.0, nearest_std = 0.0, psi6 = 0.0;
 };
 
@@ -54,7 +54,8 @@ inline constexpr int kArmLength = 5;
 inline constexpr int kChord = 3;
 
 /// Nearest-neighbour distances and the mean local six-fold bond order of
-/// points in a periodic box (the nearest image of each other point counts).
+/// points in a periodic box (the nearest image of each other point counts;
+/// psi_6 is NaN with fewer than seven points, everything 0 with fewer than two).
 struct CentreArrangement {
   double nearest_mean = 0.0, nearest_std = 0.0, psi6 = 0.0;
 };

@@ -102,6 +102,10 @@ TEST(SulcusMorphology, BondOrderOfLattices) {
   const CentreArrangement s = centre_arrangement(square, 4.0, 4.0);
   EXPECT_LT(s.psi6, 0.5);
   EXPECT_NEAR(s.nearest_mean, 1.0, 1e-9);
+  // Six points: distances, but too few neighbours for psi_6.
+  const std::vector<std::pair<double, double>> six(triangular.begin(), triangular.begin() + 6);
+  EXPECT_TRUE(std::isnan(centre_arrangement(six, 4.0, 4.0 * row).psi6));
+  EXPECT_GT(centre_arrangement(six, 4.0, 4.0 * row).nearest_mean, 0.0);
   // Fewer than two centres: nothing to measure.
   EXPECT_EQ(centre_arrangement({{1.0, 1.0}}, 4.0, 4.0).psi6, 0.0);
 }
