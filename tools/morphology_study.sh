@@ -86,7 +86,7 @@ num() { sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" "$1" | head -1; }
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   tail -n +2 "$OUT/morphology.csv" | sort -t, -k1,1 -k2,2n | while IFS=, read -r mesh h nx ny nz steps u i y n j yy t c o share near psi dirs; do
     u=$(printf "%.4f" "$u")
-    [ -n "$psi" ] || psi="- (under 7 Y's)"
+    [ "$yy" -ge 7 ] && [ -n "$psi" ] || psi="- (under 7 Y's)"
     [ "$near" != 0.0000 ] || near="-"
     echo "| $mesh | $h | $nx x $ny x $nz | $u | $i | $y | $n | $yy / $t / $c / $o | $share | $near | $psi | [png](morphology/${mesh}_h$h.png) |"
   done
@@ -97,13 +97,19 @@ num() { sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" "$1" | head -1; }
   echo "The rectangular lattice's bias, as the share of directions within 15 degrees of an axis:"
   echo "$(share rect) (a third is no bias). On the hexagonal mesh: $(share hex). Junctions that"
   echo "are Y's by their angles, of all junctions: rectangular $(ys rect); hexagonal $(ys hex)."
+  finest() { awk -F, -v m="$1" '$1 == m { h = $2; y = $12; n = $12 + $13 + $14 + $15; p = $18 } END { print h, y, n, p }' <(rows); }
+  read -r hh hy hn hp < <(finest hex)
+  read -r rh ry rn _ < <(finest rect)
   echo "The rectangular lattice's bias fades as h / a grows, toward the third that the hexagonal"
-  echo "mesh shows at every resolution. The junctions do not yet answer the paper's question: the"
-  echo "graph analysis counts most of them as Y's (junctions on trees), but by their angles most"
-  echo "are T's, a sulcus ending on another, on both meshes. These are grown states after 500 h/a"
-  echo "steps, one seed each, not relaxed ones: the counts are small and noisy, and the junctions"
-  echo "may still be settling toward 120 degrees. More seeds, relaxed states and h = 32 a would"
-  echo "make the trend firm; at which resolution isolated Y's dominate at 0.54 is not settled here."
+  echo "mesh shows at every resolution. The graph analysis counts most junctions as Y's (junctions"
+  echo "on trees), but by their angles most of them are T's (a sulcus ending on another) at the"
+  echo "coarser resolutions, on both meshes. At the finest run, the hexagonal mesh at h = $hh a has"
+  echo "$hy Y's among its $hn junctions (psi_6 ${hp:--}), the rectangular lattice at h = $rh a $ry of $rn:"
+  echo "so on these runs the two meshes do not yet give the same morphology, and isolated Y's"
+  echo "dominate at 0.54 only on the hexagonal mesh at its finest resolution. These are grown"
+  echo "states after 500 h/a steps, one seed each, not relaxed ones: the counts are small and"
+  echo "noisy, and the junctions may still be settling. More seeds, relaxed states and h = 32 a"
+  echo "would make the answer firm."
   echo
   echo "Directions (15-degree bins from the x axis, 0 to 180 degrees):"
   echo
