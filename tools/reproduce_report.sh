@@ -92,6 +92,21 @@ echo
 echo "Paper: Y's at 0.54, Y's and I's at 0.61, only I's by 0.67, unfolding near"
 echo "0.73 (supplement: 0.729 rectangular, 0.722 hexagonal mesh)."
 echo
+movie=docs/reproduction/unloading_relaxed_h12.mp4
+if [ -s "$movie" ]; then
+  echo "The paper's movie of the decompression: [unloading_relaxed_h12.mp4](reproduction/unloading_relaxed_h12.mp4)"
+  echo "($(( $(stat -c %s "$movie") / 1024 )) kB), the Newton-relaxed unloading of the relaxed study's h = 12 a cell"
+  echo "(36 x 36 x 13 nodes, lambda 0.64 to 0.76 by 0.0025, every stage relaxed to 1e-7 mu a^2), one frame"
+  echo "every 2 iterations on one fixed stress range: \`sulci run assets/scenarios/paper/relaxed/unload_fine.json"
+  echo "--from $RUNS/relaxed_h12_coarse/state.ckpt --out DIR --frames 2 --range 0:10.5\` and"
+  echo "\`sulci movie DIR --out $movie --fps 15\`."
+  echo
+fi
+if [ -s docs/morphology.md ]; then
+  echo "Junction kinds by their arm angles, the sulci's directions against the lattice axes and the Y's"
+  echo "bond order, against resolution on both meshes: [morphology.md](morphology.md)."
+  echo
+fi
 for pair in "fig1 rectangular" "fig1hex hexagonal"; do
   r=${pair%% *}; mesh=${pair#* }
   echo "### $mesh mesh"
