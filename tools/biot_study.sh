@@ -124,14 +124,14 @@ cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
   done
   echo
   ei=$(extrapolate box iso 30 16 24 32 9)
-  ep=$(extrapolate box ps 30 12 16 24 9)
+  ep=$(extrapolate box ps 30 16 24 32 9)
   echo "(Wall seconds on this 2-core machine; h = 32 a ran beside other studies.)"
   echo
   echo "The threshold climbs toward the continuum from the stable side: the coarse lattice is"
   echo "stiffer than the continuum at the short waves, and the clamped base holds back the long"
   echo "ones (the lowest wave fits 2 to 4 times in the box: wavelengths of h to 2 h). A quadratic in a/h"
   echo "through the three finest points gives ${ei:-(not yet run)} for equal compression (h = 16, 24, 32 a)"
-  echo "and ${ep:-(not yet run)} for plane strain (h = 12, 16, 24 a). The lowest wave changes with"
+  echo "and ${ep:-(not yet run)} for plane strain (h = 16, 24, 32 a). The lowest wave changes with"
   echo "h, so the sequence is not smooth and the extrapolation is good to about 0.01, not better."
   echo
   echo "## The half-space at one wavelength (wave (1, 0) of an L a wide box, 2 L a deep)"
