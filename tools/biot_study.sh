@@ -132,7 +132,8 @@ cell() { # the lambda_x sqrt(lambda_y) of a case, or "-"
   echo "ones (the lowest wave fits 2 to 4 times in the box: wavelengths of h to 2 h). A quadratic in a/h"
   echo "through the three finest points gives ${ei:-(not yet run)} for equal compression (h = 16, 24, 32 a)"
   echo "and ${ep:-(not yet run)} for plane strain (h = 16, 24, 32 a). The lowest wave changes with"
-  echo "h, so the sequence is not smooth and the extrapolation is good to about 0.01, not better."
+  echo "h, so the sequence is not smooth: the two paths' estimates differ by 0.017, and the box study"
+  echo "alone fixes the continuum value no better than that. The half-space below does better."
   echo
   echo "## The half-space at one wavelength (wave (1, 0) of an L a wide box, 2 L a deep)"
   echo
