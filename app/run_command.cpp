@@ -16,6 +16,7 @@
 #include "app/output_folder.h"
 #include "app/progress_bar.h"
 #include "app/run_records.h"
+#include "app/thread_option.h"
 #include "common/atomic_file.h"
 #include "common/png_image.h"
 #include "sim/analysis/sulcus_analysis.h"
@@ -84,16 +85,6 @@ std::string describe_mesh(const MeshSpec& m) {
           std::to_string(m.nz) + " nodes, a = " + format_number(m.a) + ", sides " +
           format_number(m.side_x) + " x " + format_number(m.side_y) + " h";
   return text;
-}
-
-bool set_threads(int threads, const char* who) {
-  if (threads < 0 || threads > 1024) {
-    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
-                 who, threads);
-    return false;
-  }
-  if (threads > 0) omp_set_num_threads(threads);
-  return true;
 }
 
 // Where a run writes and how it reports; shared by run and resume.

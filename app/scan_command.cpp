@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/output_folder.h"
+#include "app/thread_option.h"
 #include "common/atomic_file.h"
 #include "sim/protocol/cell_side_scan.h"
 
@@ -98,12 +99,7 @@ int scan_command(const ScanOptions& o) {
     std::fprintf(stderr, "%s: %s\n", who, error.c_str());
     return 2;
   }
-  if (o.threads < 0 || o.threads > 1024) {
-    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
-                 who, o.threads);
-    return 2;
-  }
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (!set_threads(o.threads, who)) return 2;
   std::string csv =
       "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,"
       "networks,junctions\n";

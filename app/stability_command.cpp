@@ -1,12 +1,11 @@
 #include "app/stability_command.h"
 
-#include <omp.h>
-
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
+#include "app/thread_option.h"
 #include "sim/analysis/flat_stability.h"
 #include "sim/scenario/scenario.h"
 
@@ -24,12 +23,7 @@ int stability_command(const StabilityOptions& o) {
                  o.tolerance);
     return 2;
   }
-  if (o.threads < 0 || o.threads > 1024) {
-    std::fprintf(stderr, "%s: --threads = %d is invalid: allowed 1 to 1024, or 0 for all cores\n",
-                 who, o.threads);
-    return 2;
-  }
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (!set_threads(o.threads, who)) return 2;
   try {
     Scenario s = load_scenario_file(o.scenario_path);
     apply_overrides(s, o.overrides);
