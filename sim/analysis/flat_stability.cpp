@@ -40,13 +40,7 @@ std::vector<Coupling> couplings(const Scenario& small, double lambda_x, double l
   s.load.lambda_y = lambda_y;
   Simulation sim(s);
   const TetMesh& mesh = sim.mesh();
-  std::vector<double> x = sim.state().x;
-  const EnergyTerms terms{&mesh, &sim.grown_shapes(), sim.material(), nullptr, nullptr};
-  NewtonMinimizer newton(mesh);
-  NewtonMinimizer::Evaluation e;
-  newton.evaluate(terms, x.data(), e);
-  newton.assemble(terms, x.data());
-  const BlockSparseMatrix& h = newton.hessian();
+  const BlockSparseMatrix h = elastic_hessian(sim);
   const int first = mesh.first_free_node(), plane = kSmall * kSmall;
   std::vector<Coupling> out;
   for (int k = 1; k < mesh.nz; ++k)
@@ -101,6 +95,16 @@ std::vector<std::pair<int, int>> distinct_waves(int nx, int ny) {
 }
 
 }  // namespace
+
+BlockSparseMatrix elastic_hessian(const Simulation& sim) {
+  std::vector<double> x = sim.state().x;
+  const EnergyTerms terms{&sim.mesh(), &sim.grown_shapes(), sim.material(), nullptr, nullptr};
+  NewtonMinimizer newton(sim.mesh());
+  NewtonMinimizer::Evaluation e;
+  newton.evaluate(terms, x.data(), e);
+  newton.assemble(terms, x.data());
+  return newton.hessian();
+}
 
 FlatLayerStability::FlatLayerStability(const Scenario& scenario)
     : small_(scenario), nx_(int(scenario.mesh.nx)), ny_(int(scenario.mesh.ny)) {

@@ -20,9 +20,16 @@
 #include <utility>
 #include <vector>
 
+#include "sim/dynamics/block_sparse_matrix.h"
 #include "sim/scenario/scenario.h"
 
 namespace sulci {
+
+class Simulation;
+
+/// The exact Hessian of the elastic energy alone (no contact, no mold) over
+/// the free nodes at the simulation's state, as the Newton minimizer assembles it.
+BlockSparseMatrix elastic_hessian(const Simulation& sim);
 
 /// The lowest eigenvalue over the box's waves, and the wave it belongs to.
 struct StabilityMode {

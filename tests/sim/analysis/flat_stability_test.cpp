@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/dynamics/newton_minimizer.h"
 #include "sim/dynamics/simulation.h"
 #include "tests/sim/test_scenarios.h"
 
@@ -15,15 +14,8 @@ namespace {
 
 // The whole box's Hessian at the flat state, dense, and its eigenvalues.
 std::vector<double> full_spectrum(const Scenario& s) {
-  Simulation sim(s);
-  const TetMesh& mesh = sim.mesh();
-  std::vector<double> x = sim.state().x;
-  const EnergyTerms terms{&mesh, &sim.grown_shapes(), sim.material(), nullptr, nullptr};
-  NewtonMinimizer newton(mesh);
-  NewtonMinimizer::Evaluation e;
-  newton.evaluate(terms, x.data(), e);
-  newton.assemble(terms, x.data());
-  const BlockSparseMatrix& h = newton.hessian();
+  const Simulation sim(s);
+  const BlockSparseMatrix h = elastic_hessian(sim);
   const int n = 3 * h.rows();
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
   for (int r = 0; r < h.rows(); ++r)
