@@ -78,6 +78,9 @@ add_test(NAME cut_sides_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/
 add_test(NAME movie_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/movie_test.sh $<TARGET_FILE:sulci>)
 set_tests_properties(movie_end_to_end PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME refine_from_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/refine_from_test.sh $<TARGET_FILE:sulci>)
+# The reduced relaxed-threshold and morphology studies, with bounds from the full ones.
+add_test(NAME paper_study_bounds COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/paper_study_bounds_test.sh
+         $<TARGET_FILE:sulci> ${PROJECT_SOURCE_DIR})
 
 # The module map and the format, checked on the tree itself.
 add_test(NAME layering_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -15,28 +15,7 @@ mkdir -p "$OUT"
 
 column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
-# thresholds FILE: "star_lo star_hi unfold_lo unfold_hi relaxed stages"
-# from consecutive stages that both ended relaxed ("-" where no bracket).
-thresholds() {
-  local f=$1
-  awk -F, -v l="$(column "$f" lambda_x)" -v u="$(column "$f" energy_ratio)" \
-    -v c="$(column "$f" contacts)" -v i="$(column "$f" sulci_I)" -v y="$(column "$f" sulci_Y)" \
-    -v n="$(column "$f" networks)" -v r="$(column "$f" relaxed)" '
-    NR == 1 { next }
-    {
-      folded = $c > 0 || $i + $y + $n > 0
-      stages++; if ($r == 1) relaxed++
-      if (have && prev_relaxed && $r == 1) {
-        if (prev_folded && folded && prev_u < 1 && $u >= 1 && slo == "") { slo = prev_l; shi = $l }
-        if (prev_folded && !folded && ulo == "") { ulo = prev_l; uhi = $l }
-      }
-      have = 1; prev_relaxed = ($r == 1); prev_folded = folded; prev_u = $u; prev_l = $l
-    }
-    END {
-      printf "%s %s %s %s %d %d\n", slo == "" ? "-" : slo, shi == "" ? "-" : shi,
-        ulo == "" ? "-" : ulo, uhi == "" ? "-" : uhi, relaxed, stages
-    }' "$f"
-}
+thresholds() { tools/relaxed_thresholds.sh "$1"; }
 
 # capped FILE: the stretches of stages that stopped at their cap.
 capped() {
