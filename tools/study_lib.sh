@@ -1,0 +1,67 @@
+# Shared by the threshold studies (sourced after SULCI and RUNS are set):
+# resumable runs and a threshold found by a coarse and then a fine unloading.
+
+# run NAME SCENARIO ARGS...: `sulci run` into $RUNS/NAME. A finished run
+# (its "seconds" file) is kept, a killed one resumed from its checkpoint;
+# returns 1 when the run failed, or under REPORT_ONLY when it has not run.
+run() {
+  local name=$1 scenario=$2 dir=$RUNS/$1
+  shift 2
+  [ -f "$dir/seconds" ] && return 0
+  [ -n "${REPORT_ONLY:-}" ] && return 1
+  local start
+  start=$(date +%s)
+  if [ -f "$dir/state.ckpt" ] && grep -qxE 'running|interrupted' "$dir/status.txt" 2>/dev/null; then
+    echo "study: resuming $name" >&2
+    "$SULCI" resume "$dir" --quiet || return 1
+  else
+    echo "study: $name" >&2
+    "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" || return 1
+  fi
+  echo $(($(date +%s) - start)) > "$dir/seconds"
+}
+
+# csv_column FILE NAME: the 1-based index of a CSV column.
+csv_column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+
+# first_flat FILE: lambda_x of the first relaxed stage with no sulcus and no
+# contact that follows a folded stage (empty when there is none).
+first_flat() {
+  awk -F, -v l="$(csv_column "$1" lambda_x)" -v c="$(csv_column "$1" contacts)" \
+    -v i="$(csv_column "$1" sulci_I)" -v y="$(csv_column "$1" sulci_Y)" \
+    -v n="$(csv_column "$1" networks)" -v r="$(csv_column "$1" relaxed)" '
+    NR > 1 { folded = $c > 0 || $i + $y + $n > 0
+             if (seen && !folded && $r == 1) { printf "%.4f\n", $l; exit }
+             if (folded) seen = 1 }' "$1"
+}
+
+# bracketed_unloading NAME STATE SCENARIO ARGS...: unloads STATE with the
+# Newton ramp SCENARIO (its increment coarse), finds the first flat stage,
+# goes back to 0.04 below it by the same stages and unloads from there in
+# stages 0.0025 apart to 0.005 past it (runs NAME_coarse, NAME_to, NAME_fine).
+# Both stretches start the fine run at that lambda, or lambda_x alone under
+# PLANE_STRAIN=1 (lambda_y stays the scenario's 1). Prints
+# tools/relaxed_thresholds.sh's line of the fine run, or nothing.
+bracketed_unloading() {
+  local name=$1 state=$2 scenario=$3
+  shift 3
+  run "${name}_coarse" "$scenario" "$@" --from "$state" || return 0
+  local hi lo
+  hi=$(first_flat "$RUNS/${name}_coarse/protocol.csv")
+  [ -n "$hi" ] || { echo "study: $name: no unfolding within the coarse stages" >&2; return 0; }
+  lo=$(awk -v x="$hi" 'BEGIN { printf "%.2f", x - 0.04 }')
+  run "${name}_to" "$scenario" "$@" --set "protocol.target=$lo" --from "$state" || return 0
+  local start=(--set "load.lambda_x=$lo")
+  [ -n "${PLANE_STRAIN:-}" ] || start+=(--set "load.lambda_y=$lo")
+  run "${name}_fine" "$scenario" "$@" "${start[@]}" \
+    --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.005 }')" \
+    --set protocol.increment=0.0025 --from "$RUNS/${name}_to/state.ckpt" || return 0
+  "$(dirname "${BASH_SOURCE[0]}")/relaxed_thresholds.sh" "$RUNS/${name}_fine/protocol.csv"
+}
+
+# seconds_of NAME...: the summed wall seconds of finished runs.
+seconds_of() {
+  local s=0 n
+  for n in "$@"; do s=$((s + $(cat "$RUNS/$n/seconds"))); done
+  echo "$s"
+}
