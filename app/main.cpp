@@ -220,6 +220,9 @@ int main(int argc, char** argv) {
   scan_cmd->add_option("--threads", scan.threads, "Worker threads (default: all cores)")
       ->check(sulci::decimal_integer());
   scan_cmd->add_flag("--force", scan.force, "Write into an output folder that already holds files");
+  scan_cmd->add_flag("--fixed-spacing", scan.fixed_spacing,
+                     "Keep the scenario's in-plane lattice spacing, so the node counts grow with "
+                     "the side (default: keep the node counts, so the spacing grows)");
 
   sulci::StabilityOptions stability;
   CLI::App* stability_cmd = app.add_subcommand(

@@ -102,24 +102,31 @@ int scan_command(const ScanOptions& o) {
   if (!set_threads(o.threads, who)) return 2;
   std::string csv =
       "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,"
-      "networks,junctions\n";
+      "networks,junctions,nx,ny\n";
   const std::string path = o.out_dir + "/scan.csv";
   try {
     prepare_output_folder(o.out_dir, o.force, {{"scan.csv", "scenario.json"}, {}, false});
     write_file_atomically(o.out_dir + "/scenario.json", to_json(base));
-    const SideScanResult r = run_side_scan(base, sides, [&](const SideScanPoint& p) {
-      const Diagnostics& d = p.final;
-      char row[512];
-      std::snprintf(row, sizeof row, "%.17g,%.17g,%lld,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d\n",
-                    p.side_x, p.side_y, static_cast<long long>(d.step), d.energy / d.energy_ref,
-                    d.energy, d.energy_ref, d.residual, static_cast<long long>(d.contacts),
-                    d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions);
-      csv += row;
-      write_file_atomically(path, csv);
-      std::fprintf(stderr, "%s: side %.4g h: U/U_ref %.6f after %lld steps, %d I, %d Y\n", who,
-                   p.side_x, d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I,
-                   d.sulci.Y);
-    });
+    const SideScanResult r = run_side_scan(
+        base, sides,
+        [&](const SideScanPoint& p) {
+          const Diagnostics& d = p.final;
+          char row[512];
+          std::snprintf(row, sizeof row,
+                        "%.17g,%.17g,%lld,%.17g,%.17g,%.17g,%.17g,%lld,%d,%d,%d,%d,%lld,%lld\n",
+                        p.side_x, p.side_y, static_cast<long long>(d.step), d.energy / d.energy_ref,
+                        d.energy, d.energy_ref, d.residual, static_cast<long long>(d.contacts),
+                        d.sulci.I, d.sulci.Y, d.sulci.networks, d.sulci.junctions,
+                        static_cast<long long>(p.nx), static_cast<long long>(p.ny));
+          csv += row;
+          write_file_atomically(path, csv);
+          std::fprintf(
+              stderr,
+              "%s: side %.4g h (%lld x %lld nodes): U/U_ref %.6f after %lld steps, %d I, %d Y\n",
+              who, p.side_x, static_cast<long long>(p.nx), static_cast<long long>(p.ny),
+              d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y);
+        },
+        o.fixed_spacing ? ScanSpacing::kFixed : ScanSpacing::kNodeCounts);
     std::fprintf(
         stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who,
         r.best_energy_ratio, r.best_side,

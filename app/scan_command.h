@@ -16,6 +16,7 @@ struct ScanOptions {
   std::vector<std::string> overrides;
   int threads = 0;
   bool force = false;
+  bool fixed_spacing = false;  ///< keep the scenario's in-plane spacing, not its node counts
 };
 
 /// Parse a side list; false with a reason when it is not one.

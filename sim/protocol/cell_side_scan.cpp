@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "sim/analysis/sulcus_analysis.h"
+#include "sim/mesh/layer_mesh.h"
 #include "sim/protocol/protocol_runner.h"
 
 namespace sulci {
@@ -28,8 +30,22 @@ double parabola_vertex(double x0, double y0, double x1, double y1, double x2, do
   return x;
 }
 
+std::pair<std::int64_t, std::int64_t> counts_at_spacing(const Scenario& base, double side_x,
+                                                        double side_y) {
+  double box_x = 0.0, box_y = 0.0;
+  layer_box(base.mesh, &box_x, &box_y);
+  const double h = double(base.mesh.nz - 1) * base.mesh.a;
+  const bool hex = base.mesh.kind == MeshKind::kHex;
+  auto nearest = [](double n, std::int64_t multiple, std::int64_t least) {
+    return std::max(least, multiple * std::int64_t(std::llround(n / double(multiple))));
+  };
+  return {nearest(side_x * h * double(base.mesh.nx) / box_x, hex ? 3 : 2, hex ? 6 : 4),
+          nearest(side_y * h * double(base.mesh.ny) / box_y, 2, 4)};
+}
+
 SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& sides,
-                             const std::function<void(const SideScanPoint&)>& on_point) {
+                             const std::function<void(const SideScanPoint&)>& on_point,
+                             ScanSpacing spacing) {
   if (sides.empty()) throw ScenarioError("the side scan needs at least one side");
   std::vector<double> sorted = sides;
   std::sort(sorted.begin(), sorted.end());
@@ -46,6 +62,8 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
     Scenario s = base;
     s.mesh.side_x = side;
     s.mesh.side_y = side * aspect;
+    if (spacing == ScanSpacing::kFixed)
+      std::tie(s.mesh.nx, s.mesh.ny) = counts_at_spacing(base, s.mesh.side_x, s.mesh.side_y);
     validate(s);
     Simulation sim(s);
     ProtocolRunner protocol(sim);
@@ -54,6 +72,8 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
     SideScanPoint p;
     p.side_x = s.mesh.side_x;
     p.side_y = s.mesh.side_y;
+    p.nx = s.mesh.nx;
+    p.ny = s.mesh.ny;
     p.final = measure_state(sim);
     r.points.push_back(p);
     if (on_point) on_point(p);

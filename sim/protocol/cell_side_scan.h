@@ -4,10 +4,14 @@
 /// the mold) run on periodic cells of several sides at fixed stretch, and
 /// the side whose relaxed energy U/U_ref is lowest. The cell keeps its
 /// aspect ratio (side_y / side_x of the base scenario; sqrt(3) for a
-/// hexagonal mold with no side_y given) and its node counts, so the lattice
-/// spacing changes with the side.
+/// hexagonal mold with no side_y given). By default it keeps its node counts,
+/// so the lattice spacing changes with the side (as the paper's scan); with
+/// ScanSpacing::kFixed it keeps the base's in-plane spacing instead, so the
+/// node counts grow with the side and every cell has the same resolution.
 
+#include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "sim/dynamics/simulation.h"
@@ -15,8 +19,12 @@
 
 namespace sulci {
 
+/// What a scan holds fixed as the side changes.
+enum class ScanSpacing { kNodeCounts, kFixed };
+
 struct SideScanPoint {
   double side_x = 0.0, side_y = 0.0;  ///< in units of h
+  std::int64_t nx = 0, ny = 0;        ///< the cell's node counts
   Diagnostics final;                  ///< the state the protocol ended in
 };
 
@@ -32,11 +40,18 @@ struct SideScanResult {
 /// The aspect ratio side_y / side_x a scan of `base` keeps.
 double scan_aspect(const Scenario& base);
 
+/// The node counts (nx, ny) of a side_x by side_y cell (units of h) whose
+/// in-plane spacing is base's, each rounded to the nearest count its mesh
+/// kind closes periodically (even; nx a multiple of 3 on the hex mesh).
+std::pair<std::int64_t, std::int64_t> counts_at_spacing(const Scenario& base, double side_x,
+                                                        double side_y);
+
 /// Runs base's protocol (at most run.steps steps each) for every side in
 /// `sides` (units of h, > 0), calling on_point after each. Throws
 /// ScenarioError for an empty list or a side the scenario refuses.
 SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& sides,
-                             const std::function<void(const SideScanPoint&)>& on_point = {});
+                             const std::function<void(const SideScanPoint&)>& on_point = {},
+                             ScanSpacing spacing = ScanSpacing::kNodeCounts);
 
 /// Vertex of the parabola through three points (x0 < x1 < x2); returns x1
 /// when they are collinear or the parabola opens downwards.

@@ -88,6 +88,10 @@ std::vector<ProtocolStage> protocol_stages(const Scenario& s) {
   } else if (p.kind == ProtocolKind::kMold) {
     st.push_back({"mold", l0, s.load.lambda_y, true, true, p.mold_steps, 0, 0.0});
     st.push_back({"release", l0, s.load.lambda_y, false, false, p.max_steps, 0, p.tolerance});
+    static_assert(int(StageIntegrator::kNewton) - 1 == int(Integrator::kNewton) &&
+                  int(StageIntegrator::kDamped) - 1 == int(Integrator::kDamped));
+    if (p.release_integrator != StageIntegrator::kSame)
+      st.back().integrator = Integrator(int(p.release_integrator) - 1);
   }
   return st;
 }
@@ -99,6 +103,9 @@ ProtocolRunner::ProtocolRunner(Simulation& sim, Start start)
     begin_stage(sim, 0);
     return;
   }
+  // A run restored part way through a stage with its own minimiser goes on with it.
+  if (sim.state().protocol_stage < std::int64_t(stages_.size()))
+    use_stage_integrator(sim, stages_[std::size_t(sim.state().protocol_stage)]);
   if (sim.step_count() == 0 && sim.state().protocol_stage == 0) {
     const ProtocolStage& first = stages_.front();
     const bool moved =
@@ -118,6 +125,7 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
     return;
   }
   const ProtocolStage& s = stages_[std::size_t(stage)];
+  use_stage_integrator(sim, s);
   // Newton converges from close by: its stages start from the previous
   // state carried to the new stretch (the protocols' continuation).
   if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) {
@@ -132,6 +140,13 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
     sim.press_mold();
   }
   if (!s.mold && sim.mold()) sim.release_mold();
+}
+
+void ProtocolRunner::use_stage_integrator(Simulation& sim, const ProtocolStage& s) {
+  if (!s.integrator || sim.scenario().dynamics.integrator == *s.integrator) return;
+  DynamicsSpec d = sim.scenario().dynamics;
+  d.integrator = *s.integrator;
+  sim.set_dynamics(d);
 }
 
 bool ProtocolRunner::done(const Simulation& sim) const {

@@ -7,6 +7,7 @@
 /// simulation's DynamicState, so checkpoints and fault rollbacks carry it.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct ProtocolStage {
   std::int64_t min_steps = 0;  ///< not relaxed before this many steps (time for sulci to form)
   double tolerance = 0.0;      ///< relaxed once the residual is below it (0: never)
   bool perturb = false;        ///< the scenario's perturbation is added as the stage begins
+  /// The stage's own minimiser (a mold release's protocol.release_integrator), if any.
+  std::optional<Integrator> integrator = std::nullopt;
 };
 
 /// The state at the end of a stage.
@@ -92,6 +95,8 @@ class ProtocolRunner {
 
  private:
   void begin_stage(Simulation& sim, std::int64_t stage);
+  // Switches the simulation to the stage's own minimiser, if it has one.
+  static void use_stage_integrator(Simulation& sim, const ProtocolStage& s);
 
   std::vector<ProtocolStage> stages_;
   std::vector<ProtocolPoint> points_;

@@ -15,6 +15,8 @@ namespace sulci {
 enum class MeshKind { kRect, kHex };
 /// How the steps move the nodes.
 enum class Integrator { kDamped, kFire, kNewton };
+/// The minimiser of one protocol stage: the scenario's dynamics.integrator, or its own.
+enum class StageIntegrator { kSame, kDamped, kFire, kNewton };
 /// Which force pass the steps use.
 enum class ForceKernel { kReference, kFast, kAuto };
 /// The ordered pattern a mold imprints.
@@ -32,6 +34,10 @@ struct ModeNames<MeshKind> {
 template <>
 struct ModeNames<Integrator> {
   static constexpr std::array<std::string_view, 3> names{"damped", "fire", "newton"};
+};
+template <>
+struct ModeNames<StageIntegrator> {
+  static constexpr std::array<std::string_view, 4> names{"same", "damped", "fire", "newton"};
 };
 template <>
 struct ModeNames<ForceKernel> {

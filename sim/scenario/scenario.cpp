@@ -216,6 +216,10 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              &s.protocol.hold_steps, 0, 1e12),
       number("protocol.mold_steps", "steps with the mold pressed before release",
              &s.protocol.mold_steps, 0, 1e12),
+      choice("protocol.release_integrator",
+             "minimiser of a mold protocol's release stage: dynamics.integrator (same), or "
+             "damped, fire or newton (then protocol.max_steps counts its iterations)",
+             &s.protocol.release_integrator),
       choice("mold.pattern",
              "ordered pattern the mold imprints: square lattice of I's or hexagonal lattice of Y's",
              &s.mold.pattern),

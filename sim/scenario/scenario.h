@@ -86,6 +86,9 @@ struct ProtocolSpec {
   double increment = 0.005;       ///< change of lambda_x per ramp stage
   double strain_ratio = 1.0;      ///< eps_y / eps_x held during a ramp or cycle
   std::int64_t mold_steps = 1500;  ///< steps with the mold pressed before it is released
+  /// The minimiser of a mold protocol's release stage ("same": dynamics.integrator). Newton
+  /// relaxes a released pattern to a tolerance the first-order methods do not reach.
+  StageIntegrator release_integrator = StageIntegrator::kSame;
   /// Least steps of the stage where sulci must grow from the noise: the
   /// first stage of a ramp, the turn of a cycle.
   std::int64_t hold_steps = 0;

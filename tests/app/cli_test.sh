@@ -95,6 +95,14 @@ check "a scan writes one row per side" test "$(wc -l < scan/scan.csv)" -eq 4
 check "a scan names its lowest side" grep -q "lowest energy" scan.log
 expect_error 2 "--sides" "$sulci" scan ramp.json --sides 2,x --out bad_scan
 expect_error 2 "from:to:step" "$sulci" scan ramp.json --sides 3:2:0.5 --out bad_scan2
+# With --fixed-spacing the node counts follow the side: h = 3 a, so 1.5 h and
+# 2.5 h are 4.5 a and 7.5 a, rounded to even counts.
+"$sulci" scan ramp.json --sides 1.5,2.5 --fixed-spacing --out scan_fixed --set protocol.kind=relax \
+  --set protocol.max_steps=5 2> /dev/null || true
+check "a fixed-spacing scan grows the cell's node counts with the side" \
+  test "$(cut -d, -f13,14 scan_fixed/scan.csv | tr '\n' ' ')" = "nx,ny 4,4 8,8 "
+expect_error 2 'protocol.release_integrator = "verlet" is invalid: allowed: one of "same" "damped" "fire" "newton"' \
+  "$sulci" run ramp.json --out bad_release --set protocol.release_integrator=verlet
 
 # Bad input: named, with the allowed range, nothing written over.
 expect_error 2 "unknown key \"mesh.nq\"" "$sulci" run small.json --out bad1 --set mesh.nq=3

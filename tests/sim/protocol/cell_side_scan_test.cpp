@@ -44,5 +44,37 @@ TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
   EXPECT_LE(r.best_side, 3.0);
 }
 
+// --fixed-spacing: the node counts follow the side, rounded to counts the
+// mesh closes periodically, so the in-plane spacing stays the base's.
+TEST(SideScan, FixedSpacingGrowsTheNodeCountsWithTheSide) {
+  Scenario s = testing::small_layer(8, 8, 5, 0.8, 0.0);  // h = 4 a, box 2 h x 2 h
+  EXPECT_EQ(counts_at_spacing(s, 3.0, 3.0), (std::pair<std::int64_t, std::int64_t>{12, 12}));
+  EXPECT_EQ(counts_at_spacing(s, 2.6, 2.0), (std::pair<std::int64_t, std::int64_t>{10, 8}))
+      << "10.4 nodes round to the nearest even count";
+  s.mesh.side_x = 2.0;  // the same box given by its sides
+  s.mesh.side_y = 3.0;
+  EXPECT_EQ(counts_at_spacing(s, 2.0, 4.5), (std::pair<std::int64_t, std::int64_t>{8, 12}));
+  Scenario hex = s;
+  hex.mesh.kind = MeshKind::kHex;
+  hex.mesh.nx = 9;
+  hex.mesh.ny = 10;
+  hex.mesh.side_x = hex.mesh.side_y = 0.0;  // 9 a by 10 rows of sqrt(3)/2 a
+  const auto [hx, hy] = counts_at_spacing(hex, 4.0, 4.0);
+  EXPECT_EQ(hx, 15) << "16 columns round to a multiple of 3";
+  EXPECT_EQ(hy, 18) << "18.48 rows round to an even count";
+
+  s = testing::small_layer(8, 8, 5, 0.8, 0.0);
+  s.protocol.kind = ProtocolKind::kRelax;
+  s.protocol.max_steps = 2;
+  s.protocol.tolerance = 1e-14;
+  const SideScanResult r = run_side_scan(s, {2.0, 3.0}, {}, ScanSpacing::kFixed);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_EQ(r.points[0].nx, 8);
+  EXPECT_EQ(r.points[1].nx, 12);
+  EXPECT_EQ(r.points[1].ny, 12);
+  const SideScanResult kept = run_side_scan(s, {2.0, 3.0});
+  EXPECT_EQ(kept.points[1].nx, 8) << "by default the node counts stay";
+}
+
 }  // namespace
 }  // namespace sulci

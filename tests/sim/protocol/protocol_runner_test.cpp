@@ -285,5 +285,60 @@ TEST(ProtocolRunner, MoldIsPressedDuringItsStageAndLiftedAfter) {
   EXPECT_NE(restored.mold(), nullptr);
 }
 
+// protocol.release_integrator = "newton": the mold is pressed by the
+// scenario's damped dynamics, then the released pattern is relaxed by
+// Newton to a tolerance, and a checkpoint taken part way through the
+// Newton release resumes with Newton and ends bit-identical.
+TEST(ProtocolRunner, MoldReleasedByNewtonRelaxesToTheToleranceAndResumesExactly) {
+  Scenario s = testing::small_layer(24, 24, 7, 0.54, 0.0);
+  s.protocol.kind = ProtocolKind::kMold;
+  s.mold.pattern = MoldPattern::kSquare;
+  s.protocol.mold_steps = 400;
+  s.protocol.max_steps = 200;
+  s.protocol.tolerance = 1e-8;
+  s.protocol.release_integrator = StageIntegrator::kNewton;
+  s.run.steps = 100000;
+  Simulation a(s);
+  ProtocolRunner pa(a);
+  EXPECT_EQ(a.scenario().dynamics.integrator, Integrator::kDamped) << "the press is damped";
+  const auto points = run_to_end(a, pa);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].steps, 400);
+  EXPECT_FALSE(points[0].relaxed);
+  EXPECT_EQ(a.scenario().dynamics.integrator, Integrator::kNewton);
+  EXPECT_TRUE(points[1].relaxed);
+  EXPECT_LE(points[1].state.residual, 1e-8);
+  EXPECT_GT(points[1].state.contacts, 0) << "the released pattern is kept";
+  EXPECT_LT(points[1].state.energy / points[1].state.energy_ref, 1.0);
+  // The damped dynamics, given as many steps as Newton's cap, does not get there.
+  Scenario damped = s;
+  damped.protocol.release_integrator = StageIntegrator::kSame;
+  Simulation d(damped);
+  ProtocolRunner pd(d);
+  const auto by_damped = run_to_end(d, pd);
+  ASSERT_EQ(by_damped.size(), 2u);
+  EXPECT_FALSE(by_damped[1].relaxed);
+  EXPECT_GT(by_damped[1].state.residual, 1e3 * points[1].state.residual);
+
+  // Interrupted after 3 Newton iterations of the release, then resumed.
+  Simulation b(s);
+  ProtocolRunner pb(b);
+  while (b.state().protocol_stage < 1 || b.state().protocol_stage_steps < 3)
+    pb.after_step(b, b.advance(1));
+  const Checkpoint c = decode_checkpoint(encode_checkpoint(b.scenario(), b.state()), "memory");
+  Scenario as_saved = c.scenario;
+  as_saved.dynamics.integrator = Integrator::kDamped;  // as the run's own scenario.json says
+  Simulation r(as_saved);
+  r.restore(c.state);
+  ProtocolRunner pr(r);
+  EXPECT_EQ(r.scenario().dynamics.integrator, Integrator::kNewton) << "the stage's own minimiser";
+  const auto rest = run_to_end(r, pr);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest.back().state.step, points.back().state.step);
+  EXPECT_EQ(rest.back().state.energy, points.back().state.energy);
+  EXPECT_EQ(
+      std::memcmp(r.state().x.data(), a.state().x.data(), a.state().x.size() * sizeof(double)), 0);
+}
+
 }  // namespace
 }  // namespace sulci
