@@ -50,7 +50,7 @@ cell() {
     --set output.every=1 --from "$RUNS/${name}_mold/state.ckpt" || return 0
   local dir=$RUNS/${name}_relaxed
   if [ ! -s "$dir/analysis/analysis.json" ]; then
-    "$SULCI" analyse "$dir/state.ckpt" --out "$dir/analysis" --force --map-scale 4 2> "$dir/analyse.log"
+    "$SULCI" analyse "$dir/state.ckpt" --out "$dir/analysis" --force --map-scale 12 2> "$dir/analyse.log"
   fi
   cells+=("$name $kind $lambda $nx $ny $nz")
 }
@@ -107,8 +107,8 @@ done
 plots=""
 for c in "${cells[@]}"; do
   name=${c%% *}
-  label=${name//_/ }
-  plots+="\"$RUNS/${name}_relaxed/analysis/energy_depth.csv\" using (1 - column(\"depth_over_h\")):\"over_homogeneous\" every ::1 with linespoints title \"${label/ h/, h = } a\", "
+  read -r kind mesh h <<< "${name//_/ }"
+  plots+="\"$RUNS/${name}_relaxed/analysis/energy_depth.csv\" using (1 - column(\"depth_over_h\")):\"over_homogeneous\" with linespoints title \"$kind cell, $mesh mesh, h = ${h#h} a\", "
 done
 gnuplot <<GP
 set terminal pngcairo size 820,460 font "DejaVu Sans,11" noenhanced
@@ -131,7 +131,9 @@ their scenarios say (\`assets/scenarios/paper/fig2_*.json\`, FIRE, capped), then
 there by Newton to a largest nodal force of 1e-7 mu a^2 (the residual column). The maps are
 the energy density integrated over the thickness in material coordinates, divided by that of
 the homogeneous state, all on one colour range; the curves are the energy density averaged
-over each layer of elements, against the distance from the base.
+over each layer of elements, against the distance from the base. The seconds are wall times
+on this 2-core machine with up to three other studies running beside, so they overstate the
+cost several-fold (alone, the h = 12 a cells take 15 to 35 s).
 
 | cell | mesh | lambda | h / a | nodes | U/U_ref | residual (mu a^2) | Newton iterations | map range | map above homogeneous | sulci | seconds (2 threads) |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
@@ -143,5 +145,24 @@ The sulci that \`sulci analyse\` finds in the same states (skeleton, junction cl
 $skeletons
 
 ![Energy against distance from the base](fig3/depth.png)
+
+What the h = 12 a states show, against the paper's Fig. 3:
+- The square cell's I's each span an elliptical low-energy region (down to about 0.55 of the
+  homogeneous density), elongated along the I, and the energy between them rises above the
+  homogeneous value (up to 1.12) in the regions between the tips of neighbouring I's: the
+  paper's "I's span elliptical areas" and "between sulci the energy density increases".
+- On the hexagonal mesh the Y cell keeps its two Y's, and each spans a triangular low-energy
+  region with the Y's centre inside it: the paper's "Y's span triangular areas".
+- On the rectangular mesh the same molded Y cell does not stay a pair of Y's once relaxed:
+  one Y's arms along x join across the periodic side into a straight sulcus, the other
+  becomes a T (1 I, 1 Y by the branch count; see its skeleton), at a lower energy (U/U_ref
+  0.9422 against 0.9484 for the two Y's on the hexagonal mesh). This is the rectangular
+  lattice's bias toward its own axes that [morphology.md](morphology.md) measures, here in a
+  relaxed, molded state. The earlier capped FIRE release kept the two Y's only because it
+  stopped first.
+- Through the thickness the energy is relieved near the surface (0.37 to 0.44 of the
+  homogeneous value in the top layer) and raised at depth, peaking at 1.2 to 1.24 about
+  0.4 h (Y) and 0.55 h (I) above the base, and returning to about 1 at the base: the paper's
+  Fig. 3c, where "the material at some depth gains energy".
 EOF
 echo "fig3 cells: wrote $DOC" >&2
