@@ -162,7 +162,7 @@ What the h = 12 a states show, against the paper's Fig. 3:
   stopped first.
 - Through the thickness the energy is relieved near the surface (0.37 to 0.44 of the
   homogeneous value in the top layer) and raised at depth, peaking at 1.2 to 1.24 about
-  0.4 h (Y) and 0.55 h (I) above the base, and returning to about 1 at the base: the paper's
+  0.4 h (Y) and 0.55 h (I) above the base, and 1.01 to 1.05 in the layer at the base: the paper's
   Fig. 3c, where "the material at some depth gains energy".
 EOF
 echo "fig3 cells: wrote $DOC" >&2
