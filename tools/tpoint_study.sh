@@ -25,54 +25,20 @@ OUT=docs/tpoint
 DOC=docs/tpoint.md
 mkdir -p "$RUNS" "$OUT"
 
-# run NAME SCENARIO ARGS...: a finished run is kept, a killed one resumed.
-run() {
-  local name=$1 scenario=$2 dir=$RUNS/$1
-  shift 2
-  [ -f "$dir/seconds" ] && return 0
-  [ -n "${REPORT_ONLY:-}" ] && return 1
-  local start
-  start=$(date +%s)
-  if [ -f "$dir/state.ckpt" ] && grep -qxE 'running|interrupted' "$dir/status.txt" 2>/dev/null; then
-    echo "tpoint study: resuming $name" >&2
-    "$SULCI" resume "$dir" --quiet || return 1
-  else
-    echo "tpoint study: $name" >&2
-    "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" || return 1
-  fi
-  echo $(($(date +%s) - start)) > "$dir/seconds"
-}
-column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
-# first_flat FILE: lambda_x of the first relaxed stage with no sulcus and no
-# contact after a folded one.
-first_flat() {
-  awk -F, -v l="$(column "$1" lambda_x)" -v c="$(column "$1" contacts)" -v i="$(column "$1" sulci_I)" \
-    -v y="$(column "$1" sulci_Y)" -v n="$(column "$1" networks)" -v r="$(column "$1" relaxed)" '
-    NR > 1 { folded = $c > 0 || $i + $y + $n > 0
-             if (seen && !folded && $r == 1) { printf "%.4f\n", $l; exit }
-             if (folded) seen = 1 }' "$1"
-}
+# shellcheck source=study_lib.sh
+source tools/study_lib.sh
+export PLANE_STRAIN=1  # the fine stages start at lambda_x alone; lambda_y stays 1
 
 rows=()
 for K in $KS; do
   for h in $H; do
     mesh=(--set "mesh.nx=$((4 * h))" --set "mesh.nz=$((h + 1))")
-    grown=$RUNS/grow_h$h
     run "grow_h$h" "$T/grow.json" "${mesh[@]}" --set "run.steps=$((2500 * h))" || continue
-    stiff=(--set "material.K=$K")
-    run "coarse_K${K}_h$h" "$T/unload.json" "${mesh[@]}" "${stiff[@]}" --from "$grown/state.ckpt" || continue
-    hi=$(first_flat "$RUNS/coarse_K${K}_h$h/protocol.csv")
-    [ -n "$hi" ] || { echo "tpoint study: K = $K, h = $h: no unfolding up to 0.72" >&2; continue; }
-    # Back to 0.04 below the first flat stage by the same stages, then 0.0025 apart.
-    lo=$(awk -v x="$hi" 'BEGIN { printf "%.2f", x - 0.04 }')
-    run "to_K${K}_h$h" "$T/unload.json" "${mesh[@]}" "${stiff[@]}" --set "protocol.target=$lo" \
-      --from "$grown/state.ckpt" || continue
-    run "fine_K${K}_h$h" "$T/unload.json" "${mesh[@]}" "${stiff[@]}" --set "load.lambda_x=$lo" \
-      --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.005 }')" \
-      --set protocol.increment=0.0025 --from "$RUNS/to_K${K}_h$h/state.ckpt" || continue
-    read -r slo shi ulo uhi rel st < <(tools/relaxed_thresholds.sh "$RUNS/fine_K${K}_h$h/protocol.csv")
-    secs=0
-    for d in grow_h$h coarse_K${K}_h$h to_K${K}_h$h fine_K${K}_h$h; do secs=$((secs + $(cat "$RUNS/$d/seconds"))); done
+    line=$(bracketed_unloading "K${K}_h$h" "$RUNS/grow_h$h/state.ckpt" "$T/unload.json" "${mesh[@]}" \
+      --set "material.K=$K")
+    [ -n "$line" ] || continue
+    read -r slo shi ulo uhi rel st <<< "$line"
+    secs=$(seconds_of "grow_h$h" "K${K}_h${h}_coarse" "K${K}_h${h}_to" "K${K}_h${h}_fine")
     rows+=("$K,$h,$(awk -v h="$h" 'BEGIN { printf "%.5f", 1 / h }'),$slo,$shi,$ulo,$uhi,$rel,$st,$secs")
   done
 done
@@ -101,9 +67,23 @@ for r in "${rows[@]}"; do
   fmt() { [ "$1" = - ] && echo "not bracketed" || awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; }
   table+="| $K | $h | $((4 * h)) x 4 x $((h + 1)) | $(fmt "$slo" "$shi") | $(fmt "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
 done
+# order K: from the finest three (h doubling), the observed order p of
+# u(h) = u_inf - c (a / h)^p and the extrapolated u_inf ("- -" if fewer, or
+# when the differences do not shrink).
+order() {
+  awk -F, -v K="$1" '
+    NR > 1 && $1 == K && $6 != "-" { m++; y[m] = ($6 + $7) / 2 }
+    END {
+      if (m < 3) { print "- -"; exit }
+      d1 = y[m - 1] - y[m - 2]; d2 = y[m] - y[m - 1]
+      if (!(d1 > 0 && d2 > 0 && d2 < d1)) { print "- -"; exit }
+      p = log(d1 / d2) / log(2); printf "%.2f %.4f\n", p, y[m] + d2 / (2 ^ p - 1)
+    }' "$csv"
+}
 extrap=""
 for K in $KS; do
-  extrap+="| $K | $(fit "$K" 2) | $(fit "$K" 3) |"$'\n'
+  read -r p inf <<< "$(order "$K")"
+  extrap+="| $K | $(fit "$K" 2) | $(fit "$K" 3) | $p | $inf |"$'\n'
 done
 
 gnuplot <<GP
@@ -142,11 +122,12 @@ the method against the incompressible 0.647.
 | K / mu | h / a | nodes | lambda* (U/U_ref = 1) | unfolding | fine stages relaxed | seconds (2 threads) |
 | --- | --- | --- | --- | --- | --- | --- |
 $table
-Straight-line fits of the unfolding (bracket midpoints) against a / h, extrapolated to
-a / h = 0, through the finest two and the finest three resolutions:
+Extrapolations of the unfolding (bracket midpoints) to a / h = 0: straight lines in a / h
+through the finest two and the finest three resolutions, and a power law
+u(h) = u_inf - c (a / h)^p whose order p is fitted to the finest three (h doubling):
 
-| K / mu | finest two | finest three |
-| --- | --- | --- |
+| K / mu | line, finest two | line, finest three | fitted order p | power law, u_inf |
+| --- | --- | --- | --- | --- |
 $extrap
 ![Unfolding against a / h](tpoint/thresholds.png)
 
