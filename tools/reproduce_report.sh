@@ -33,10 +33,66 @@ cusp, so its sulci unfold earlier (see the resolution study). Rectangular
 runs use the fast force pass (single precision, equal to the reference pass
 to 5e-6 of the largest force); hexagonal ones the reference pass. Unfolding
 is read as the first protocol stage, after sulci were seen, with no contact
-and no sulcus left; the stages are not all relaxed to the tolerance (each
-is capped at `protocol.max_steps`), so unloading lags a quasistatic path.
+and no sulcus left. The runs of the sections after the first are not all
+relaxed to the tolerance (each stage is capped at `protocol.max_steps`), so
+their unloading lags a quasistatic path; the first section collects the
+results read from relaxed states only.
 
 MD
+
+# The studies' headline numbers, read from their tables (docs/*/...csv).
+bracket() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "-" || a == "") print "not bracketed"; else printf "(%.4f, %.4f]", a, b }'; }
+csv_rows() { [ -f "$1" ] && tail -n +2 "$1"; }
+echo "## Results from relaxed states"
+echo
+echo "Every number in this section comes from states relaxed by Newton to a largest nodal force"
+echo "of 1e-7 mu a^2 (or from the flat state's exact Hessian); a bracket is two consecutive stages"
+echo "0.0025 apart, both relaxed. Each row links the page with its method, tables and images."
+echo
+echo "| result | measured | paper / continuum | converged? | page |"
+echo "| --- | --- | --- | --- | --- |"
+rel=docs/relaxed/thresholds.csv
+if [ -f "$rel" ]; then
+  while IFS=, read -r h _ slo shi ulo uhi hslo hshi hulo huhi _; do
+    same=$([ "$slo $shi $ulo $uhi" = "$hslo $hshi $hulo $huhi" ] && echo "tolerance halved: the same brackets" || echo "tolerance halved: $(bracket "$hslo" "$hshi"), $(bracket "$hulo" "$huhi")")
+    echo "| lambda*, unfolding: rect mesh, 3 h box, h = $h a | $(bracket "$slo" "$shi"), $(bracket "$ulo" "$uhi") | 0.722, 0.729 (h = 40 a, 10 h box) | $same | [relaxed_resolution.md](relaxed_resolution.md) |"
+  done < <(csv_rows "$rel")
+  last2=$(csv_rows "$rel" | sort -t, -k1,1n | tail -2 | awk -F, '{ h[NR] = $1; u[NR] = $6 } END { printf "h = %s and %s a differ by %.4f in the unfolding: not converged", h[1], h[2], u[2] - u[1] }')
+  echo "| resolution convergence | $last2 | last two within 0.01 | no | [relaxed_resolution.md](relaxed_resolution.md) |"
+fi
+hexr=docs/hex_relaxed/thresholds.csv
+while IFS=, read -r mesh h _ _ _ _ _ _ _ slo shi ulo uhi _; do
+  echo "| lambda*, unfolding: $mesh mesh, 3 h box, h = $h a | $(bracket "$slo" "$shi"), $(bracket "$ulo" "$uhi") | 0.722 hexagonal (h = 40 a) | one resolution each | [hex_relaxed.md](hex_relaxed.md) |"
+done < <(csv_rows "$hexr")
+tp=docs/tpoint/thresholds.csv
+while IFS=, read -r K h _ _ _ ulo uhi _; do
+  echo "| plane-strain unfolding (T-point study), K = $K mu, h = $h a | $(bracket "$ulo" "$uhi") | T-point 0.647 (incompressible) | see the extrapolations | [tpoint.md](tpoint.md) |"
+done < <(csv_rows "$tp")
+if [ -f docs/tpoint.md ]; then
+  while IFS='|' read -r _ K l2 l3 p inf _; do
+    echo "| T-point, K = ${K# } mu: plane-strain unfolding extrapolated to a / h = 0 | line through the finest two:$l2; three:$l3; power law of fitted order$p:$inf | 0.647 (incompressible) | an extrapolation from h <= 32 a | [tpoint.md](tpoint.md) |"
+  done < <(awk '/fitted order p \| power law/ { t = 1; next } t && /^\| [0-9]/ { print } t && /^$/ { exit }' docs/tpoint.md)
+fi
+if [ -f docs/biot_point.md ]; then
+  biot=$(awk -F'|' '/equal: quadratic/ { t = 1 } t && $2 ~ /^ 30 / { printf "%s (equal), %s (plane strain)", $4, $6; exit }' docs/biot_point.md | tr -s ' ')
+  echo "| Biot point of the flat layer, K = 30 mu, half-space limit (lambda_x sqrt(lambda_y)) |$biot | 0.544 (incompressible) | extrapolated; K = 30 against 1000 mu unresolved (+-0.003) | [biot_point.md](biot_point.md) |"
+fi
+cm=docs/compressibility/thresholds.csv
+while IFS=, read -r mesh h K _ i y n _ _ slo shi ulo uhi _; do
+  echo "| lambda*, unfolding at K = $K mu, rect, h = $h a (sulci at 0.54: $i I, $y Y, $n networks) | $(bracket "$slo" "$shi"), $(bracket "$ulo" "$uhi") | unfolding moves to lower lambda as K falls | one resolution | [compressibility.md](compressibility.md) |"
+done < <(csv_rows "$cm")
+f2=docs/fig2c/fig2c.csv
+if [ "$(csv_rows "$f2" | wc -l)" -ge 2 ]; then
+  cross=$(csv_rows "$f2" | sort -t, -k1,1n | awk -F, '$3 != "" && $6 != "" { lower = ($3 < $6) ? "I" : "Y"; if (prev != "" && lower != prev) { printf "%s to %s", pl, $1; found = 1; exit } prev = lower; pl = $1 } END { if (!found) printf "no crossing in %s", "the scanned lambdas" }')
+  echo "| Fig. 2c: where the square-I and hexagonal-Y cells cross, h = 12 a | $cross | 0.61 to 0.63 | one resolution | [fig2c_relaxed.md](fig2c_relaxed.md) |"
+fi
+[ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
+[ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
+echo
+echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed run beyond h = 16 a; the"
+echo "paper's 10 h box; relaxed Fig. 1 panels and Fig. 4 ratios. The sections below are the capped"
+echo "runs of the paper's protocols at h = 12 a."
+echo
 
 echo "## Resolution study: where a sulcified layer unfolds"
 echo
