@@ -11,6 +11,7 @@
 #include "app/output_folder.h"
 #include "app/thread_option.h"
 #include "common/atomic_file.h"
+#include "sim/mesh/layer_mesh.h"
 #include "sim/protocol/cell_side_scan.h"
 
 namespace sulci {
@@ -21,6 +22,25 @@ bool parse_number(const std::string& s, double* v) {
   char* end = nullptr;
   *v = std::strtod(s.c_str(), &end);
   return !s.empty() && end == s.c_str() + s.size() && std::isfinite(*v);
+}
+
+// With --fixed-spacing the node counts are rounded to ones the mesh closes,
+// so a cell's spacing can differ from the scenario's: say where by over 5 %.
+void warn_spacing_drift(const Scenario& base, const std::vector<Scenario>& cells, const char* who) {
+  double bx = 0.0, by = 0.0;
+  layer_box(base.mesh, &bx, &by);
+  const double ax = bx / double(base.mesh.nx), ay = by / double(base.mesh.ny);
+  for (const Scenario& c : cells) {
+    double cx = 0.0, cy = 0.0;
+    layer_box(c.mesh, &cx, &cy);
+    const double rx = cx / double(c.mesh.nx) / ax, ry = cy / double(c.mesh.ny) / ay;
+    if (std::abs(rx - 1.0) > 0.05 || std::abs(ry - 1.0) > 0.05)
+      std::fprintf(stderr,
+                   "%s: warning: side %.4g h has %lld x %lld nodes, so its in-plane spacing is "
+                   "%.3f x %.3f of the scenario's (the nearest counts the mesh closes)\n",
+                   who, c.mesh.side_x, static_cast<long long>(c.mesh.nx),
+                   static_cast<long long>(c.mesh.ny), rx, ry);
+  }
 }
 
 }  // namespace
@@ -34,7 +54,7 @@ bool parse_side_list(const std::string& text, std::vector<double>* sides, std::s
     if (second == std::string::npos || !parse_number(text.substr(0, colon), &from) ||
         !parse_number(text.substr(colon + 1, second - colon - 1), &to) ||
         !parse_number(text.substr(second + 1), &step) || !(step > 0.0) || !(to >= from) ||
-        (to - from) / step > 1000) {
+        (to - from) / step > 999 + 1e-9) {
       *error = "--sides \"" + text +
                "\" is invalid: expected from:to:step with 0 < from <= to and step > 0 (at most "
                "1000 sides)";
@@ -51,6 +71,10 @@ bool parse_side_list(const std::string& text, std::vector<double>* sides, std::s
       }
       sides->push_back(v);
     }
+  }
+  if (sides->size() > 1000) {
+    *error = "--sides names " + std::to_string(sides->size()) + " sides; allowed: at most 1000";
+    return false;
   }
   for (double v : *sides)
     if (!(v > 0.0)) {
@@ -104,7 +128,11 @@ int scan_command(const ScanOptions& o) {
       "side_x,side_y,step,energy_ratio,energy,energy_ref,residual,contacts,sulci_I,sulci_Y,"
       "networks,junctions,nx,ny\n";
   const std::string path = o.out_dir + "/scan.csv";
+  const ScanSpacing spacing = o.fixed_spacing ? ScanSpacing::kFixed : ScanSpacing::kNodeCounts;
   try {
+    // Every side is checked before the folder is made or any cell is run.
+    const std::vector<Scenario> cells = side_scenarios(base, sides, spacing);
+    if (o.fixed_spacing) warn_spacing_drift(base, cells, who);
     prepare_output_folder(o.out_dir, o.force, {{"scan.csv", "scenario.json"}, {}, false});
     write_file_atomically(o.out_dir + "/scenario.json", to_json(base));
     const SideScanResult r = run_side_scan(
@@ -127,11 +155,12 @@ int scan_command(const ScanOptions& o) {
               d.energy / d.energy_ref, static_cast<long long>(d.step), d.sulci.I, d.sulci.Y);
         },
         o.fixed_spacing ? ScanSpacing::kFixed : ScanSpacing::kNodeCounts);
-    std::fprintf(
-        stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who,
-        r.best_energy_ratio, r.best_side,
-        r.interior ? " (parabola through the lowest three)" : " (an end of the scan: widen it)",
-        path.c_str());
+    std::fprintf(stderr, "%s: lowest energy U/U_ref %.6f at side %.4g h%s; table in %s\n", who,
+                 r.best_energy_ratio, r.best_side,
+                 r.fitted     ? " (parabola through the lowest three)"
+                 : r.interior ? " (the lowest side: the lowest three do not fit a parabola)"
+                              : " (an end of the scan: widen it)",
+                 path.c_str());
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 2;

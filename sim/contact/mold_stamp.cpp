@@ -43,8 +43,11 @@ MoldStamp::MoldStamp(const MoldGeometry& spec, const TetMesh& mesh, double top) 
   const double px = mesh.box_x / cells_x_, py = mesh.box_y / cells_y_;
   if (std::min(px, py / aspect) < 4.0 * width_)
     throw std::invalid_argument(
-        "mold.spacing is too small for mold.width: a unit cell must be at least 4 ridge "
-        "half-widths wide");
+        "the mold's unit cell (" + std::string(spec.cell > 0.0 ? "mold.spacing" : "the whole box") +
+        ") is " + std::to_string(std::min(px, py / aspect)) +
+        " wide, too narrow for its ridges: allowed a cell at least 4 ridge half-widths (4 x "
+        "mold.width = " +
+        std::to_string(4.0 * width_) + ") wide; widen the cell or narrow mold.width");
   // Arms reach `arm` of the way to where neighbouring features meet: the
   // middle of the next I (half a square cell) or the centre of the triangle
   // of Y's (a_h / sqrt 3).

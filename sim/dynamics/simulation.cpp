@@ -272,7 +272,7 @@ double Simulation::integrate_newton() {
 }
 
 double Simulation::integrate() {
-  if (scenario_.dynamics.integrator == Integrator::kFire) return integrate_fire();
+  if (integrator() == Integrator::kFire) return integrate_fire();
   // v(t+dt) = v + (f - gamma v)/m dt;  x(t+dt) = x + v(t+dt) dt  (supplement).
   const double dt = this->dt(), c = dt / units_.node_mass;
   return move_nodes(dt, [&](double vi, double fi) { return vi + (fi - units_.damping * vi) * c; });
@@ -306,7 +306,7 @@ double Simulation::advance(std::int64_t n) {
   const std::int64_t target = state_.step + n;
   while (state_.step < target) {
     if (state_.step % kGoodStateEvery == 0 || last_good_.x.empty()) last_good_ = state_;
-    if (scenario_.dynamics.integrator == Integrator::kNewton) {
+    if (integrator() == Integrator::kNewton) {
       residual = integrate_newton();
     } else {
       compute_forces(nullptr, nullptr, true);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -195,7 +196,18 @@ class Simulation {
   /// Whether the steps now use the fast pass (it applies, and the state
   /// does not ask for the reference one).
   bool steps_use_fast_pass() const {
-    return fast_ && !state_.precise_forces && scenario_.dynamics.integrator != Integrator::kNewton;
+    return fast_ && !state_.precise_forces && integrator() != Integrator::kNewton;
+  }
+  /// The minimiser the steps use: a protocol stage's own (set_stage_integrator),
+  /// else dynamics.integrator.
+  Integrator integrator() const {
+    return stage_integrator_.value_or(scenario_.dynamics.integrator);
+  }
+  /// A protocol stage's own minimiser (nothing: dynamics.integrator). The
+  /// scenario, and so a checkpoint's, keeps its own; the protocol sets it again
+  /// on resume from the stage it is in.
+  void set_stage_integrator(std::optional<Integrator> integrator) {
+    stage_integrator_ = integrator;
   }
   /// The account of the last Newton iteration (dynamics.integrator "newton").
   const NewtonReport& last_newton() const { return last_newton_; }
@@ -243,6 +255,7 @@ class Simulation {
   std::unique_ptr<MoldStamp> mold_;          ///< refers to mesh_
   std::unique_ptr<NewtonMinimizer> newton_;  ///< made at its first iteration; refers to mesh_
   NewtonReport last_newton_;
+  std::optional<Integrator> stage_integrator_;
   std::unique_ptr<CubeKernel> fast_;  ///< dynamics.kernel = ForceKernel::kFast; refers to mesh_
   double mold_energy_ = 0.0;
   std::vector<std::uint8_t> no_contact_;

@@ -26,7 +26,12 @@ double parabola_vertex(double x0, double y0, double x1, double y1, double x2, do
   }
   // y(x) = y0 + d01 (x - x0) + c (x - x0)(x - x1)
   const double x = 0.5 * (x0 + x1) - d01 / (2.0 * c);
-  *y_min = y0 + d01 * (x - x0) + c * (x - x0) * (x - x1);
+  const double y = y0 + d01 * (x - x0) + c * (x - x0) * (x - x1);
+  if (y < y1 - std::min(y0 - y1, y2 - y1)) {
+    *y_min = y1;
+    return x1;
+  }
+  *y_min = y;
   return x;
 }
 
@@ -36,35 +41,52 @@ std::pair<std::int64_t, std::int64_t> counts_at_spacing(const Scenario& base, do
   layer_box(base.mesh, &box_x, &box_y);
   const double h = double(base.mesh.nz - 1) * base.mesh.a;
   const bool hex = base.mesh.kind == MeshKind::kHex;
+  // Counts past any mesh's limit are capped at one that validate() refuses by name.
   auto nearest = [](double n, std::int64_t multiple, std::int64_t least) {
+    n = std::min(n, 1e7);
     return std::max(least, multiple * std::int64_t(std::llround(n / double(multiple))));
   };
   return {nearest(side_x * h * double(base.mesh.nx) / box_x, hex ? 3 : 2, hex ? 6 : 4),
           nearest(side_y * h * double(base.mesh.ny) / box_y, 2, 4)};
 }
 
-SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& sides,
-                             const std::function<void(const SideScanPoint&)>& on_point,
-                             ScanSpacing spacing) {
+std::vector<Scenario> side_scenarios(const Scenario& base, const std::vector<double>& sides,
+                                     ScanSpacing spacing) {
   if (sides.empty()) throw ScenarioError("the side scan needs at least one side");
   std::vector<double> sorted = sides;
   std::sort(sorted.begin(), sorted.end());
-  const double aspect = scan_aspect(base);
-  SideScanResult r;
   for (std::size_t k = 1; k < sorted.size(); ++k)
     if (sorted[k] == sorted[k - 1])
-      throw ScenarioError("scan side " + std::to_string(sorted[k]) +
+      throw ScenarioError("scan side " + format_number(sorted[k]) +
                           " is named twice; allowed: each side once");
+  const double aspect = scan_aspect(base);
+  const double available = available_memory_bytes();
+  std::vector<Scenario> out;
   for (double side : sorted) {
     if (!(side > 0.0) || !std::isfinite(side))
-      throw ScenarioError("scan side " + std::to_string(side) +
+      throw ScenarioError("scan side " + format_number(side) +
                           " is invalid: allowed a side > 0 in units of h");
     Scenario s = base;
     s.mesh.side_x = side;
     s.mesh.side_y = side * aspect;
-    if (spacing == ScanSpacing::kFixed)
-      std::tie(s.mesh.nx, s.mesh.ny) = counts_at_spacing(base, s.mesh.side_x, s.mesh.side_y);
-    validate(s);
+    try {
+      if (spacing == ScanSpacing::kFixed)
+        std::tie(s.mesh.nx, s.mesh.ny) = counts_at_spacing(base, s.mesh.side_x, s.mesh.side_y);
+      validate(s);
+      check_memory_fits(s, available);
+    } catch (const ScenarioError& e) {
+      throw ScenarioError("scan side " + format_number(side) + " h: " + e.what());
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& sides,
+                             const std::function<void(const SideScanPoint&)>& on_point,
+                             ScanSpacing spacing) {
+  SideScanResult r;
+  for (const Scenario& s : side_scenarios(base, sides, spacing)) {
     Simulation sim(s);
     ProtocolRunner protocol(sim);
     while (!protocol.done(sim) && sim.step_count() < s.run.steps)
@@ -91,14 +113,14 @@ SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& si
     double y = 0.0;
     const double x = parabola_vertex(r.points[lo - 1].side_x, ratio(lo - 1), r.points[lo].side_x,
                                      ratio(lo), r.points[lo + 1].side_x, ratio(lo + 1), &y);
-    // Only a finite vertex between the outer two points is an optimum; else
-    // the lowest point stands.
-    if (std::isfinite(x) && std::isfinite(y) && x >= r.points[lo - 1].side_x &&
+    // Only a vertex the fit trusts (not the lowest point handed back), finite
+    // and between the outer two points, is an optimum; else the lowest point stands.
+    const bool moved = x != r.points[lo].side_x || y != ratio(lo);
+    if (moved && std::isfinite(x) && std::isfinite(y) && x >= r.points[lo - 1].side_x &&
         x <= r.points[lo + 1].side_x) {
       r.best_side = x;
       r.best_energy_ratio = y;
-    } else {
-      r.interior = false;
+      r.fitted = true;
     }
   }
   return r;

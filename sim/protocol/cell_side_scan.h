@@ -35,6 +35,7 @@ struct SideScanResult {
   double best_side = 0.0;
   double best_energy_ratio = 0.0;
   bool interior = false;  ///< false when the lowest energy is at an end of the scan
+  bool fitted = false;    ///< best_side is a trusted parabola vertex, not the lowest side
 };
 
 /// The aspect ratio side_y / side_x a scan of `base` keeps.
@@ -46,15 +47,25 @@ double scan_aspect(const Scenario& base);
 std::pair<std::int64_t, std::int64_t> counts_at_spacing(const Scenario& base, double side_x,
                                                         double side_y);
 
+/// The scenario of every side in `sides` (units of h), sorted by side, each
+/// validated and checked to fit in memory before any is run. Throws
+/// ScenarioError naming the side for an empty list, a side named twice, or a
+/// side whose cell the scenario refuses.
+std::vector<Scenario> side_scenarios(const Scenario& base, const std::vector<double>& sides,
+                                     ScanSpacing spacing = ScanSpacing::kNodeCounts);
+
 /// Runs base's protocol (at most run.steps steps each) for every side in
-/// `sides` (units of h, > 0), calling on_point after each. Throws
-/// ScenarioError for an empty list or a side the scenario refuses.
+/// `sides` (units of h, > 0), calling on_point after each. Every side is
+/// checked first (side_scenarios), so a bad one stops the scan before any
+/// work.
 SideScanResult run_side_scan(const Scenario& base, const std::vector<double>& sides,
                              const std::function<void(const SideScanPoint&)>& on_point = {},
                              ScanSpacing spacing = ScanSpacing::kNodeCounts);
 
 /// Vertex of the parabola through three points (x0 < x1 < x2); returns x1
-/// when they are collinear or the parabola opens downwards.
+/// (and y1) when they are collinear, the parabola opens downwards, or its
+/// vertex would lie below y1 by more than the smaller rise from y1 to y0 or
+/// y2: three samples that far from a parabola do not locate a minimum.
 double parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2,
                        double* y_min);
 

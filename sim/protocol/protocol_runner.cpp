@@ -122,6 +122,7 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
   sim.set_precise_forces(false);  // each stage starts on the scenario's pass
   if (stage >= std::int64_t(stages_.size())) {
     if (sim.mold()) sim.release_mold();
+    sim.set_stage_integrator(std::nullopt);
     return;
   }
   const ProtocolStage& s = stages_[std::size_t(stage)];
@@ -129,7 +130,7 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
   // Newton converges from close by: its stages start from the previous
   // state carried to the new stretch (the protocols' continuation).
   if (s.lambda_x != sim.state().lambda_x || s.lambda_y != sim.state().lambda_y) {
-    if (sim.scenario().dynamics.integrator == Integrator::kNewton)
+    if (sim.integrator() == Integrator::kNewton)
       sim.set_stretch_predicted(s.lambda_x, s.lambda_y);
     else
       sim.set_stretch(s.lambda_x, s.lambda_y);
@@ -143,10 +144,7 @@ void ProtocolRunner::begin_stage(Simulation& sim, std::int64_t stage) {
 }
 
 void ProtocolRunner::use_stage_integrator(Simulation& sim, const ProtocolStage& s) {
-  if (!s.integrator || sim.scenario().dynamics.integrator == *s.integrator) return;
-  DynamicsSpec d = sim.scenario().dynamics;
-  d.integrator = *s.integrator;
-  sim.set_dynamics(d);
+  sim.set_stage_integrator(s.integrator);
 }
 
 bool ProtocolRunner::done(const Simulation& sim) const {

@@ -258,6 +258,12 @@ void validate(const Scenario& s_in) {
       if (index < 0 || std::size_t(index) >= f.choices.size()) fail(f, std::to_string(index));
     }
   }
+  if (s.protocol.release_integrator != StageIntegrator::kSame &&
+      s.protocol.kind != ProtocolKind::kMold)
+    throw ScenarioError("protocol.release_integrator = \"" +
+                        mode_name(s.protocol.release_integrator) +
+                        "\" applies to a mold protocol's release only; allowed: \"same\" unless "
+                        "protocol.kind = \"mold\"");
   const bool hex = s.mesh.kind == MeshKind::kHex;
   // A set side stretches the lattice in-plane: elements far from cubes are
   // not a resolution of the layer, so the spacing stays within 0.2 a to 5 a.

@@ -101,6 +101,21 @@ expect_error 2 "from:to:step" "$sulci" scan ramp.json --sides 3:2:0.5 --out bad_
   --set protocol.max_steps=5 2> /dev/null || true
 check "a fixed-spacing scan grows the cell's node counts with the side" \
   test "$(cut -d, -f13,14 scan_fixed/scan.csv | tr '\n' ' ')" = "nx,ny 4,4 8,8 "
+# A mold released by Newton, stopped 10 iterations into the release and
+# resumed, ends as the run that went straight through.
+cat > mold_newton.json <<'JSON'
+{ "mesh": {"nx": 16, "ny": 16, "nz": 5}, "load": {"lambda_x": 0.5, "lambda_y": 0.5},
+  "perturbation": {"amplitude": 0.0}, "mold": {"pattern": "square"},
+  "protocol": {"kind": "mold", "mold_steps": 300, "tolerance": 1e-9, "max_steps": 100,
+               "release_integrator": "newton"}, "run": {"steps": 100000} }
+JSON
+"$sulci" run mold_newton.json --out mold_full --quiet
+"$sulci" run mold_newton.json --out mold_part --quiet --set run.steps=310
+"$sulci" resume mold_part --steps 100000 --quiet
+check "a Newton release relaxes to its tolerance ($(tail -1 mold_full/protocol.csv | cut -d, -f10))" \
+  test "$(tail -1 mold_full/protocol.csv | cut -d, -f3,17)" = "release,1"
+check "a Newton release stopped part way resumes to the same end" \
+  cmp -s mold_full/protocol.csv mold_part/protocol.csv
 expect_error 2 'protocol.release_integrator = "verlet" is invalid: allowed: one of "same" "damped" "fire" "newton"' \
   "$sulci" run ramp.json --out bad_release --set protocol.release_integrator=verlet
 

@@ -16,6 +16,10 @@ TEST(SideScan, ParabolaVertexIsExactForAParabola) {
   EXPECT_NEAR(ymin, 0.96, 1e-12);
   // No minimum between: the middle point stands.
   EXPECT_EQ(parabola_vertex(1, 1, 2, 2, 3, 3, &ymin), 2.0);
+  // Samples far from a parabola: the fit would put its vertex 0.2 below the
+  // lowest point, 5e7 times the nearer rise; the lowest point stands.
+  EXPECT_EQ(parabola_vertex(0.5, 1.98, 1.0, 1.0000000121, 1.7, 1.0000000164, &ymin), 1.0);
+  EXPECT_EQ(ymin, 1.0000000121);
 }
 
 TEST(SideScan, EachSideRunsOnItsOwnCellWithTheAspectKept) {
@@ -74,6 +78,19 @@ TEST(SideScan, FixedSpacingGrowsTheNodeCountsWithTheSide) {
   EXPECT_EQ(r.points[1].ny, 12);
   const SideScanResult kept = run_side_scan(s, {2.0, 3.0});
   EXPECT_EQ(kept.points[1].nx, 8) << "by default the node counts stay";
+
+  // Every side is checked before any runs, and a refusal names the side.
+  int ran = 0;
+  try {
+    run_side_scan(
+        s, {2.0, 1e6}, [&](const SideScanPoint&) { ++ran; }, ScanSpacing::kFixed);
+    ADD_FAILURE() << "a 4 000 000-node side was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("scan side 1000000 h: mesh.nx = 4000000 is invalid"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(ran, 0);
 }
 
 }  // namespace

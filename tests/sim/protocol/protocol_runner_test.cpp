@@ -300,12 +300,14 @@ TEST(ProtocolRunner, MoldReleasedByNewtonRelaxesToTheToleranceAndResumesExactly)
   s.run.steps = 100000;
   Simulation a(s);
   ProtocolRunner pa(a);
-  EXPECT_EQ(a.scenario().dynamics.integrator, Integrator::kDamped) << "the press is damped";
+  EXPECT_EQ(a.integrator(), Integrator::kDamped) << "the press is damped";
+  while (a.state().protocol_stage < 1) pa.after_step(a, a.advance(1));
+  EXPECT_EQ(a.integrator(), Integrator::kNewton) << "the release relaxes by Newton";
+  EXPECT_EQ(a.scenario().dynamics.integrator, Integrator::kDamped) << "the scenario keeps its own";
   const auto points = run_to_end(a, pa);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0].steps, 400);
   EXPECT_FALSE(points[0].relaxed);
-  EXPECT_EQ(a.scenario().dynamics.integrator, Integrator::kNewton);
   EXPECT_TRUE(points[1].relaxed);
   EXPECT_LE(points[1].state.residual, 1e-8);
   EXPECT_GT(points[1].state.contacts, 0) << "the released pattern is kept";
@@ -326,12 +328,11 @@ TEST(ProtocolRunner, MoldReleasedByNewtonRelaxesToTheToleranceAndResumesExactly)
   while (b.state().protocol_stage < 1 || b.state().protocol_stage_steps < 3)
     pb.after_step(b, b.advance(1));
   const Checkpoint c = decode_checkpoint(encode_checkpoint(b.scenario(), b.state()), "memory");
-  Scenario as_saved = c.scenario;
-  as_saved.dynamics.integrator = Integrator::kDamped;  // as the run's own scenario.json says
-  Simulation r(as_saved);
+  EXPECT_EQ(to_json(c.scenario), to_json(s)) << "the checkpoint's scenario is the run's own";
+  Simulation r(c.scenario);
   r.restore(c.state);
   ProtocolRunner pr(r);
-  EXPECT_EQ(r.scenario().dynamics.integrator, Integrator::kNewton) << "the stage's own minimiser";
+  EXPECT_EQ(r.integrator(), Integrator::kNewton) << "the stage's own minimiser, again";
   const auto rest = run_to_end(r, pr);
   ASSERT_EQ(rest.size(), 1u);
   EXPECT_EQ(rest.back().state.step, points.back().state.step);
