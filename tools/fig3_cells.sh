@@ -91,7 +91,7 @@ set ylabel "y / h (material)"
 set cblabel "depth-averaged energy density / homogeneous"
 set cbrange [$cblo:$cbhi]
 set palette defined (0 "#2c1e5b", 0.35 "#2f7fb0", 0.6 "#7fcfb0", 0.8 "#f4f0c0", 1 "#c0392b")
-set title "$kind cell, $mesh mesh, lambda $lambda, h = $h a"
+set title "molded $kind cell, $mesh mesh, lambda $lambda, h = $h a, relaxed: $(num "$j" sulci_I) I, $(num "$j" sulci_Y) Y"
 set autoscale fix
 plot "$map" using 3:4:6 every ::1 with image notitle
 GP
@@ -108,7 +108,8 @@ plots=""
 for c in "${cells[@]}"; do
   name=${c%% *}
   read -r kind mesh h <<< "${name//_/ }"
-  plots+="\"$RUNS/${name}_relaxed/analysis/energy_depth.csv\" using (1 - column(\"depth_over_h\")):\"over_homogeneous\" with linespoints title \"$kind cell, $mesh mesh, h = ${h#h} a\", "
+  lam=$(echo "$c" | cut -d' ' -f3)
+  plots+="\"$RUNS/${name}_relaxed/analysis/energy_depth.csv\" using (1 - column(\"depth_over_h\")):\"over_homogeneous\" with linespoints title \"$kind cell, $mesh mesh, lambda $lam, h = ${h#h} a\", "
 done
 gnuplot <<GP
 set terminal pngcairo size 820,460 font "DejaVu Sans,11" noenhanced
@@ -130,17 +131,23 @@ hexagonal Y cell at lambda = 0.54 (2 h x 2 sqrt(3) h, two Y's), are stamped and 
 their scenarios say (\`assets/scenarios/paper/fig2_*.json\`, FIRE, capped), then relaxed from
 there by Newton to a largest nodal force of 1e-7 mu a^2 (the residual column). The maps are
 the energy density integrated over the thickness in material coordinates, divided by that of
-the homogeneous state, all on one colour range; the curves are the energy density averaged
-over each layer of elements, against the distance from the base. The seconds are wall times
-on this 2-core machine with up to three other studies running beside, so they overstate the
-cost several-fold (alone, the h = 12 a cells take 15 to 35 s).
+the homogeneous state, all on one colour range ($cblo to $cbhi); "map above homogeneous" is
+the share of the map's area where that ratio exceeds 1. The curves are the energy density
+averaged over each layer of elements, against the distance from the base. One resolution
+only (h = 12 a, so depths are resolved to h / 12): whether the maps and profiles move with
+resolution is not checked yet. The seconds are wall times on this 2-core machine with up to
+three other studies running beside; on a less loaded machine the Newton relaxations took
+12 s (I cell) and 34 s (Y cell, hexagonal mesh). The rectangular mesh's Y cell is 24 x 42
+nodes, 2 h x 3.5 h, 1 % off the hexagonal cell's 2 sqrt(3) h.
 
 | cell | mesh | lambda | h / a | nodes | U/U_ref | residual (mu a^2) | Newton iterations | map range | map above homogeneous | sulci | seconds (2 threads) |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 $rows
 $maps
 
-The sulci that \`sulci analyse\` finds in the same states (skeleton, junction classes):
+The sulci that \`sulci analyse\` finds in the same states, top views of the material
+surface (x to the right, y up, one cell's width across): grey the sulci's footprint, white its
+skeleton, junctions by their arm angles green Y, orange T, red crossing, magenta other:
 
 $skeletons
 
@@ -148,21 +155,25 @@ $skeletons
 
 What the h = 12 a states show, against the paper's Fig. 3:
 - The square cell's I's each span an elliptical low-energy region (down to about 0.55 of the
-  homogeneous density), elongated along the I, and the energy between them rises above the
-  homogeneous value (up to 1.12) in the regions between the tips of neighbouring I's: the
-  paper's "I's span elliptical areas" and "between sulci the energy density increases".
+  homogeneous density), elongated along the I, and the energy rises above the homogeneous
+  value (up to 1.12) in the squares between the I's, farthest from all four: the paper's
+  "I's span elliptical areas" and "between sulci the energy density increases".
 - On the hexagonal mesh the Y cell keeps its two Y's, and each spans a triangular low-energy
   region with the Y's centre inside it: the paper's "Y's span triangular areas".
 - On the rectangular mesh the same molded Y cell does not stay a pair of Y's once relaxed:
   one Y's arms along x join across the periodic side into a straight sulcus, the other
-  becomes a T (1 I, 1 Y by the branch count; see its skeleton), at a lower energy (U/U_ref
-  0.9422 against 0.9484 for the two Y's on the hexagonal mesh). This is the rectangular
-  lattice's bias toward its own axes that [morphology.md](morphology.md) measures, here in a
-  relaxed, molded state. The earlier capped FIRE release kept the two Y's only because it
-  stopped first.
+  becomes a T (1 I, 1 Y by the branch count; see its skeleton). Its U/U_ref (0.9422) cannot be
+  set against the hexagonal mesh's (0.9484): the two meshes differ by more than that at the
+  same h / a (about 0.015 in [morphology.md](morphology.md)). The change of pattern is
+  consistent with the rectangular lattice's bias toward its own axes that morphology.md
+  measures, here in a relaxed, molded state; the capped FIRE release of the same cell still
+  showed two Y's because it stopped before it got there.
 - Through the thickness the energy is relieved near the surface (0.37 to 0.44 of the
   homogeneous value in the top layer) and raised at depth, peaking at 1.2 to 1.24 about
-  0.4 h (Y) and 0.55 h (I) above the base, and 1.01 to 1.05 in the layer at the base: the paper's
-  Fig. 3c, where "the material at some depth gains energy".
+  0.4 h (Y cells, lambda 0.54) and 0.55 h (I cell, lambda 0.62) above the base, and 1.01 to
+  1.05 in the layer at the base: the paper's Fig. 3c, where "the material at some depth gains
+  energy". The I and Y curves are at different lambda, so part of the shift of their peaks may
+  come from the stretch rather than the pattern. The profiles average to the table's U/U_ref
+  (0.979 for the I cell, 0.940 for the Y cell on the rectangular mesh).
 EOF
 echo "fig3 cells: wrote $DOC" >&2
