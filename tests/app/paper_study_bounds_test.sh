@@ -45,6 +45,30 @@ check "lambda* comes before the unfolding (h = 6 a: $s6hi <= $u6hi; 8 a: $s8hi <
 check "the finer lattice unfolds later ($u6hi -> $u8hi), both before the T-point 0.7482" \
   awk -v a="$u6hi" -v b="$u8hi" 'BEGIN { exit !(a < b && b < 0.7482) }'
 
+# --- The T-point study's plane-strain strips at h = 8 a and 16 a ---------
+# As tools/tpoint_study.sh runs them (tools/study_lib.sh). Measured upper
+# ends of the unfolding brackets: 0.4900 and 0.5600 (docs/tpoint/thresholds.csv).
+SULCI=$sulci
+RUNS=$work
+export PLANE_STRAIN=1
+# shellcheck source=../../tools/study_lib.sh
+source "$src/tools/study_lib.sh"
+strip() {
+  local h=$1 mesh=(--set "mesh.nx=$((4 * $1))" --set "mesh.nz=$(($1 + 1))")
+  run "grow_h$h" "$src/assets/scenarios/paper/tpoint/grow.json" "${mesh[@]}" \
+    --set "run.steps=$((2500 * h))" 2>/dev/null
+  bracketed_unloading "K30_h$h" "$work/grow_h$h/state.ckpt" "$src/assets/scenarios/paper/tpoint/unload.json" \
+    "${mesh[@]}" 2>/dev/null
+}
+read -r _ _ t8lo t8hi t8rel t8st < <(strip 8)
+read -r _ _ t16lo t16hi t16rel t16st < <(strip 16)
+check "strips: every fine stage relaxed ($t8rel of $t8st, $t16rel of $t16st)" \
+  test -n "$t8st" -a -n "$t16st" -a "$t8rel $t16rel" = "$t8st $t16st"
+check "strip h = 8 a unfolds in ($t8lo, $t8hi] near 0.4900" within "$t8hi" 0.4875 0.4925
+check "strip h = 16 a unfolds in ($t16lo, $t16hi] near 0.5600" within "$t16hi" 0.5575 0.5625
+check "the finer strip unfolds later, both below the T-point 0.647" \
+  awk -v a="$t8hi" -v b="$t16hi" 'BEGIN { exit !(a < b && b < 0.647) }'
+
 # --- Morphology at h = 8 a on both meshes --------------------------------
 # morph NAME KIND NX NY: a 4h x 4h layer grown as tools/morphology_study.sh
 # grows it (4000 damped steps at 0.54 from noise 0.1 a), then analysed.
