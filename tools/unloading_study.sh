@@ -84,10 +84,11 @@ then again from 0.04 below it in stages 0.0025 apart. The brackets come from the
 only, both stages of a bracket relaxed: lambda* where the sulcified branch's U/U_ref reaches 1,
 the unfolding where the last folded stage (a sulcus or a contact) is followed by a flat one.
 The sulci at 0.54 are those of the first Newton stage, which may stop at its cap of 300
-iterations (said in the column).
+iterations (said in the column). The seconds are wall times on this 2-core machine, with
+other studies running beside.
 ${NOTE:-}
 
-| mesh | h / a | K / mu | nodes | sulci at 0.54 | U/U_ref at 0.54 | lambda* (U/U_ref = 1) | unfolding | fine stages relaxed | seconds (2 threads) |
+| mesh | h / a | K / mu | nodes | sulci at 0.54 | U/U_ref at 0.54 | lambda* (U/U_ref = 1) | unfolding | fine stages relaxed | seconds (${OMP_NUM_THREADS:-2} threads) |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 $rows
 The table is also in [$NAME/thresholds.csv]($NAME/thresholds.csv).
