@@ -18,23 +18,8 @@ OUT=docs/fig3
 DOC=docs/fig3_cells.md
 mkdir -p "$RUNS" "$OUT"
 
-# run NAME SCENARIO ARGS...: a finished run is kept, a killed one resumed.
-run() {
-  local name=$1 scenario=$2 dir=$RUNS/$1
-  shift 2
-  [ -f "$dir/seconds" ] && return 0
-  [ -n "${REPORT_ONLY:-}" ] && return 1
-  local start
-  start=$(date +%s)
-  if [ -f "$dir/state.ckpt" ] && grep -qxE 'running|interrupted' "$dir/status.txt" 2>/dev/null; then
-    echo "fig3 cells: resuming $name" >&2
-    "$SULCI" resume "$dir" --quiet || return 1
-  else
-    echo "fig3 cells: $name" >&2
-    "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" || return 1
-  fi
-  echo $(($(date +%s) - start)) > "$dir/seconds"
-}
+# shellcheck source=study_lib.sh
+source tools/study_lib.sh
 num() { sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" "$1" | head -1; }
 last() { tail -1 "$1" | cut -d, -f"$(head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1)"; }
 

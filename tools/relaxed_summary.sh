@@ -16,6 +16,8 @@ mkdir -p "$OUT"
 column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
 thresholds() { tools/relaxed_thresholds.sh "$1"; }
+# shellcheck source=study_lib.sh
+source tools/study_lib.sh
 
 # capped FILE: the stretches of stages that stopped at their cap.
 capped() {
@@ -36,9 +38,8 @@ for d in "$RUNS"/relaxed_h*_fine; do
   [ -f "$half/seconds" ] && read -r -a hs < <(thresholds "$half/protocol.csv")
   secs=$(($(cat "$RUNS/relaxed_h${h}_grow/seconds") + $(cat "$RUNS/relaxed_h${h}_coarse/seconds") + $(cat "$d/seconds")))
   echo "$h,$(awk -v h="$h" 'BEGIN { printf "%.5f", 1 / h }'),$slo,$shi,$ulo,$uhi,${hs[0]},${hs[1]},${hs[2]},${hs[3]},$rel,$st,$secs" >> "$csv"
-  fmt() { [ "$1" = - ] && echo "not bracketed" || awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; }
   coarse_capped=$(capped "$RUNS/relaxed_h${h}_coarse/protocol.csv")
-  rows+="| $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $(fmt "$slo" "$shi") | $(fmt "$ulo" "$uhi") | $(fmt "${hs[0]}" "${hs[1]}") | $(fmt "${hs[2]}" "${hs[3]}") | $rel of $st$(fine_capped=$(capped "$d/protocol.csv"); [ -z "$fine_capped" ] || echo " ($fine_capped)") | ${coarse_capped:-none} | $secs |"$'\n'
+  rows+="| $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $(bracket_text "${hs[0]}" "${hs[1]}") | $(bracket_text "${hs[2]}" "${hs[3]}") | $rel of $st$(fine_capped=$(capped "$d/protocol.csv"); [ -z "$fine_capped" ] || echo " ($fine_capped)") | ${coarse_capped:-none} | $secs |"$'\n'
 done
 sort -t, -k1,1n -o "$csv.body" <(tail -n +2 "$csv")
 { head -1 "$csv"; cat "$csv.body"; } > "$csv.tmp" && mv "$csv.tmp" "$csv" && rm -f "$csv.body"

@@ -21,6 +21,11 @@ run() {
   echo $(($(date +%s) - start)) > "$dir/seconds"
 }
 
+# bracket_text LO HI: "(LO, HI]" to 4 decimals, or "not bracketed" for "-".
+bracket_text() {
+  if [ "$1" = - ] || [ -z "$1" ]; then echo "not bracketed"; else awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; fi
+}
+
 # csv_column FILE NAME: the 1-based index of a CSV column.
 csv_column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 

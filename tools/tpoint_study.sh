@@ -65,8 +65,7 @@ fit() {
 table=""
 for r in "${rows[@]}"; do
   IFS=, read -r K h _ slo shi ulo uhi rel st secs <<< "$r"
-  fmt() { [ "$1" = - ] && echo "not bracketed" || awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; }
-  table+="| $K | $h | $((4 * h)) x 4 x $((h + 1)) | $(fmt "$slo" "$shi") | $(fmt "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
+  table+="| $K | $h | $((4 * h)) x 4 x $((h + 1)) | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
 done
 # order K COL: from the finest three (h doubling), the observed order p of
 # u(h) = u_inf - c (a / h)^p and the extrapolated u_inf ("- -" if fewer, or
