@@ -69,8 +69,9 @@ while IFS=, read -r K h _ _ _ ulo uhi _; do
   echo "| plane-strain unfolding (T-point study), K = $K mu, h = $h a | $(bracket "$ulo" "$uhi") | T-point 0.647 (incompressible) | see the extrapolations | [tpoint.md](tpoint.md) |"
 done < <(csv_rows "$tp")
 if [ -f docs/tpoint.md ]; then
-  while IFS='|' read -r _ K l2 l3 p inf _; do
-    echo "| T-point, K = ${K# } mu: plane-strain unfolding extrapolated to a / h = 0 | line through the finest two:$l2; three:$l3; power law of fitted order$p:$inf | 0.647 (incompressible) | an extrapolation from h <= 32 a | [tpoint.md](tpoint.md) |"
+  while IFS='|' read -r _ K what l2 l3 p inf _; do
+    K=${K// /} what=${what# } what=${what% }
+    echo "| T-point, K = $K mu: the plane-strain $what extrapolated to a / h = 0 | line through the finest two:$l2; three:$l3; power law of fitted order$p:$inf | 0.647 (incompressible) | an extrapolation from h <= 32 a | [tpoint.md](tpoint.md) |"
   done < <(awk '/fitted order p \| power law/ { t = 1; next } t && /^\| [0-9]/ { print } t && /^$/ { exit }' docs/tpoint.md)
 fi
 if [ -f docs/biot_point.md ]; then
@@ -90,8 +91,9 @@ fi
 [ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
 echo
 echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed run beyond h = 16 a; the"
-echo "paper's 10 h box; relaxed Fig. 1 panels and Fig. 4 ratios. The sections below are the capped"
-echo "runs of the paper's protocols at h = 12 a."
+echo "paper's 10 h box; the hexagonal mesh beyond h = 8 a; relaxed Fig. 1 panels and Fig. 4 ratios;"
+echo "Fig. 2c from relaxed cells (\`tools/fig2c_study.sh\`, started, not finished). The sections"
+echo "below are the capped runs of the paper's protocols at h = 12 a."
 echo
 
 echo "## Resolution study: where a sulcified layer unfolds"
