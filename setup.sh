@@ -72,7 +72,7 @@ else
   # The unit tests. The three long physics runs repeat code the quick tests
   # cover and the end-to-end scripts drive whole runs: under the sanitizers
   # they take minutes each.
-  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|HysteresisCycle|MoldedPattern|SulcifiedLayer|PaperBounds|cli_end_to_end|kill_and_resume|sweep_end_to_end|refine_from_end_to_end|gui_smoke|vtu_files_read_back|vtu_files_read_by_vtk|movie_end_to_end|PresetOutcomes"
+  ctest --preset asan -E "SpontaneousSulci|RoughnessGrows|AbsurdTimeStep|HysteresisCycle|MoldedPattern|SulcifiedLayer|PaperBounds|cli_end_to_end|kill_and_resume|sweep_end_to_end|refine_from_end_to_end|gui_smoke|vtu_files_read_back|vtu_files_read_by_vtk|movie_end_to_end|PresetOutcomes|paper_study_bounds"
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j "$jobs"
   ctest --preset tsan
