@@ -44,12 +44,7 @@ done
 sort -t, -k1,1n -o "$csv.body" <(tail -n +2 "$csv")
 { head -1 "$csv"; cat "$csv.body"; } > "$csv.tmp" && mv "$csv.tmp" "$csv" && rm -f "$csv.body"
 
-gnuplot <<GP
-set terminal pngcairo size 820,460 font "DejaVu Sans,11" noenhanced
-set output "$OUT/thresholds.png"
-set datafile separator ","
-set datafile missing "-"
-set xlabel "a / h (lattice spacing over layer thickness)"
+{ threshold_plot_preamble "$OUT/thresholds.png"; cat; } <<GP | gnuplot
 set ylabel "lambda (isotropic)"
 set key bottom left
 set xrange [0:*]

@@ -26,6 +26,18 @@ bracket_text() {
   if [ "$1" = - ] || [ -z "$1" ]; then echo "not bracketed"; else awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; fi
 }
 
+# threshold_plot_preamble PNG: the gnuplot lines every threshold-against-a/h
+# plot starts with (a CSV with "-" for a missing bracket).
+threshold_plot_preamble() {
+  cat <<GP
+set terminal pngcairo size 820,460 font "DejaVu Sans,11" noenhanced
+set output "$1"
+set datafile separator ","
+set datafile missing "-"
+set xlabel "a / h (lattice spacing over layer thickness)"
+GP
+}
+
 # csv_column FILE NAME: the 1-based index of a CSV column.
 csv_column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 

@@ -92,12 +92,7 @@ for K in $KS; do
   done
 done
 
-gnuplot <<GP
-set terminal pngcairo size 820,460 font "DejaVu Sans,11" noenhanced
-set output "$OUT/thresholds.png"
-set datafile separator ","
-set datafile missing "-"
-set xlabel "a / h (lattice spacing over layer thickness)"
+{ threshold_plot_preamble "$OUT/thresholds.png"; cat; } <<GP | gnuplot
 set ylabel "lambda_x (plane strain, lambda_y = 1)"
 set key bottom left
 set xrange [0:0.13]
