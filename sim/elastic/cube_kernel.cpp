@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace sulci {
@@ -88,15 +89,55 @@ CubeKernel::CubeKernel(const TetMesh& mesh) : mesh_(mesh) {
     for (int slot = 0; slot < tets_per_cell; ++slot)
       if (!seen[std::size_t(type)][std::size_t(slot)])
         throw std::logic_error("a cell type of the lattice has no elements");
+  std::memcpy(mesh_local_, shapes_.local, sizeof mesh_local_);
 }
+
+namespace {
+
+// The order of a tetrahedron's corners (from `corner`, reference edges the
+// columns of `edges` from corner[0]) that makes its edges from the first
+// corner run along x, y and z, if there is one; then `lengths` gets those
+// edges' signed lengths, and F's columns are the edges over them. The
+// deformation gradient is the same for every order.
+bool order_along_axes(const Eigen::Matrix3d& edges, int* corner, Eigen::Vector3d* lengths) {
+  const Eigen::Vector3d p[4] = {Eigen::Vector3d::Zero(), edges.col(0), edges.col(1), edges.col(2)};
+  int order[4] = {0, 1, 2, 3};
+  do {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k) e.col(k) = p[order[k + 1]] - p[order[0]];
+    const double tol = 1e-12 * e.cwiseAbs().maxCoeff();
+    bool diagonal = true;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k)
+        if (r != k && std::abs(e(r, k)) > tol) diagonal = false;
+    if (diagonal) {
+      int reordered[4];
+      for (int v = 0; v < 4; ++v) reordered[v] = corner[order[v]];
+      std::memcpy(corner, reordered, sizeof reordered);
+      *lengths = e.diagonal();
+      return true;
+    }
+  } while (std::next_permutation(order, order + 4));
+  return false;
+}
+
+}  // namespace
 
 void CubeKernel::set_shapes(const GrownShapes& shapes, const NeoHookean& material, double eta) {
   const int types = shapes_.stride == 2 ? 2 : 12, tets = shapes_.stride == 2 ? 5 : 6;
   for (int p = 0; p < types; ++p)
     for (int t = 0; t < tets; ++t) {
       const std::size_t s = std::size_t(shape_of_[std::size_t(p)][std::size_t(t)]);
+      // Corners along the axes where the shape allows (a cube's four corner
+      // tetrahedra), else the mesh's order.
+      int* corner = shapes_.local[p][t];
+      std::memcpy(corner, mesh_local_[p][t], 4 * sizeof(int));
+      Eigen::Matrix3d dm_inv = shapes.dm_inv[s];
+      Eigen::Vector3d lengths;
+      shapes_.diagonal[p][t] = order_along_axes(dm_inv.inverse(), corner, &lengths);
+      if (shapes_.diagonal[p][t]) dm_inv = lengths.cwiseInverse().asDiagonal();
       for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) shapes_.dm_inv[p][t][3 * r + k] = float(shapes.dm_inv[s](r, k));
+        for (int k = 0; k < 3; ++k) shapes_.dm_inv[p][t][3 * r + k] = float(dm_inv(r, k));
       shapes_.volume[p][t] = float(shapes.volume[s]);
     }
   shapes_.mu = float(material.mu);
@@ -109,6 +150,13 @@ double CubeKernel::bytes_per_tet() const {
   // each of two threads keeps its slab buffers, a few rows of the layer.
   return 2.0 * cube_buffer_bytes(lattice_, shapes_.stride, shapes_.eta > 0.0f) /
          double(mesh_.tets.size());
+}
+
+int CubeKernel::diagonal_tets() const {
+  int n = 0;
+  for (const auto& type : shapes_.diagonal)
+    for (bool d : type) n += d ? 1 : 0;
+  return n;
 }
 
 std::int64_t CubeKernel::add_forces(const double* x, double* f, const double* v) const {

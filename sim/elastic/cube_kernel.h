@@ -46,12 +46,18 @@ class CubeKernel {
   /// Bytes the kernel keeps per tetrahedron.
   double bytes_per_tet() const;
 
+  /// How many of the cell types' tetrahedra take the diagonal path (edges
+  /// from their first corner along x, y and z), summed over the types.
+  int diagonal_tets() const;
+
  private:
   const TetMesh& mesh_;
   CubeLattice lattice_;
   CubeShapes shapes_;
   /// The mesh's shape index of each type's tetrahedra.
   std::array<std::array<int, CubeShapes::kMaxTets>, CubeShapes::kMaxTypes> shape_of_{};
+  /// Their corners in the mesh's order (set_shapes may reorder them).
+  int mesh_local_[CubeShapes::kMaxTypes][CubeShapes::kMaxTets][4] = {};
 };
 
 }  // namespace sulci

@@ -118,22 +118,34 @@ inline void edge_gradient(const vf (*p)[3], const int* v, const float* D, vf (*G
   }
 }
 
+// The same for a diagonal Dm^-1 (its diagonal d): F's columns are the
+// edges scaled.
+inline void diagonal_edge_gradient(const vf (*p)[3], const int* v, const float* d, vf (*G)[3]) {
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) G[r][k] = (p[v[k + 1]][r] - p[v[0]][r]) * d[k];
+}
+
 // The Tets tetrahedra of kLanes cells: forces added to force[corner][xyz];
 // lanes where `live` is 0 get none. Returns -1 per lane for each inverted
 // element. Viscous: also the stress eta sym(Fdot F^-1) of the corner
 // velocities' edges `vel` (the reference pass's tet_viscous).
 template <int Tets, bool Viscous>
-vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* volume, float mu,
-                 float K, float eta, const vf (*rel)[3], const vf (*vel)[3], vi live,
-                 vf (*force)[3]) {
+vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* volume,
+                 const bool* diagonal, float mu, float K, float eta, const vf (*rel)[3],
+                 const vf (*vel)[3], vi live, vf (*force)[3]) {
   vi bad = vi{};
   const vf zero = vf{}, one = zero + 1.0f;
   for (int t = 0; t < Tets; ++t) {
     const int* v = local[t];
     const float* D = dm_inv[t];
+    const bool diag = diagonal[t];
+    const float d[3] = {D[0], D[4], D[8]};
     // F = Ds Dm^-1, Ds's columns the edges from corner v[0].
     vf F[3][3];
-    edge_gradient(rel, v, D, F);
+    if (diag)
+      diagonal_edge_gradient(rel, v, d, F);
+    else
+      edge_gradient(rel, v, D, F);
     // Cofactor matrix J F^-T from the columns of F.
     vf cof[3][3];
     for (int k = 0; k < 3; ++k) {
@@ -150,12 +162,17 @@ vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* v
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) I1 += F[r][k] * F[r][k];
     // y = J^(-1/3): a first guess from the float's bits (exponent over -3,
-    // within a few per cent for any normal J), then three Newton steps
-    // y <- y (4 - J y^3) / 3, each squaring the error, to float precision.
+    // within 4 % for any normal J), then two third-order steps: with
+    // e = J y^3 - 1, y <- y (1 - e/3 + 2 e^2/9), each cubing the error
+    // (1.0e-7 at worst for J in e^-6..e^6, against 1.9e-7 for three Newton
+    // steps, in fewer products and a shorter chain).
     const vf bits = __builtin_convertvector((vi)Js, vf);
     const vi guess = __builtin_convertvector(1419967118.0f - bits * (1.0f / 3.0f), vi);
     vf y = (vf)guess;
-    for (int it = 0; it < 3; ++it) y = y * (4.0f - Js * y * y * y) * (1.0f / 3.0f);
+    for (int it = 0; it < 2; ++it) {
+      const vf e = (Js * y) * (y * y) - 1.0f;
+      y = (y * e) * (e * (2.0f / 9.0f) - 1.0f / 3.0f) + y;
+    }
     const vf y2 = y * y;
     const vf a = mu * y2;
     // 1 / J = y^3: no division.
@@ -166,7 +183,10 @@ vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* v
     vf Pv[3][3] = {};
     if constexpr (Viscous) {
       vf Fd[3][3];
-      edge_gradient(vel, v, D, Fd);
+      if (diag)
+        diagonal_edge_gradient(vel, v, d, Fd);
+      else
+        edge_gradient(vel, v, D, Fd);
       const vf inv_J = y2 * y;
       vf l[3][3];
       for (int r = 0; r < 3; ++r)
@@ -179,13 +199,22 @@ vi tets_of_cells(const int (*local)[4], const float (*dm_inv)[9], const float* v
         for (int k = 0; k < 3; ++k)
           Pv[r][k] = sigma[r][0] * cof[0][k] + sigma[r][1] * cof[1][k] + sigma[r][2] * cof[2][k];
     }
+    // Diagonal: H's columns are P's scaled by -V d (zero where not ok).
+    const vf sd0 = scale * d[0], sd1 = scale * d[1], sd2 = scale * d[2];
     for (int r = 0; r < 3; ++r) {
       const vf P0 = a * F[r][0] + bterm * cof[r][0] + Pv[r][0],
                P1 = a * F[r][1] + bterm * cof[r][1] + Pv[r][1],
                P2 = a * F[r][2] + bterm * cof[r][2] + Pv[r][2];
-      const vf H0 = scale * (P0 * D[0] + P1 * D[1] + P2 * D[2]);
-      const vf H1 = scale * (P0 * D[3] + P1 * D[4] + P2 * D[5]);
-      const vf H2 = scale * (P0 * D[6] + P1 * D[7] + P2 * D[8]);
+      vf H0, H1, H2;
+      if (diag) {
+        H0 = P0 * sd0;
+        H1 = P1 * sd1;
+        H2 = P2 * sd2;
+      } else {
+        H0 = scale * (P0 * D[0] + P1 * D[1] + P2 * D[2]);
+        H1 = scale * (P0 * D[3] + P1 * D[4] + P2 * D[5]);
+        H2 = scale * (P0 * D[6] + P1 * D[7] + P2 * D[8]);
+      }
       force[v[1]][r] += H0;
       force[v[2]][r] += H1;
       force[v[3]][r] += H2;
@@ -327,9 +356,9 @@ std::int64_t cell_forces(const CubeLattice& m, const CubeShapes& s, const double
                 }
                 const vi live = lane < (per_row - g * kLanes);
                 vf force[8][3] = {};
-                const vi bad =
-                    tets_of_cells<Tets, Viscous>(s.local[type], s.dm_inv[type], s.volume[type],
-                                                 s.mu, s.K, s.eta, rel, velocity, live, force);
+                const vi bad = tets_of_cells<Tets, Viscous>(s.local[type], s.dm_inv[type],
+                                                            s.volume[type], s.diagonal[type], s.mu,
+                                                            s.K, s.eta, rel, velocity, live, force);
                 for (int l = 0; l < kLanes; ++l) inverted -= bad[l];
                 for (int p = 0; p < 4; ++p)
                   for (int r = 0; r < 3; ++r) {

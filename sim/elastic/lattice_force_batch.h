@@ -35,6 +35,10 @@ struct CubeShapes {
   int local[kMaxTypes][kMaxTets][4] = {};
   float dm_inv[kMaxTypes][kMaxTets][9] = {};
   float volume[kMaxTypes][kMaxTets] = {};
+  /// Tetrahedra whose dm_inv is diagonal (their corners ordered so that the
+  /// edges from corner 0 run along x, y and z): F and the forces take a
+  /// third of the products.
+  bool diagonal[kMaxTypes][kMaxTets] = {};
   float mu = 1.0f, K = 30.0f;
   float eta = 0.0f;  ///< elemental viscosity (the supplement's internal viscous stress)
 };

@@ -72,6 +72,21 @@ TEST(CubeKernel, ForcesMatchTheReferencePassToSinglePrecision) {
     }
 }
 
+// A cube's four corner tetrahedra have edges along x, y and z (grown or
+// not, in a box that is not square): the kernel orders their corners so
+// and takes the diagonal path; the central one and the prisms' do not.
+TEST(CubeKernel, CornerTetrahedraTakeTheDiagonalPath) {
+  const NeoHookean mat{1.0, 30.0};
+  Case rect = rough_layer(20, 8, 4, 0.6, 0.8, 0.0, 30.0, 6.0);
+  CubeKernel cubes(rect.mesh);
+  cubes.set_shapes(rect.shapes, mat);
+  EXPECT_EQ(cubes.diagonal_tets(), 2 * 4);
+  Case hex = rough_layer(30, 8, 5, 0.6, 0.8, 0.0, 0.0, 0.0, true);
+  CubeKernel prisms(hex.mesh);
+  prisms.set_shapes(hex.shapes, mat);
+  EXPECT_EQ(prisms.diagonal_tets(), 0);
+}
+
 TEST(CubeKernel, InvertedElementsAreCountedAndGetNoForce) {
   Case c = rough_layer(6, 6, 4, 0.8, 0.8, 0.0);
   const int n = c.mesh.node_index(2, 2, 2);
