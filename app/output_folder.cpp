@@ -49,6 +49,14 @@ std::string frame_file_name(std::int64_t index) {
   return numbered_file_name("frame_", index, ".png");
 }
 
+std::int64_t stage_index_of(const std::string& name) {
+  return numbered_index_of(name, "stage_", ".ckpt");
+}
+
+std::string stage_file_name(std::int64_t index) {
+  return numbered_file_name("stage_", index, ".ckpt");
+}
+
 std::int64_t vtu_index_of(const std::string& name) {
   return numbered_index_of(name, "state_", ".vtu");
 }
@@ -63,6 +71,7 @@ FolderContents run_folder_contents() {
   return {{"energy.csv", "from.txt", "protocol.csv", "scenario.json", "series.pvd", "state.ckpt",
            "status.txt"},
           {},
+          true,
           true,
           true};
 }
@@ -98,7 +107,8 @@ void remove_stale_temporaries(const std::string& dir, const FolderContents& cont
   });
   // The frames' and the time series' own folders, never through a link.
   std::error_code ec;
-  const fs::path frames = fs::path(dir) / "frames", vtu = fs::path(dir) / "vtu";
+  const fs::path frames = fs::path(dir) / "frames", vtu = fs::path(dir) / "vtu",
+                 stages = fs::path(dir) / "stages";
   if (contents.frames && fs::is_directory(fs::symlink_status(frames, ec)))
     remove_temporaries_in(frames, [](const std::string& target) {
       return frame_index_of(target) >= 0 || target == "frames.json";
@@ -107,6 +117,9 @@ void remove_stale_temporaries(const std::string& dir, const FolderContents& cont
     remove_temporaries_in(vtu, [](const std::string& target) {
       return vtu_index_of(target) >= 0 || target == "series.json";
     });
+  if (contents.stages && fs::is_directory(fs::symlink_status(stages, ec)))
+    remove_temporaries_in(stages,
+                          [](const std::string& target) { return stage_index_of(target) >= 0; });
 }
 
 namespace {
@@ -166,12 +179,14 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
                             "files, so remove the link first");
         if (!fs::is_directory(sub, ec)) return;
         for (const auto& e : fs::directory_iterator(sub, ec))
-          if ((index_of(e.path().filename().string()) >= 0 || e.path().filename() == record) &&
+          if ((index_of(e.path().filename().string()) >= 0 ||
+               (record && e.path().filename() == record)) &&
               e.is_regular_file(ec))
             remove_or_throw(e.path(), false);
       };
       clear_series(contents.frames, "frames", frame_index_of, "frames.json");
       clear_series(contents.vtu, "vtu", vtu_index_of, "series.json");
+      clear_series(contents.stages, "stages", stage_index_of, nullptr);
       remove_stale_temporaries(dir, contents);
     }
   } else if (!fs::create_directories(dir, ec)) {

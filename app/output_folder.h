@@ -15,6 +15,7 @@ struct FolderContents {
   std::vector<std::string> folders;  ///< subfolders the command writes whole
   bool frames = false;               ///< frames/frame_NNNNNN.png and frames/frames.json
   bool vtu = false;                  ///< vtu/state_NNNNNN.vtu and vtu/series.json
+  bool stages = false;               ///< stages/stage_NNNNNN.ckpt (output.stage_states)
 };
 
 /// The index of a frame file's name (frame_NNNNNN.png, 6 to 12 digits), or
@@ -23,6 +24,13 @@ std::int64_t frame_index_of(const std::string& name);
 
 /// The name of frame `index` (frame_NNNNNN.png, at least six digits).
 std::string frame_file_name(std::int64_t index);
+
+/// The stage of a stage state's name (stage_NNNNNN.ckpt, 6 to 12 digits),
+/// or -1 for any other name.
+std::int64_t stage_index_of(const std::string& name);
+
+/// The name of stage `index`'s state (stage_NNNNNN.ckpt).
+std::string stage_file_name(std::int64_t index);
 
 /// The index of a time-series file's name (state_NNNNNN.vtu, 6 to 12
 /// digits), or -1 for any other name.

@@ -288,6 +288,24 @@ int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, Energ
   }
   RunDriver driver(sim, std::move(protocol));
   const ProtocolRunner& runner = *driver.protocol();
+  // output.stage_states: the state as a stage ended, a checkpoint that
+  // sulci run --from reads (a state with an inverted element is rolled back
+  // by the next step, so it is not kept).
+  auto write_stage_state = [&](const ProtocolPoint& p) {
+    const DynamicState* ended = runner.ended_state();
+    if (!ended || p.state.inverted > 0) return;
+    try {
+      const std::string folder = c.out_dir + "/stages";
+      std::error_code ec;
+      std::filesystem::create_directory(folder, ec);
+      if (!std::filesystem::is_directory(std::filesystem::symlink_status(folder, ec)))
+        throw OutputError("cannot create \"" + folder + "\", or it is not a folder");
+      write_file_atomically(folder + "/" + stage_file_name(p.stage),
+                            encode_checkpoint(sim.scenario(), *ended, *ended, {}));
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
+    }
+  };
   while (sim.step_count() < scenario.run.steps && !driver.protocol_done()) {
     const StepEvents e = driver.step();
     if (e.stopped) std::fprintf(stderr, "\n%s: %s\n", c.who, e.stop_message.c_str());
@@ -307,6 +325,7 @@ int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, Energ
     if (e.stage_ended && staged) {
       const ProtocolPoint& p = *e.stage_ended;
       stages.add_row(ProtocolRunner::format_point(p));
+      if (scenario.output.stage_states) write_stage_state(p);
       if (!c.quiet)
         std::fprintf(stderr,
                      "\n%s: stage %lld/%zu (%s) lambda_x %.4f %s after %lld steps, U/U_ref %.6f\n",
@@ -496,11 +515,12 @@ int resume_command(const ResumeOptions& o) {
     names.push_back("frames/frames.json");
     names.push_back("vtu");
     names.push_back("vtu/series.json");
+    names.push_back("stages");
     for (const std::string& name : names) {
       struct stat st;
       const std::string path = o.dir + "/" + name;
       if (::lstat(path.c_str(), &st) != 0) continue;
-      const bool folder = name == "frames" || name == "vtu";
+      const bool folder = name == "frames" || name == "vtu" || name == "stages";
       if (folder ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode)) {
         std::fprintf(stderr,
                      "%s: %s is %s, not one of the run's own %s; allowed: the %s a run writes\n",

@@ -54,31 +54,51 @@ first_flat() {
 
 # bracketed_unloading NAME STATE SCENARIO ARGS...: unloads STATE with the
 # Newton ramp SCENARIO (its increment coarse), finds the first flat stage,
-# goes back to 0.04 below it by the same stages and unloads from there in
-# stages 0.0025 apart to 0.005 past it (runs NAME_coarse, NAME_to, NAME_fine).
+# and unloads again from the coarse run's state 0.04 below it
+# (output.stage_states) in stages 0.0025 apart to 0.005 past it (runs
+# NAME_coarse, NAME_fine; NAME_to, the coarse stages again up to there, only
+# where the coarse run kept no such state, as runs before stage states did).
 # Both stretches start the fine run at that lambda, or lambda_x alone under
 # PLANE_STRAIN=1 (lambda_y stays the scenario's 1). Prints
 # tools/relaxed_thresholds.sh's line of the fine run, or nothing.
 bracketed_unloading() {
   local name=$1 state=$2 scenario=$3
   shift 3
-  run "${name}_coarse" "$scenario" "$@" --from "$state" || return 0
+  run "${name}_coarse" "$scenario" "$@" --set output.stage_states=true --from "$state" || return 0
   local hi lo
   hi=$(first_flat "$RUNS/${name}_coarse/protocol.csv")
   [ -n "$hi" ] || { echo "study: $name: no unfolding within the coarse stages" >&2; return 0; }
   lo=$(awk -v x="$hi" 'BEGIN { printf "%.2f", x - 0.04 }')
-  run "${name}_to" "$scenario" "$@" --set "protocol.target=$lo" --from "$state" || return 0
+  local from
+  from=$(stage_state "$RUNS/${name}_coarse" "$lo")
+  if [ -z "$from" ]; then
+    run "${name}_to" "$scenario" "$@" --set "protocol.target=$lo" --from "$state" || return 0
+    from=$RUNS/${name}_to/state.ckpt
+  fi
   local start=(--set "load.lambda_x=$lo")
   [ -n "${PLANE_STRAIN:-}" ] || start+=(--set "load.lambda_y=$lo")
   run "${name}_fine" "$scenario" "$@" "${start[@]}" \
     --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.005 }')" \
-    --set protocol.increment=0.0025 --from "$RUNS/${name}_to/state.ckpt" || return 0
+    --set protocol.increment=0.0025 --from "$from" || return 0
   "$(dirname "${BASH_SOURCE[0]}")/relaxed_thresholds.sh" "$RUNS/${name}_fine/protocol.csv"
 }
 
-# seconds_of NAME...: the summed wall seconds of finished runs.
+# stage_state DIR LAMBDA: the kept state of DIR's stage at lambda_x = LAMBDA
+# (within 1e-6), or nothing.
+stage_state() {
+  local stage file
+  stage=$(awk -F, -v want="$2" 'NR > 1 && $4 - want < 1e-6 && want - $4 < 1e-6 {
+    print $2; exit }' "$1/protocol.csv")
+  [ -n "$stage" ] || return 0
+  file=$(printf "%s/stages/stage_%06d.ckpt" "$1" "$stage")
+  [ -f "$file" ] && echo "$file"
+  return 0
+}
+
+# seconds_of NAME...: the summed wall seconds of finished runs (a run that
+# was not needed, as NAME_to beside stage states, counts nothing).
 seconds_of() {
   local s=0 n
-  for n in "$@"; do s=$((s + $(cat "$RUNS/$n/seconds"))); done
+  for n in "$@"; do [ -f "$RUNS/$n/seconds" ] && s=$((s + $(cat "$RUNS/$n/seconds"))); done
   echo "$s"
 }

@@ -191,6 +191,7 @@ bool ProtocolRunner::after_step(Simulation& sim, double residual) {
   p.steps = steps;
   p.relaxed = relaxed;
   points_.push_back(p);
+  if (sim.scenario().output.stage_states) ended_state_ = sim.state();
   begin_stage(sim, stage + 1);
   return true;
 }

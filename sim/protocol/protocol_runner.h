@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/dynamics/diagnostics.h"
+#include "sim/dynamics/simulation.h"
 #include "sim/scenario/scenario.h"
 
 namespace sulci {
@@ -89,6 +90,10 @@ class ProtocolRunner {
   /// of stages that will run again are dropped).
   const std::vector<ProtocolPoint>& points() const { return points_; }
 
+  /// The state as the last stage ended, before the next one began (its
+  /// stretch and positions), kept only with output.stage_states; else null.
+  const DynamicState* ended_state() const { return ended_state_ ? &*ended_state_ : nullptr; }
+
   /// protocol.csv's header and rows.
   static std::string csv_header();
   static std::string format_point(const ProtocolPoint& p);
@@ -100,6 +105,7 @@ class ProtocolRunner {
 
   std::vector<ProtocolStage> stages_;
   std::vector<ProtocolPoint> points_;
+  std::optional<DynamicState> ended_state_;
 };
 
 }  // namespace sulci

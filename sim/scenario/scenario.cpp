@@ -244,6 +244,10 @@ std::vector<ScenarioField> scenario_fields(Scenario& s) {
              &s.output.checkpoint_every, 0, 1e12),
       number("output.checkpoint_seconds", "wall seconds between periodic checkpoints (0: none)",
              &s.output.checkpoint_seconds, 0, 1e9),
+      flag("output.stage_states",
+           "also write DIR/stages/stage_NNNNNN.ckpt, the state at the end of each protocol stage "
+           "(NNNNNN the stage column of protocol.csv; a start for sulci run --from)",
+           &s.output.stage_states),
   };
 }
 

@@ -114,6 +114,10 @@ struct OutputSpec {
   std::int64_t checkpoint_every = 1000;
   /// Wall seconds between periodic checkpoints (0: none).
   double checkpoint_seconds = 60.0;
+  /// Also keep the state at the end of each protocol stage, as
+  /// DIR/stages/stage_NNNNNN.ckpt, NNNNNN protocol.csv's stage column (a
+  /// start for `sulci run --from`).
+  bool stage_states = false;
 };
 
 /// The whole scenario.

@@ -88,6 +88,38 @@ check "a --from run interrupted and resumed writes the same energy.csv" cmp -s l
 "$sulci" run src.json --out at_zero --force --quiet --set run.steps=0
 check "--force removes a stale from.txt" test ! -e at_zero/from.txt
 
+# (d) output.stage_states: each stage's end state kept for --from.
+cat > ramp.json <<'JSON'
+{ "mesh": {"nx": 24, "ny": 24, "nz": 7}, "load": {"lambda_x": 0.54, "lambda_y": 0.54},
+  "dynamics": {"integrator": "newton"},
+  "protocol": {"kind": "ramp", "target": 0.60, "increment": 0.02, "tolerance": 1e-6, "max_steps": 200},
+  "run": {"steps": 100000}, "output": {"every": 1, "checkpoint_every": 3} }
+JSON
+"$sulci" run ramp.json --from src/state.ckpt --out kept --quiet --set output.stage_states=true
+stages=$(($(wc -l < kept/protocol.csv) - 1))
+check "one stage state per row of protocol.csv ($stages rows)" \
+  test "$(ls kept/stages | grep -c '^stage_[0-9]\{6\}\.ckpt$')" -eq "$stages"
+check "named by protocol.csv's stage column" test -f kept/stages/stage_000000.ckpt -a \
+  -f "kept/stages/$(printf 'stage_%06d.ckpt' "$(row last 2 kept/protocol.csv)")"
+# A run from stage 2's state at its stretch starts with that stage's energy.
+lam=$(row 3 4 kept/protocol.csv)
+"$sulci" run ramp.json --from kept/stages/stage_000002.ckpt --out from_stage --quiet --set run.steps=0 \
+  --set "load.lambda_x=$lam" --set "load.lambda_y=$lam"
+check "a run from a stage state starts with that stage's energy (1e-12)" awk -v a="$(row 3 8 kept/protocol.csv)" \
+  -v b="$(row 1 5 from_stage/energy.csv)" 'BEGIN { d = (a - b) / a; exit !(d < 1e-12 && d > -1e-12) }'
+"$sulci" run ramp.json --from src/state.ckpt --out unkept --quiet
+check "without the key no stage state is kept" test ! -e unkept/stages
+# Cut short and resumed, the run keeps the same stage states as the whole one.
+"$sulci" run ramp.json --from src/state.ckpt --out kept_cut --quiet --set output.stage_states=true \
+  --set run.steps=4
+"$sulci" resume kept_cut --quiet --steps 100000
+check "a resumed run keeps the same stage states" diff -r kept/stages kept_cut/stages
+# --force clears them; a link in the folder's place stops resume.
+"$sulci" run ramp.json --from src/state.ckpt --out kept_cut --quiet --force --set run.steps=0
+check "--force removes the old stage states" test -z "$(ls kept_cut/stages 2>/dev/null)"
+rm -rf kept_cut/stages && ln -s /tmp kept_cut/stages
+expect_error 2 "stages is a symbolic link" "$sulci" resume kept_cut --steps 100000
+
 # --- sulci refine -------------------------------------------------------
 for bad in 1 0 5 1.5 x -2 02; do
   expect_error 2 "allowed an integer from 2 to 4" "$sulci" refine src/state.ckpt --out bad.ckpt --factor "$bad"
