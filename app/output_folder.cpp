@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "common/atomic_file.h"
 
@@ -160,6 +161,15 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
         throw OutputError(
             "output folder \"" + dir +
             "\" already holds files; choose another --out or pass --force to overwrite them");
+      // A link in a series folder's place points elsewhere, and nothing
+      // there is ours: refused before anything is removed.
+      for (const auto& [present, folder] :
+           {std::pair{contents.frames, "frames"}, std::pair{contents.vtu, "vtu"},
+            std::pair{contents.stages, "stages"}})
+        if (present && fs::is_symlink(fs::symlink_status(fs::path(dir) / folder, ec)))
+          throw OutputError("\"" + dir + "/" + folder +
+                            "\" is a symbolic link; --force removes only a run's own "
+                            "files, so remove the link first (nothing was removed)");
       // Exactly what this command writes, so no file of an older run is mixed in.
       for (const std::string& f : contents.files)
         if (fs::is_regular_file(fs::symlink_status(fs::path(dir) / f, ec)))
@@ -167,17 +177,13 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
       for (const std::string& f : contents.folders)
         if (fs::is_directory(fs::symlink_status(fs::path(dir) / f, ec)))
           remove_or_throw(fs::path(dir) / f, true);
-      // A series folder (frames/, vtu/): its numbered files and its record
-      // only; a link in its place points elsewhere, and nothing there is ours.
+      // A series folder (frames/, vtu/, stages/): its numbered files and its
+      // record only.
       auto clear_series = [&](bool present, const char* folder,
                               std::int64_t (*index_of)(const std::string&), const char* record) {
         if (!present) return;
         const fs::path sub = fs::path(dir) / folder;
-        if (fs::is_symlink(fs::symlink_status(sub, ec)))
-          throw OutputError("\"" + dir + "/" + folder +
-                            "\" is a symbolic link; --force removes only a run's own "
-                            "files, so remove the link first");
-        if (!fs::is_directory(sub, ec)) return;
+        if (!fs::is_directory(fs::symlink_status(sub, ec))) return;
         for (const auto& e : fs::directory_iterator(sub, ec))
           if ((index_of(e.path().filename().string()) >= 0 ||
                (record && e.path().filename() == record)) &&
@@ -187,6 +193,10 @@ void prepare_output_folder(const std::string& dir, bool force, const FolderConte
       clear_series(contents.frames, "frames", frame_index_of, "frames.json");
       clear_series(contents.vtu, "vtu", vtu_index_of, "series.json");
       clear_series(contents.stages, "stages", stage_index_of, nullptr);
+      // A stages folder left empty goes too (a run without output.stage_states makes none).
+      if (contents.stages && fs::is_directory(fs::symlink_status(fs::path(dir) / "stages", ec)) &&
+          fs::is_empty(fs::path(dir) / "stages", ec))
+        fs::remove(fs::path(dir) / "stages", ec);
       remove_stale_temporaries(dir, contents);
     }
   } else if (!fs::create_directories(dir, ec)) {

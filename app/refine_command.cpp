@@ -39,7 +39,7 @@ int refine_command(const RefineOptions& o) {
   }
   try {
     // Not over any file that is not a checkpoint, and over one only with --force.
-    check_replaceable(o.out, "SULCICKP", "a Sulci checkpoint");
+    check_replaceable(o.out, kCheckpointSignature, "a Sulci checkpoint");
   } catch (const OutputError& e) {
     std::fprintf(stderr, "%s: %s\n", who, e.what());
     return 4;

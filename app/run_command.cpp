@@ -220,6 +220,20 @@ int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, Energ
     }
     write_pvd();
   };
+  // output.stage_states: the stages folder is made (or found a folder, not
+  // a link) before the first step, as frames/ and vtu/ are.
+  const std::string stages_dir = c.out_dir + "/stages";
+  if (scenario.output.stage_states && scenario.protocol.kind != ProtocolKind::kSteps) {
+    std::error_code ec;
+    std::filesystem::create_directory(stages_dir, ec);
+    if (!std::filesystem::is_directory(std::filesystem::symlink_status(stages_dir, ec))) {
+      std::fprintf(stderr,
+                   "%s: cannot keep stage states: %s is not a folder (a file, a link or a special "
+                   "file is in its place); allowed: a folder, or no such entry\n",
+                   c.who, stages_dir.c_str());
+      return 2;
+    }
+  }
   if (c.vtu_every > 0) {
     std::error_code ec;
     std::filesystem::create_directories(c.out_dir + "/vtu", ec);
@@ -289,21 +303,18 @@ int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, Energ
   RunDriver driver(sim, std::move(protocol));
   const ProtocolRunner& runner = *driver.protocol();
   // output.stage_states: the state as a stage ended, a checkpoint that
-  // sulci run --from reads (a state with an inverted element is rolled back
-  // by the next step, so it is not kept).
+  // sulci run --from reads; one not written ends the run with exit code 4.
+  int stage_failures = 0;
   auto write_stage_state = [&](const ProtocolPoint& p) {
     const DynamicState* ended = runner.ended_state();
-    if (!ended || p.state.inverted > 0) return;
+    if (!ended) return;
+    const std::string path = stages_dir + "/" + stage_file_name(p.stage);
     try {
-      const std::string folder = c.out_dir + "/stages";
-      std::error_code ec;
-      std::filesystem::create_directory(folder, ec);
-      if (!std::filesystem::is_directory(std::filesystem::symlink_status(folder, ec)))
-        throw OutputError("cannot create \"" + folder + "\", or it is not a folder");
-      write_file_atomically(folder + "/" + stage_file_name(p.stage),
-                            encode_checkpoint(sim.scenario(), *ended, *ended, {}));
+      check_replaceable(path, kCheckpointSignature, "a Sulci checkpoint");
+      write_file_atomically(path, encode_checkpoint(sim.scenario(), *ended, *ended, {}));
     } catch (const OutputError& e) {
       std::fprintf(stderr, "\n%s: %s (the run goes on)\n", c.who, e.what());
+      ++stage_failures;
     }
   };
   while (sim.step_count() < scenario.run.steps && !driver.protocol_done()) {
@@ -399,13 +410,16 @@ int execute_run(Simulation& sim, std::unique_ptr<ProtocolRunner> protocol, Energ
                  c.who, stop_reason.c_str(), static_cast<long long>(sim.step_count()), seconds,
                  done / std::max(seconds, 1e-9), last.energy / last.energy_ref,
                  double(usage.ru_maxrss) * 1024.0 / 1e6);
-    std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s%s)\n",
+    std::fprintf(stderr, "%s: results in %s/ (energy.csv, %sscenario.json, state.ckpt%s%s%s)\n",
                  c.who, c.out_dir.c_str(), staged ? "protocol.csv, " : "",
-                 frames ? ", frames/" : "", c.vtu_every > 0 ? ", series.pvd, vtu/" : "");
+                 frames ? ", frames/" : "", c.vtu_every > 0 ? ", series.pvd, vtu/" : "",
+                 scenario.output.stage_states && staged ? ", stages/" : "");
   }
-  if ((write_failures || frame_failures) && exit_code == 0) exit_code = 4;
+  if ((write_failures || frame_failures || stage_failures) && exit_code == 0) exit_code = 4;
   if (frame_failures && !c.quiet)
     std::fprintf(stderr, "%s: %d frames could not be written\n", c.who, frame_failures);
+  if (stage_failures)
+    std::fprintf(stderr, "%s: %d stage states could not be written\n", c.who, stage_failures);
   const char* status = exit_code == 0   ? "finished"
                        : exit_code == 3 ? "fault"
                        : exit_code == 4 ? "unwritten"
@@ -472,6 +486,20 @@ int run_command(const RunOptions& o) {
     std::fprintf(stderr, "sulci run: %s\n", e.what());
     return 2;
   }
+  // --force clears the folder's own files: a start among them would be lost.
+  if (from && o.force) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path start = fs::weakly_canonical(o.from, ec).parent_path();
+    const fs::path out = fs::weakly_canonical(o.out_dir, ec);
+    if (!ec && (start == out || start == out / "stages")) {
+      std::fprintf(stderr,
+                   "sulci run: --from %s lies in the output folder %s, whose run files --force "
+                   "removes; allowed: a state outside it (copy it elsewhere first)\n",
+                   o.from.c_str(), o.out_dir.c_str());
+      return 2;
+    }
+  }
   try {
     hold_output_folder(o.out_dir);
     prepare_output_folder(o.out_dir, o.force, run_folder_contents());
@@ -524,7 +552,10 @@ int resume_command(const ResumeOptions& o) {
       if (folder ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode)) {
         std::fprintf(stderr,
                      "%s: %s is %s, not one of the run's own %s; allowed: the %s a run writes\n",
-                     who, path.c_str(), S_ISLNK(st.st_mode) ? "a symbolic link" : "a special file",
+                     who, path.c_str(),
+                     S_ISLNK(st.st_mode)   ? "a symbolic link"
+                     : S_ISREG(st.st_mode) ? "a regular file"
+                                           : "a special file",
                      folder ? "folders" : "files", folder ? "folder" : "regular file");
         return 2;
       }

@@ -45,6 +45,9 @@ class CheckpointError : public std::runtime_error {
 };
 
 /// What a checkpoint holds.
+/// The start of every checkpoint file, for check_replaceable.
+inline constexpr const char* kCheckpointSignature = "SULCICKP";
+
 struct Checkpoint {
   Scenario scenario;
   DynamicState state;

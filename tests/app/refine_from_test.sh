@@ -119,6 +119,17 @@ check "a resumed run keeps the same stage states" diff -r kept/stages kept_cut/s
 check "--force removes the old stage states" test -z "$(ls kept_cut/stages 2>/dev/null)"
 rm -rf kept_cut/stages && ln -s /tmp kept_cut/stages
 expect_error 2 "stages is a symbolic link" "$sulci" resume kept_cut --steps 100000
+expect_error 2 "is a symbolic link" "$sulci" run ramp.json --out kept_cut --force --quiet
+check "a refused --force removes nothing" test -f kept_cut/energy.csv -a -f kept_cut/state.ckpt
+rm kept_cut/stages && echo note > kept_cut/stages
+expect_error 2 "stages is a regular file" "$sulci" resume kept_cut --steps 100000
+expect_error 2 "is not a folder" "$sulci" run ramp.json --from src/state.ckpt --out kept_cut --force \
+  --quiet --set output.stage_states=true
+check "a file in the stages folder's place is kept" grep -qx note kept_cut/stages
+# A start inside the folder --force clears is refused before anything goes.
+expect_error 2 "lies in the output folder" "$sulci" run ramp.json --from kept/stages/stage_000001.ckpt \
+  --out kept --force --quiet
+check "and the state is kept" test -f kept/stages/stage_000001.ckpt
 
 # --- sulci refine -------------------------------------------------------
 for bad in 1 0 5 1.5 x -2 02; do
