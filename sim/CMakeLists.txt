@@ -12,6 +12,7 @@ add_library(sim STATIC
   elastic/cube_kernel.cpp
   elastic/lattice_force_batch.cpp
   elastic/element_hessian.cpp
+  elastic/tangent_eigensystem.cpp
   contact/contact_model.cpp
   contact/feature_centre_grid.cpp
   contact/contact_pair_batch.cpp

@@ -3,16 +3,15 @@
 /// Newton's method on the layer's total energy (elastic, self-contact and
 /// mold) at fixed stretch: dynamics.integrator = "newton". Each iteration
 /// assembles the exact Hessian and, where CG needs it, one made of blocks
-/// projected to positive semi-definite (each tetrahedron's and each
-/// contact pair's 12 x 12 block; the mold's Gauss-Newton 3 x 3 ones serve
-/// both). The
-/// Newton direction comes from conjugate gradients preconditioned by
+/// projected to positive semi-definite (each tetrahedron's block through
+/// its material tangent's closed-form eigensystem, each contact pair's
+/// 12 x 12 block numerically; the mold's Gauss-Newton 3 x 3 ones serve
+/// both). The Newton direction comes from conjugate gradients preconditioned by
 /// lattice multigrid (sim/dynamics/lattice_multigrid.h) built on a PSD
 /// surrogate of the Hessian (shear and bulk stiffness at the current state
-/// and the contacts' Gauss-Newton blocks: measured several times cheaper
-/// to assemble than projected blocks, which need an eigen-decomposition
-/// per element). CG runs on the exact Hessian first: near a minimum it
-/// is positive definite and gives quadratic convergence, which projected
+/// and the contacts' Gauss-Newton blocks: about 4 times cheaper to
+/// assemble than projected blocks, which need an SVD per element). CG runs on the exact Hessian
+/// first: near a minimum it is positive definite and gives quadratic convergence, which projected
 /// blocks cannot (a compressed element's rotations are indefinite, and
 /// projecting them stiffens the soft modes of the whole layer). Where CG
 /// meets negative curvature it stops with the descent direction it has

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "sim/core/psd_projection.h"
+#include "sim/elastic/tangent_eigensystem.h"
 
 namespace sulci {
 
@@ -32,18 +32,19 @@ Eigen::Matrix<double, 9, 9> neo_hookean_tangent(const Eigen::Matrix3d& F,
 
 namespace {
 
-// An orthonormal basis of the vertex weights orthogonal to a translation
-// (1, 1, 1, 1): the differences of the vertices, made orthonormal.
-const Eigen::Matrix<double, 3, 4>& translation_free_basis() {
-  static const Eigen::Matrix<double, 3, 4> q = [] {
-    Eigen::Matrix<double, 3, 4> b;
-    b << 1, -1, 0, 0, 1, 1, -2, 0, 1, 1, 1, -3;
-    b.row(0) /= std::sqrt(2.0);
-    b.row(1) /= std::sqrt(6.0);
-    b.row(2) /= std::sqrt(12.0);
-    return b;
-  }();
-  return q;
+// The element block vol D A D^T of a tangent A over F's entries: per pair
+// of axes (i, k) the 4 x 4 block D A_ik D^T, H[(v, i), (w, k)].
+void to_vertices(const Eigen::Matrix<double, 9, 9>& A, const Eigen::Matrix<double, 4, 3>& D,
+                 double volume, Eigen::Matrix<double, 12, 12>& out) {
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Matrix3d Aik;
+      for (int j = 0; j < 3; ++j)
+        for (int l = 0; l < 3; ++l) Aik(j, l) = A(i + 3 * j, k + 3 * l);
+      const Eigen::Matrix4d b = volume * (D * Aik * D.transpose());
+      for (int v = 0; v < 4; ++v)
+        for (int w = 0; w < 4; ++w) out(3 * v + i, 3 * w + k) = b(v, w);
+    }
 }
 
 }  // namespace
@@ -62,19 +63,7 @@ void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, doub
   D.row(0) = -dm_inv.colwise().sum();
   D.bottomRows<3>() = dm_inv;
   const Eigen::Matrix<double, 9, 9> A = neo_hookean_tangent(F, material);
-  if (exact) {
-    // H[(v, i), (w, k)] = vol sum_jl D_vj A(i + 3j, k + 3l) D_wl: per pair of
-    // axes (i, k) the 4 x 4 block D A_ik D^T.
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Matrix3d Aik;
-        for (int j = 0; j < 3; ++j)
-          for (int l = 0; l < 3; ++l) Aik(j, l) = A(i + 3 * j, k + 3 * l);
-        const Eigen::Matrix4d b = volume * (D * Aik * D.transpose());
-        for (int v = 0; v < 4; ++v)
-          for (int w = 0; w < 4; ++w) (*exact)(3 * v + i, 3 * w + k) = b(v, w);
-      }
-  }
+  if (exact) to_vertices(A, D, volume, *exact);
   if (surrogate) {
     // alpha I + gg vec(G) vec(G)^T gives alpha (D D^T)_vw d_ik + gg W_iv W_kw
     // with W = G D^T (G = F^-T).
@@ -91,25 +80,9 @@ void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, doub
             (*surrogate)(3 * v + i, 3 * w + k) =
                 (i == k ? dd(v, w) : 0.0) + volume * gg * W(i, v) * W(k, w);
   }
-  if (projected) {
-    // In the basis q (3 x 4) of translation-free vertex weights the element
-    // is the 9 x 9 matrix M = vol B^T A B, with B mapping the basis
-    // coefficient (m, i) (vertex weights q_m along axis i) to F:
-    // dF_ij = Dq_mj. Projected there, it goes back by Q = q^T (x) I3.
-    const Eigen::Matrix<double, 3, 4>& q = translation_free_basis();
-    const Eigen::Matrix3d Dq = q * D;  // (m, j)
-    Eigen::Matrix<double, 9, 9> B = Eigen::Matrix<double, 9, 9>::Zero();
-    for (int m = 0; m < 3; ++m)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) B(i + 3 * j, 3 * m + i) = Dq(m, j);
-    Eigen::Matrix<double, 9, 9> M = volume * (B.transpose() * A * B);
-    M = 0.5 * (M + M.transpose());
-    Eigen::Matrix<double, 12, 9> Q = Eigen::Matrix<double, 12, 9>::Zero();
-    for (int v = 0; v < 4; ++v)
-      for (int m = 0; m < 3; ++m)
-        for (int i = 0; i < 3; ++i) Q(3 * v + i, 3 * m + i) = q(m, v);
-    *projected = Q * project_psd<9>(M) * Q.transpose();
-  }
+  // The tangent without its negative modes (tangent_eigensystem.h) maps
+  // to a PSD block: vol B^T A+ B for the linear map B from positions to F.
+  if (projected) to_vertices(remove_negative_modes(F, material, A), D, volume, *projected);
 }
 
 Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,

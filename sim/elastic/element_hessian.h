@@ -12,11 +12,12 @@ namespace sulci {
 /// The 12 x 12 Hessian of a tetrahedron's energy vol W(Ds Dm^-1), rows and
 /// columns ordered vertex by vertex (x, y, z of vertex 0, then vertex 1 ...):
 /// the derivative of minus tet_elastic()'s forces. With `project`, the block
-/// is replaced by its nearest positive semi-definite matrix (negative
-/// eigenvalues set to zero). Its three translations carry zero eigenvalues,
-/// so the projection works in the 9-dimensional space orthogonal to them:
-/// the same result as a 12 x 12 eigen-decomposition at a quarter of the
-/// cost. An inverted element (J <= 0) gives zero.
+/// is made positive semi-definite by removing the material tangent's
+/// negative modes, found in closed form (tangent_eigensystem.h): vol B^T
+/// A+ B for the linear map B from the vertices to F. It equals the exact
+/// block wherever the tangent is PSD. (It is not the nearest PSD matrix to
+/// the 12 x 12 block, which would need a numerical eigen-decomposition per
+/// element, measured 5 times the cost.) An inverted element (J <= 0) gives zero.
 Eigen::Matrix<double, 12, 12> tet_hessian(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv,
                                           double volume, const NeoHookean& material, bool project);
 

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cstdio>
 
 #include "sim/core/psd_projection.h"
 #include "sim/core/random.h"
 #include "sim/elastic/elastic_forces.h"
+#include "sim/elastic/tangent_eigensystem.h"
 
 namespace sulci {
 namespace {
@@ -76,20 +79,26 @@ TEST(ElementHessian, MatchesCentralDifferencesOfTheForces) {
   }
 }
 
-TEST(ElementHessian, ProjectedBlockIsTheNearestPsdOfTheTwelveByTwelve) {
+TEST(ElementHessian, ProjectedBlockAddsOnlyPositiveCurvatureToTheExactOne) {
   SplitMix64 rng(11);
   const NeoHookean m{1.0, 30.0};
   int indefinite = 0;
+  double worst = 0.0;
   for (int trial = 0; trial < 40; ++trial) {
     const Element e = random_element(rng, 0.3);
     const Mat12 H = tet_hessian(edges(e.x), e.dm_inv, e.volume, m, false);
     const Mat12 P = tet_hessian(edges(e.x), e.dm_inv, e.volume, m, true);
     const Eigen::SelfAdjointEigenSolver<Mat12> eig(H);
     indefinite += eig.eigenvalues().minCoeff() < -1e-9 * H.norm();
-    // The 9-dimensional projection equals the full 12 x 12 one.
-    EXPECT_LT((P - project_psd<12>(H)).norm(), 1e-9 * H.norm()) << "trial " << trial;
+    // PSD, and P - H is PSD too: only the negative modes were lifted, so
+    // P is at least as far from H as the nearest PSD matrix.
     const Eigen::SelfAdjointEigenSolver<Mat12> projected(P);
-    EXPECT_GE(projected.eigenvalues().minCoeff(), -1e-9 * H.norm());
+    EXPECT_GE(projected.eigenvalues().minCoeff(), -1e-9 * H.norm()) << "trial " << trial;
+    const Eigen::SelfAdjointEigenSolver<Mat12> lift(P - H);
+    EXPECT_GE(lift.eigenvalues().minCoeff(), -1e-9 * H.norm()) << "trial " << trial;
+    const double nearest = (project_psd<12>(H) - H).norm();
+    EXPECT_GE((P - H).norm(), nearest - 1e-9 * H.norm());
+    worst = std::max(worst, (P - H).norm() / nearest);
     // Translations stay free of energy.
     for (int axis = 0; axis < 3; ++axis) {
       Eigen::Matrix<double, 12, 1> t = Eigen::Matrix<double, 12, 1>::Zero();
@@ -100,6 +109,63 @@ TEST(ElementHessian, ProjectedBlockIsTheNearestPsdOfTheTwelveByTwelve) {
   // Compressed elements are indefinite (their rotations release stress):
   // the projection is exercised, not skipped.
   EXPECT_GT(indefinite, 10);
+  std::printf(
+      "projected block's distance from the exact one: at most %.1f times the nearest PSD's\n",
+      worst);
+}
+
+TEST(ElementHessian, ProjectedBlockIsTheExactOneWhereTheTangentIsPsd) {
+  // Slightly dilated elements have a PSD tangent: the pressure K (J - 1)
+  // stiffens the twists and, while smaller than the shear, keeps the flips.
+  SplitMix64 rng(5);
+  const NeoHookean m{1.0, 30.0};
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix3d F = 1.01 * Eigen::Matrix3d::Identity();
+    for (int i = 0; i < 9; ++i) F(i) += 0.005 * rng.symmetric();
+    const TangentModes modes = neo_hookean_tangent_modes(F, m);
+    ASSERT_GE(modes.values.minCoeff(), 0.0) << "trial " << trial;
+    const Eigen::Matrix3d dm_inv = Eigen::Matrix3d::Identity();
+    const Mat12 H = tet_hessian(F, dm_inv, 1.0 / 6.0, m, false);
+    const Mat12 P = tet_hessian(F, dm_inv, 1.0 / 6.0, m, true);
+    EXPECT_LT((P - H).norm(), 1e-13 * H.norm()) << "trial " << trial;
+  }
+}
+
+TEST(TangentEigensystem, ModesRebuildTheTangent) {
+  // Random F, and F with repeated singular values (a laterally compressed
+  // layer: s = 0.54, 0.54, 3.43) turned by random rotations.
+  SplitMix64 rng(23);
+  const NeoHookean m{1.3, 12.0};
+  for (int trial = 0; trial < 30; ++trial) {
+    Eigen::Matrix3d F;
+    if (trial % 2 == 0) {
+      do {
+        F = Eigen::Matrix3d::Identity();
+        for (int i = 0; i < 9; ++i) F(i) += 0.5 * rng.symmetric();
+      } while (F.determinant() < 0.1);
+    } else {
+      Eigen::Matrix3d X;
+      for (int i = 0; i < 9; ++i) X(i) = rng.symmetric();
+      const Eigen::HouseholderQR<Eigen::Matrix3d> qr(X);
+      Eigen::Matrix3d R = qr.householderQ();
+      if (R.determinant() < 0.0) R.col(0) *= -1.0;
+      const double d = trial % 4 == 1 ? 0.54 : 1.0;
+      F = R * Eigen::Vector3d(d, d, 1.0 / (d * d)).asDiagonal() * R.transpose();
+    }
+    const Eigen::Matrix<double, 9, 9> A = neo_hookean_tangent(F, m);
+    const TangentModes modes = neo_hookean_tangent_modes(F, m);
+    const Eigen::Matrix<double, 9, 9> rebuilt =
+        modes.vectors * modes.values.asDiagonal() * modes.vectors.transpose();
+    EXPECT_LT((rebuilt - A).norm(), 1e-12 * A.norm()) << "trial " << trial;
+    EXPECT_LT((modes.vectors.transpose() * modes.vectors - Eigen::Matrix<double, 9, 9>::Identity())
+                  .norm(),
+              1e-12);
+    // The same spectrum as a numerical eigen-decomposition.
+    Eigen::Matrix<double, 9, 1> values = modes.values;
+    std::sort(values.data(), values.data() + 9);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(0.5 * (A + A.transpose()));
+    EXPECT_LT((values - eig.eigenvalues()).norm(), 1e-10 * A.norm()) << "trial " << trial;
+  }
 }
 
 TEST(ElementHessian, TangentIsTheDerivativeOfTheFirstPiola) {
