@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_newton_products.h"
+#include "app/bench_timing.h"
 #include "sim/analysis/sulcus_analysis.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/elastic/cube_kernel.h"
@@ -16,17 +18,7 @@
 
 namespace {
 
-template <class F>
-double median_seconds(int repeats, F&& body) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const auto a = std::chrono::steady_clock::now();
-    body();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using sulci_bench::median_seconds;
 
 // Contact cost on a saved (sulcified) state: the broad phase, the pair
 // evaluation and a whole step, beside the elastic pass.
@@ -329,6 +321,15 @@ int main(int argc, char** argv) {
     return bench_relax(cap, only);
   }
   if (argc >= 2 && std::string(argv[1]) == "--relax-scaling") return bench_scaling();
+  if (argc >= 2 && std::string(argv[1]) == "--newton-products") {
+    // sulci_bench --newton-products [REPEATS]
+    const int repeats = argc >= 3 ? std::atoi(argv[2]) : 5;
+    if (repeats < 1 || argc > 3) {
+      std::fprintf(stderr, "usage: sulci_bench --newton-products [REPEATS]\n");
+      return 2;
+    }
+    return sulci_bench::bench_newton_products(100, 100, 21, repeats);
+  }
   int nx = 100, ny = 100, nz = 21, repeats = 7, steps = 5;
   std::string state;
   for (int i = 1; i + 1 < argc; i += 2) {

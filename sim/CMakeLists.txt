@@ -13,6 +13,7 @@ add_library(sim STATIC
   elastic/lattice_force_batch.cpp
   elastic/element_hessian.cpp
   elastic/tangent_eigensystem.cpp
+  elastic/elastic_hessian_product.cpp
   contact/contact_model.cpp
   contact/feature_centre_grid.cpp
   contact/contact_pair_batch.cpp

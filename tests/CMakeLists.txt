@@ -5,6 +5,7 @@ add_executable(sim_tests
   sim/contact/contact_pair_batch_test.cpp
   sim/contact/contact_hessian_test.cpp
   sim/elastic/element_hessian_test.cpp
+  sim/elastic/elastic_hessian_product_test.cpp
   sim/elastic/cube_kernel_test.cpp
   sim/elastic/elastic_forces_test.cpp
   sim/mesh/hex_prism_mesh_test.cpp

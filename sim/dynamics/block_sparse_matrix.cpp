@@ -28,12 +28,12 @@ void BlockSparseMatrix::set_pattern(std::vector<std::int64_t> row_start,
   values_.assign(9 * column_.size(), 0.0);
 }
 
-double* BlockSparseMatrix::block(std::int32_t i, std::int32_t j) {
+std::int64_t BlockSparseMatrix::block_index(std::int32_t i, std::int32_t j) const {
   const auto begin = column_.begin() + row_start_[std::size_t(i)];
   const auto end = column_.begin() + row_start_[std::size_t(i) + 1];
   const auto it = std::lower_bound(begin, end, j);
   if (it == end || *it != j) throw std::logic_error("block outside the pattern");
-  return value(it - column_.begin());
+  return it - column_.begin();
 }
 
 void BlockSparseMatrix::set_zero() {

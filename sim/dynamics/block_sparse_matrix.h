@@ -27,7 +27,9 @@ class BlockSparseMatrix {
   double* value(std::int64_t k) { return values_.data() + 9 * k; }
   const double* value(std::int64_t k) const { return values_.data() + 9 * k; }
   /// Block (i, j) (row-major); j must be in row i's pattern.
-  double* block(std::int32_t i, std::int32_t j);
+  double* block(std::int32_t i, std::int32_t j) { return value(block_index(i, j)); }
+  /// The k of block (i, j) for value(k): matrices of one pattern share it.
+  std::int64_t block_index(std::int32_t i, std::int32_t j) const;
   /// The diagonal block of row i.
   const double* diagonal(std::int32_t i) const { return value(diagonal_[std::size_t(i)]); }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -42,6 +43,33 @@ NewtonMinimizer::NewtonMinimizer(const TetMesh& mesh)
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
   }
+  // Slabs of whole rows of batches along y, an even number of them, each
+  // batch's tets spanning the node rows j and j + 1 (mod ny). Even slabs
+  // share no node with each other, nor odd ones.
+  const int ny = mesh.ny, nx = mesh.nx;
+  const int count = ny >= 4 ? 2 * std::max(1, ny / 8) : 1;
+  slabs_.assign(std::size_t(count), {});
+  std::vector<std::array<std::int32_t, 4>> keys;  // slab, k, row, i, for the order
+  for (std::int32_t b = 0; b < mesh.num_batches(); ++b) {
+    int kmin = mesh.nz, imin = nx, jmin = ny, jmax = -1;
+    for (int t = mesh.batch_start[std::size_t(b)]; t < mesh.batch_start[std::size_t(b) + 1]; ++t)
+      for (const std::int32_t n : mesh.tets[std::size_t(t)].node) {
+        const int j = (n / nx) % ny;
+        kmin = std::min(kmin, n / (nx * ny));
+        imin = std::min(imin, n % nx);
+        jmin = std::min(jmin, j);
+        jmax = std::max(jmax, j);
+      }
+    const int row = jmin == 0 && jmax == ny - 1 ? ny - 1 : jmin;  // the wrapping row
+    keys.push_back({std::int32_t(std::int64_t(row) * count / ny), kmin, row, imin});
+  }
+  std::vector<std::int32_t> order(std::size_t(mesh.num_batches()));
+  for (std::size_t b = 0; b < order.size(); ++b) order[b] = std::int32_t(b);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return keys[std::size_t(a)] < keys[std::size_t(b)] ||
+           (keys[std::size_t(a)] == keys[std::size_t(b)] && a < b);
+  });
+  for (const std::int32_t b : order) slabs_[std::size_t(keys[std::size_t(b)][0])].push_back(b);
 }
 
 NewtonMinimizer::~NewtonMinimizer() = default;
@@ -128,30 +156,34 @@ void NewtonMinimizer::fill(const EnergyTerms& terms, const double* x, bool proje
   const std::int32_t first = mesh_.first_free_node();
   BlockSparseMatrix& one = projected ? projected_ : exact_;
   BlockSparseMatrix* two = projected ? nullptr : &surrogate_;
-  // Elements colour by colour: a colour's batches share no node, so each
-  // row receives its blocks in the same order on any thread count.
-  for (int c = 0; c < mesh_.num_colors(); ++c) {
-    const int b0 = mesh_.color_start[std::size_t(c)], b1 = mesh_.color_start[std::size_t(c) + 1];
-#pragma omp parallel for schedule(static)
-    for (int b = b0; b < b1; ++b)
-      for (int t = mesh_.batch_start[std::size_t(b)]; t < mesh_.batch_start[std::size_t(b) + 1];
-           ++t) {
-        const Tet& tet = mesh_.tets[std::size_t(t)];
-        Eigen::Matrix<double, 12, 12> h, h2;
-        tet_hessians(edge_matrix(mesh_, tet, x), terms.shapes->dm_inv[tet.shape],
-                     terms.shapes->volume[tet.shape], terms.material, projected ? nullptr : &h,
-                     projected ? &h : nullptr, projected ? nullptr : &h2);
-        for (int va = 0; va < 4; ++va) {
-          if (tet.node[std::size_t(va)] < first) continue;
-          for (int vb = 0; vb < 4; ++vb)
-            if (tet.node[std::size_t(vb)] >= first) {
-              const std::int32_t i = tet.node[std::size_t(va)] - first,
-                                 j = tet.node[std::size_t(vb)] - first;
-              add_block(one.block(i, j), h, va, vb);
-              if (two) add_block(two->block(i, j), h2, va, vb);
-            }
+  // Elements slab by slab, the even slabs and then the odd ones: slabs of
+  // one parity share no node, so each row receives its blocks in the same
+  // order on any thread count, and each slab writes its own rows in order
+  // (colour by colour, every colour would sweep the whole matrix).
+  for (int parity = 0; parity < 2; ++parity) {
+    const int count = int(slabs_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int sl = parity; sl < count; sl += 2)
+      for (const std::int32_t b : slabs_[std::size_t(sl)])
+        for (int t = mesh_.batch_start[std::size_t(b)]; t < mesh_.batch_start[std::size_t(b) + 1];
+             ++t) {
+          const Tet& tet = mesh_.tets[std::size_t(t)];
+          Eigen::Matrix<double, 12, 12> h, h2;
+          tet_hessians(edge_matrix(mesh_, tet, x), terms.shapes->dm_inv[tet.shape],
+                       terms.shapes->volume[tet.shape], terms.material, projected ? nullptr : &h,
+                       projected ? &h : nullptr, projected ? nullptr : &h2);
+          // Both matrices share the pattern: one lookup serves them.
+          for (int va = 0; va < 4; ++va) {
+            if (tet.node[std::size_t(va)] < first) continue;
+            for (int vb = 0; vb < 4; ++vb)
+              if (tet.node[std::size_t(vb)] >= first) {
+                const std::int64_t k = one.block_index(tet.node[std::size_t(va)] - first,
+                                                       tet.node[std::size_t(vb)] - first);
+                add_block(one.value(k), h, va, vb);
+                if (two) add_block(two->value(k), h2, va, vb);
+              }
+          }
         }
-      }
   }
   // Contact pairs: their blocks in parallel, added in pair order.
   if (!pairs_.empty()) {

@@ -117,6 +117,8 @@ class NewtonMinimizer {
 
   const TetMesh& mesh_;
   std::vector<std::vector<std::int32_t>> element_columns_;  ///< per free node
+  /// The batches by slab of rows along y, each slab in lattice order.
+  std::vector<std::vector<std::int32_t>> slabs_;
   void fill(const EnergyTerms& terms, const double* x, bool projected);
   BlockSparseMatrix exact_, surrogate_, projected_;
   bool projected_ready_ = false;

@@ -73,12 +73,12 @@ void tet_hessians(const Eigen::Matrix3d& ds, const Eigen::Matrix3d& dm_inv, doub
     const double gg = 2.0 / 9.0 * alpha * F.squaredNorm() + material.K * J;
     const Eigen::Matrix4d dd = volume * alpha * (D * D.transpose());
     const Eigen::Matrix<double, 3, 4> W = G * D.transpose();
+    // vec(W) has index i + 3 v, the block's row order.
+    const Eigen::Map<const Eigen::Matrix<double, 12, 1>> w(W.data());
+    surrogate->noalias() = (volume * gg) * w * w.transpose();
     for (int v = 0; v < 4; ++v)
-      for (int w = 0; w < 4; ++w)
-        for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k)
-            (*surrogate)(3 * v + i, 3 * w + k) =
-                (i == k ? dd(v, w) : 0.0) + volume * gg * W(i, v) * W(k, w);
+      for (int u = 0; u < 4; ++u)
+        for (int i = 0; i < 3; ++i) (*surrogate)(3 * v + i, 3 * u + i) += dd(v, u);
   }
   // The tangent without its negative modes (tangent_eigensystem.h) maps
   // to a PSD block: vol B^T A+ B for the linear map B from positions to F.
