@@ -32,6 +32,7 @@ int bench_newton_products(int nx, int ny, int nz, int repeats) {
   const double tets = double(mesh.tets.size());
   // Elastic terms only: the products' own cost, without the few contact pairs.
   const sulci::EnergyTerms terms{&mesh, &sim.grown_shapes(), sim.material(), nullptr, nullptr};
+  const sulci::ElasticHessianProduct product(mesh);
   sulci::NewtonMinimizer newton(mesh);
   sulci::NewtonMinimizer::Evaluation e;
   newton.evaluate(terms, x.data(), e);
@@ -79,8 +80,7 @@ int bench_newton_products(int nx, int ny, int nz, int repeats) {
         median_seconds(repeats, [&] { newton.hessian().multiply(v.data() + free0, y.data()); }));
     row("H v, matrix-free (elastic)", median_seconds(repeats, [&] {
           std::fill(out.begin(), out.end(), 0.0);
-          sulci::add_elastic_hessian_product(mesh, sim.grown_shapes(), sim.material(), x.data(),
-                                             v.data(), out.data());
+          product.add(sim.grown_shapes(), sim.material(), x.data(), v.data(), out.data());
         }));
     row("multigrid V-cycle (preconditioner)",
         median_seconds(repeats, [&] { multigrid.apply(y.data(), z.data()); }));

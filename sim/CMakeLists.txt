@@ -8,6 +8,7 @@ add_library(sim STATIC
   mesh/layer_mesh.cpp
   mesh/hex_prism_mesh.cpp
   mesh/state_refinement.cpp
+  mesh/batch_slabs.cpp
   elastic/elastic_forces.cpp
   elastic/cube_kernel.cpp
   elastic/lattice_force_batch.cpp

@@ -27,6 +27,7 @@ add_executable(sim_tests
   sim/protocol/sweep_spec_test.cpp
   sim/mesh/tet_mesh_test.cpp
   sim/mesh/state_refinement_test.cpp
+  sim/mesh/batch_slabs_test.cpp
   sim/io/vtu_export_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR})

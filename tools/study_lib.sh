@@ -102,3 +102,18 @@ seconds_of() {
   for n in "$@"; do [ -f "$RUNS/$n/seconds" ] && s=$((s + $(cat "$RUNS/$n/seconds"))); done
   echo "$s"
 }
+
+# layer KIND H: the --set arguments of a 3 h x 3 h layer. The triangular
+# lattice's rows are sqrt(3) / 2 a apart: an even count near 3 h / that,
+# with the box set to exactly 3 h x 3 h.
+layer() {
+  local h=$2
+  if [ "$1" = hex ]; then
+    local ny
+    ny=$(awk -v h="$h" 'BEGIN { n = int(3 * h / 0.8660254 + 0.5); print n + n % 2 }')
+    echo "--set mesh.kind=hex --set mesh.nx=$((3 * h)) --set mesh.ny=$ny --set mesh.nz=$((h + 1))" \
+      "--set mesh.side_x=3 --set mesh.side_y=3"
+  else
+    echo "--set mesh.kind=rect --set mesh.nx=$((3 * h)) --set mesh.ny=$((3 * h)) --set mesh.nz=$((h + 1))"
+  fi
+}

@@ -30,21 +30,6 @@ stage_at() {
   awk -F, -v l="$(csv_column "$1" lambda_x)" -v want="$2" -v c="$(csv_column "$1" "$3")" \
     'NR > 1 && ($l - want < 1e-6 && want - $l < 1e-6) { print $c; exit }' "$1"
 }
-# layer KIND H: the --set arguments of a 3 h x 3 h layer. The triangular
-# lattice's rows are sqrt(3) / 2 a apart: an even count near 3 h / that,
-# with the box set to exactly 3 h x 3 h.
-layer() {
-  local h=$2
-  if [ "$1" = hex ]; then
-    local ny
-    ny=$(awk -v h="$h" 'BEGIN { n = int(3 * h / 0.8660254 + 0.5); print n + n % 2 }')
-    echo "--set mesh.kind=hex --set mesh.nx=$((3 * h)) --set mesh.ny=$ny --set mesh.nz=$((h + 1))" \
-      "--set mesh.side_x=3 --set mesh.side_y=3"
-  else
-    echo "--set mesh.kind=rect --set mesh.nx=$((3 * h)) --set mesh.ny=$((3 * h)) --set mesh.nz=$((h + 1))"
-  fi
-}
-
 csv=$OUT/thresholds.csv
 echo "mesh,h,K,nodes,I_054,Y_054,networks_054,energy_ratio_054,relaxed_054,star_lo,star_hi,unfold_lo,unfold_hi,relaxed,stages,seconds" > "$csv"
 rows=""

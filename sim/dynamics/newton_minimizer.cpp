@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -10,6 +9,7 @@
 #include "sim/contact/surface_intersections.h"
 #include "sim/core/psd_projection.h"
 #include "sim/elastic/element_hessian.h"
+#include "sim/mesh/batch_slabs.h"
 
 namespace sulci {
 
@@ -43,33 +43,7 @@ NewtonMinimizer::NewtonMinimizer(const TetMesh& mesh)
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
   }
-  // Slabs of whole rows of batches along y, an even number of them, each
-  // batch's tets spanning the node rows j and j + 1 (mod ny). Even slabs
-  // share no node with each other, nor odd ones.
-  const int ny = mesh.ny, nx = mesh.nx;
-  const int count = ny >= 4 ? 2 * std::max(1, ny / 8) : 1;
-  slabs_.assign(std::size_t(count), {});
-  std::vector<std::array<std::int32_t, 4>> keys;  // slab, k, row, i, for the order
-  for (std::int32_t b = 0; b < mesh.num_batches(); ++b) {
-    int kmin = mesh.nz, imin = nx, jmin = ny, jmax = -1;
-    for (int t = mesh.batch_start[std::size_t(b)]; t < mesh.batch_start[std::size_t(b) + 1]; ++t)
-      for (const std::int32_t n : mesh.tets[std::size_t(t)].node) {
-        const int j = (n / nx) % ny;
-        kmin = std::min(kmin, n / (nx * ny));
-        imin = std::min(imin, n % nx);
-        jmin = std::min(jmin, j);
-        jmax = std::max(jmax, j);
-      }
-    const int row = jmin == 0 && jmax == ny - 1 ? ny - 1 : jmin;  // the wrapping row
-    keys.push_back({std::int32_t(std::int64_t(row) * count / ny), kmin, row, imin});
-  }
-  std::vector<std::int32_t> order(std::size_t(mesh.num_batches()));
-  for (std::size_t b = 0; b < order.size(); ++b) order[b] = std::int32_t(b);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return keys[std::size_t(a)] < keys[std::size_t(b)] ||
-           (keys[std::size_t(a)] == keys[std::size_t(b)] && a < b);
-  });
-  for (const std::int32_t b : order) slabs_[std::size_t(keys[std::size_t(b)][0])].push_back(b);
+  slabs_ = batch_slabs(mesh);
 }
 
 NewtonMinimizer::~NewtonMinimizer() = default;

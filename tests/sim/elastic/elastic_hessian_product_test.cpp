@@ -27,8 +27,8 @@ void expect_matches_assembled(Scenario s) {
   for (std::size_t i = free0; i < v.size(); ++i) v[i] = rng.symmetric();
   std::vector<double> assembled(x.size() - free0), free_product(x.size(), 0.0);
   H.multiply(v.data() + free0, assembled.data());
-  add_elastic_hessian_product(sim.mesh(), sim.grown_shapes(), sim.material(), x.data(), v.data(),
-                              free_product.data());
+  ElasticHessianProduct(sim.mesh())
+      .add(sim.grown_shapes(), sim.material(), x.data(), v.data(), free_product.data());
   double worst = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < assembled.size(); ++i) {
     worst = std::max(worst, std::abs(assembled[i] - free_product[free0 + i]));
@@ -57,11 +57,11 @@ TEST(ElasticHessianProduct, OneAndTwoThreadsGiveTheSameBits) {
   std::vector<double> one(x.size(), 0.0), two(x.size(), 0.0);
   const int before = omp_get_max_threads();
   omp_set_num_threads(1);
-  add_elastic_hessian_product(sim.mesh(), sim.grown_shapes(), sim.material(), x.data(), v.data(),
-                              one.data());
+  ElasticHessianProduct(sim.mesh())
+      .add(sim.grown_shapes(), sim.material(), x.data(), v.data(), one.data());
   omp_set_num_threads(2);
-  add_elastic_hessian_product(sim.mesh(), sim.grown_shapes(), sim.material(), x.data(), v.data(),
-                              two.data());
+  ElasticHessianProduct(sim.mesh())
+      .add(sim.grown_shapes(), sim.material(), x.data(), v.data(), two.data());
   omp_set_num_threads(before);
   EXPECT_EQ(one, two);
 }
