@@ -82,7 +82,7 @@ int bench_newton_products(int nx, int ny, int nz, int repeats) {
           std::fill(out.begin(), out.end(), 0.0);
           product.add(sim.grown_shapes(), sim.material(), x.data(), v.data(), out.data());
         }));
-    row("multigrid V-cycle (preconditioner)",
+    row("multigrid V-cycle (on the projected matrix)",
         median_seconds(repeats, [&] { multigrid.apply(y.data(), z.data()); }));
   }
   std::printf(

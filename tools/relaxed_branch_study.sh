@@ -59,7 +59,8 @@ done
   echo "by Newton to a largest nodal force of 1e-7 mu a^2, then carried to 0.61 by Newton stages"
   echo "0.01 apart, each allowed 2000 iterations (K = 30 mu). A value counts only where its stage"
   echo "ended relaxed (the relaxed column); the iterations are that stage's Newton iterations, the"
-  echo "seconds the whole run's (2-core machine, often beside other jobs)."
+  echo "seconds the Newton run's from the grown state (not the growth; 2-core machine, 1 thread,"
+  echo "often beside other jobs)."
   echo
   echo "| mesh | h / a | nodes | lambda | U/U_ref | residual | relaxed | iterations | I | Y | networks | contacts | run seconds |"
   echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"

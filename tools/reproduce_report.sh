@@ -87,12 +87,22 @@ if [ "$(csv_rows "$f2" | wc -l)" -ge 2 ]; then
   cross=$(csv_rows "$f2" | sort -t, -k1,1n | awk -F, '$3 != "" && $6 != "" { lower = ($3 < $6) ? "I" : "Y"; if (prev != "" && lower != prev) { printf "%s to %s", pl, $1; found = 1; exit } prev = lower; pl = $1 } END { if (!found) printf "no crossing in %s", "the scanned lambdas" }')
   echo "| Fig. 2c: where the square-I and hexagonal-Y cells cross, h = 12 a | $cross | 0.61 to 0.63 | one resolution | [fig2c_relaxed.md](fig2c_relaxed.md) |"
 fi
+rb=docs/relaxed_branch/branch.csv
+while IFS=, read -r mesh h _ lam ratio _ relaxed its i y n _ _; do
+  state=$([ "$relaxed" = 1 ] && echo "relaxed in $its Newton iterations" || echo "not relaxed (capped at $its)")
+  echo "| U/U_ref on the relaxed sulcified branch: $mesh mesh, 3 h box, h = $h a, lambda = $lam | $(printf '%.6f' "$ratio") ($i I, $y Y, $n networks) | Fig. 1d's curve (no number given) | $state | [relaxed_branch.md](relaxed_branch.md) |"
+done < <(csv_rows "$rb")
 [ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
 [ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
 echo
-echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed run beyond h = 16 a; the"
-echo "paper's 10 h box; the hexagonal mesh beyond h = 8 a; relaxed Fig. 1 panels and Fig. 4 ratios;"
-echo "Fig. 2c from relaxed cells (\`tools/fig2c_study.sh\`, started, not finished). The sections"
+echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed unloading beyond h = 16 a"
+echo "(h = 24 a was started: its first coarse stage at 0.54 stopped at its cap of 300 Newton"
+echo "iterations); the paper's 10 h box; the hexagonal mesh's unloading beyond h = 8 a; relaxed"
+echo "Fig. 1 panels and Fig. 4 ratios; Fig. 2c from relaxed cells: only partly done"
+echo "([fig2c_relaxed.md](fig2c_relaxed.md), at 0.58 and 0.62 only). The square I cell's optimum is"
+echo "bracketed, a_s = 4.46 h at 0.58 and 4.32 h at 0.62 (the paper: about 3 h). No hexagonal Y cell"
+echo "gave a result: at 0.62 every one relaxed into I's, and at 0.58 the two that kept their Y's"
+echo "stopped at the release's cap of 400 Newton iterations (residuals 38 and 150). The sections"
 echo "below are the capped runs of the paper's protocols at h = 12 a."
 echo
 

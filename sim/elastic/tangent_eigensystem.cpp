@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 #include <cmath>
+#include <stdexcept>
 
 namespace sulci {
 
@@ -17,6 +18,8 @@ struct Singular {
 };
 
 Singular decompose(const Eigen::Matrix3d& F, const NeoHookean& material) {
+  // J = s0 s1 s2 holds only for det F > 0 (else det U det V = -1).
+  if (!(F.determinant() > 0.0)) throw std::domain_error("the tangent's modes need J = det F > 0");
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Singular d{svd.matrixU(), svd.matrixV(), svd.singularValues(), 0.0, 0.0, 0.0, material.K};
   d.J = d.s.prod();
@@ -41,8 +44,8 @@ Eigen::Matrix3d scaling_hessian(const Singular& d) {
 // The pairs (i, j) of the twists and flips, and their values from
 // dW/ds_i = alpha (s_i - I1 / (3 s_i)) + K (J - 1) / s_i:
 // (psi_i + psi_j) / (s_i + s_j) = alpha (1 - c) + k and
-// (psi_i - psi_j) / (s_i - s_j) = alpha (1 + c) - k, c = I1 / (3 s_i s_j), k = K (J - 1) / (s_i
-// s_j).
+// (psi_i - psi_j) / (s_i - s_j) = alpha (1 + c) - k,
+// with c = I1 / (3 s_i s_j) and k = K (J - 1) / (s_i s_j).
 constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
 
 void pair_values(const Singular& d, int p, double& twist, double& flip) {

@@ -32,7 +32,9 @@ TangentModes neo_hookean_tangent_modes(const Eigen::Matrix3d& F, const NeoHookea
 
 /// The tangent `A` at F (as neo_hookean_tangent gives it) less its
 /// negative modes, A - sum over values < 0 of value q q^T: positive
-/// semi-definite, and A itself wherever A already is.
+/// semi-definite up to rounding (eigenvalues of order -1e-14 |A| may
+/// remain), and A itself wherever A already is. J must be positive (both
+/// functions throw std::domain_error otherwise).
 Eigen::Matrix<double, 9, 9> remove_negative_modes(const Eigen::Matrix3d& F,
                                                   const NeoHookean& material,
                                                   const Eigen::Matrix<double, 9, 9>& A);

@@ -9,7 +9,9 @@ namespace sulci {
 std::vector<std::vector<std::int32_t>> batch_slabs(const TetMesh& mesh) {
   std::vector<std::vector<std::int32_t>> slabs;
   const int ny = mesh.ny, nx = mesh.nx;
-  const int count = ny >= 4 ? 2 * std::max(1, ny / 8) : 1;
+  // Slabs of two or three rows: as many as the rows allow, whatever the
+  // thread count (the slabs fix the order of each row's additions).
+  const int count = ny >= 4 ? 2 * (ny / 4) : 1;
   slabs.assign(std::size_t(count), {});
   std::vector<std::array<std::int32_t, 4>> keys;  // slab, k, row, i, for the order
   for (std::int32_t b = 0; b < mesh.num_batches(); ++b) {

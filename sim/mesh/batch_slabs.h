@@ -14,8 +14,9 @@
 
 namespace sulci {
 
-/// Slab s lists its batches ordered by layer k, row and column. An even
-/// number of slabs of at least two rows each (one slab when ny < 4). Each
+/// Slab s lists its batches ordered by layer k, row and column: 2 (ny / 4)
+/// slabs of two or three rows each (one slab when ny < 4), fixed by the
+/// mesh alone. Each
 /// batch's tetrahedra must span node rows j and j + 1 (mod ny), as the
 /// cubes and prisms of both lattices do.
 std::vector<std::vector<std::int32_t>> batch_slabs(const TetMesh& mesh);

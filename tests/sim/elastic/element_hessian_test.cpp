@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "sim/core/psd_projection.h"
 #include "sim/core/random.h"
@@ -129,6 +130,36 @@ TEST(ElementHessian, ProjectedBlockIsTheExactOneWhereTheTangentIsPsd) {
     const Mat12 P = tet_hessian(F, dm_inv, 1.0 / 6.0, m, true);
     EXPECT_LT((P - H).norm(), 1e-13 * H.norm()) << "trial " << trial;
   }
+}
+
+TEST(TangentEigensystem, RemovingNegativeModesClampsEachKindOfMode) {
+  // Compressed and dilated elements: negative twists (compression), flips
+  // (pressure under dilation) and scalings (a shear-stiffened dilatation)
+  // each occur, and each is lifted exactly as the full eigensystem says.
+  SplitMix64 rng(29);
+  const NeoHookean m{1.0, 30.0};
+  int twists = 0, flips = 0, scalings = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix3d F;
+    do {
+      const double d = 0.4 + 1.2 * (trial % 10) / 9.0;
+      F = d * Eigen::Matrix3d::Identity();
+      for (int i = 0; i < 9; ++i) F(i) += 0.4 * rng.symmetric();
+    } while (F.determinant() < 0.05);
+    const Eigen::Matrix<double, 9, 9> A = neo_hookean_tangent(F, m);
+    const TangentModes modes = neo_hookean_tangent_modes(F, m);
+    for (int k = 0; k < 9; ++k)
+      if (modes.values(k) < 0.0) (k < 3 ? scalings : k % 2 == 1 ? twists : flips) += 1;
+    const Eigen::Matrix<double, 9, 1> kept = modes.values.cwiseMax(0.0);
+    const Eigen::Matrix<double, 9, 9> clamped =
+        modes.vectors * kept.asDiagonal() * modes.vectors.transpose();
+    EXPECT_LT((remove_negative_modes(F, m, A) - clamped).norm(), 1e-11 * A.norm())
+        << "trial " << trial;
+  }
+  EXPECT_GT(twists, 20);
+  EXPECT_GT(flips, 20);
+  EXPECT_GT(scalings, 0);
+  EXPECT_THROW(neo_hookean_tangent_modes(-Eigen::Matrix3d::Identity(), m), std::domain_error);
 }
 
 TEST(TangentEigensystem, ModesRebuildTheTangent) {

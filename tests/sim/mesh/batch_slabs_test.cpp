@@ -49,7 +49,7 @@ TEST(BatchSlabs, PartitionTheHexagonalLattice) {
 
 TEST(BatchSlabs, EvenSlabsOnALargeLattice) {
   const TetMesh m = build_rect_lattice(8, 96, 3, 1.0);
-  EXPECT_EQ(batch_slabs(m).size(), 24u);
+  EXPECT_EQ(batch_slabs(m).size(), 48u);
 }
 
 }  // namespace
