@@ -68,9 +68,16 @@ best() {
 sides_relaxed() {
   awk -F, 'NR > 1 { n++; if ($7 <= 1e-7) r++ } END { printf "%d of %d", r, n }' "$1/scan.csv"
 }
-# free LAMBDA: U/U_ref of the relaxed study's h = 12 a layer at LAMBDA, if that stage ended relaxed.
+# free LAMBDA: U/U_ref of the free h = 12 a layer (3 h x 3 h) at LAMBDA where
+# that stage ended relaxed: from the relaxed branch (docs/relaxed_branch/,
+# tools/relaxed_branch_study.sh), else from the relaxed study's runs.
 free() {
-  local f
+  local f b=docs/relaxed_branch/branch.csv
+  if [ -f "$b" ] && awk -F, -v want="$1" 'NR > 1 && $1 == "rect" && $2 == 12 &&
+      ($4 - want < 1e-6 && want - $4 < 1e-6) && $7 == 1 { printf "%.5f\n", $5; found = 1; exit }
+      END { exit !found }' "$b"; then
+    return 0
+  fi
   for f in "$FREE/relaxed_h12_fine/protocol.csv" "$FREE/relaxed_h12_coarse/protocol.csv"; do
     [ -f "$f" ] || continue
     awk -F, -v want="$1" 'NR > 1 && ($4 - want < 1e-6 && want - $4 < 1e-6) {
@@ -126,9 +133,11 @@ stopped at its cap of 400 Newton iterations is no result, whatever its pattern);
 best side is the vertex of the parabola through the lowest such cell and its two neighbours
 when they kept it too, else the lowest such cell.
 
-The free layer is the relaxed study's 3 h x 3 h layer at the same a and h
-([relaxed_resolution.md](relaxed_resolution.md)); its stages below 0.64 stopped at their caps
-(the issue of relaxing a freshly sulcified layer), so only its relaxed stages are compared.
+The free layer is a 3 h x 3 h layer at the same a and h, sulcified from noise at 0.54 and
+relaxed by Newton there and at every 0.01 up to 0.61 ([relaxed_branch.md](relaxed_branch.md));
+where that branch has no stage (0.62), the relaxed study's layer
+([relaxed_resolution.md](relaxed_resolution.md)), whose stages below 0.64 stopped at their caps,
+so that only relaxed stages are compared.
 
 The relaxation's own drift: the same square cell at 0.62 and h = 12 a relaxed by Newton from
 the FIRE-released state and by Newton through the whole protocol ended 2.4e-5 apart in U/U_ref
@@ -138,6 +147,9 @@ as an order of the patterns.
 | lambda | square I: U/U_ref | a_s / h | cells relaxed | hexagonal Y: U/U_ref | a_h / h | cells relaxed | lower | free layer U/U_ref | seconds (1 thread, another job beside it) |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 $rows
+$(awk -F, 'NR > 1 && $3 != "-" && $8 ~ /^[0-9.]+$/ { d = $8 - $3
+  printf "At %s the square-I cell at its best side lies %s the free layer by %.4f in U/U_ref (%s against %s), %s.\n", $1, (d > 0 ? "below" : "above"), (d > 0 ? d : -d), $3, $8, (d * d > 9e-10 ? "more than the drift" : "within the drift: no order") }' "$csv")
+
 ![Fig. 2c, relaxed](fig2c/fig2c.png)
 
 The table is also in [fig2c/fig2c.csv](fig2c/fig2c.csv).

@@ -84,11 +84,15 @@ while IFS=, read -r mesh h K _ i y n _ _ slo shi ulo uhi _; do
 done < <(csv_rows "$cm")
 f2=docs/fig2c/fig2c.csv
 if [ "$(csv_rows "$f2" | wc -l)" -ge 2 ]; then
-  cross=$(csv_rows "$f2" | sort -t, -k1,1n | awk -F, '$3 != "" && $6 != "" { lower = ($3 < $6) ? "I" : "Y"; if (prev != "" && lower != prev) { printf "%s to %s", pl, $1; found = 1; exit } prev = lower; pl = $1 } END { if (!found) printf "no crossing in %s", "the scanned lambdas" }')
+  cross=$(csv_rows "$f2" | sort -t, -k1,1n | awk -F, '$3 != "" && $6 != "" && $3 != "-" && $6 != "-" { lower = ($3 < $6) ? "I" : "Y"; if (prev != "" && lower != prev) { printf "%s to %s", pl, $1; found = 1; exit } prev = lower; pl = $1 } END { if (!found) printf "%s", (prev == "" ? "no lambda with both cells relaxed in their patterns: no crossing measured" : "no crossing in the scanned lambdas") }')
   echo "| Fig. 2c: where the square-I and hexagonal-Y cells cross, h = 12 a | $cross | 0.61 to 0.63 | one resolution | [fig2c_relaxed.md](fig2c_relaxed.md) |"
+  csv_rows "$f2" | awk -F, '$3 != "-" && $8 ~ /^[0-9.]+$/ { d = $8 - $3
+    printf "| Fig. 2c: the square-I cell at its best side against the free layer, h = 12 a, lambda = %s | %s %s by %.4f (%s against %s) | ordered patterns below the free layer | one resolution; drift 3e-5 | [fig2c_relaxed.md](fig2c_relaxed.md) |\n", $1, "I", (d > 0 ? "lower" : "higher"), (d > 0 ? d : -d), $3, $8 }'
 fi
 rb=docs/relaxed_branch/branch.csv
 while IFS=, read -r mesh h _ lam ratio _ relaxed its i y n _ _; do
+  # The issue's two stretches here; every stage is on the page.
+  [ "$lam" = 0.54 ] || [ "$lam" = 0.61 ] || continue
   state=$([ "$relaxed" = 1 ] && echo "relaxed in $its Newton iterations" || echo "not relaxed (capped at $its)")
   echo "| U/U_ref on the relaxed sulcified branch: $mesh mesh, 3 h box, h = $h a, lambda = $lam | $(printf '%.6f' "$ratio") ($i I, $y Y, $n networks) | Fig. 1d's curve (no number given) | $state | [relaxed_branch.md](relaxed_branch.md) |"
 done < <(csv_rows "$rb")
