@@ -137,7 +137,12 @@ The free layer is a 3 h x 3 h layer at the same a and h, sulcified from noise at
 relaxed by Newton there and at every 0.01 up to 0.61 ([relaxed_branch.md](relaxed_branch.md));
 where that branch has no stage (0.62), the relaxed study's layer
 ([relaxed_resolution.md](relaxed_resolution.md)), whose stages below 0.64 stopped at their caps,
-so that only relaxed stages are compared.
+so that only relaxed stages are compared. That free layer is a small periodic box (the paper's
+is about 10 h) holding 2 I's and no Y at every stage; it cannot take the square I cell's best
+period (4.3 to 4.5 h), so a gap between the two may come from the box as much as from the
+order of the pattern. The comparison is one lambda, one resolution and one box: the free
+layer alone moves by 0.013 at 0.58 between h = 8 and 12 a, three times the gap below, and the
+sign of the gap is not tested against h or the box.
 
 The relaxation's own drift: the same square cell at 0.62 and h = 12 a relaxed by Newton from
 the FIRE-released state and by Newton through the whole protocol ended 2.4e-5 apart in U/U_ref
@@ -148,7 +153,7 @@ as an order of the patterns.
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 $rows
 $(awk -F, 'NR > 1 && $3 != "-" && $8 ~ /^[0-9.]+$/ { d = $8 - $3
-  printf "At %s the square-I cell at its best side lies %s the free layer by %.4f in U/U_ref (%s against %s), %s.\n", $1, (d > 0 ? "below" : "above"), (d > 0 ? d : -d), $3, $8, (d * d > 9e-10 ? "more than the drift" : "within the drift: no order") }' "$csv")
+  printf "At %s the square-I cell at its best side lies %s the free layer by %.4f in U/U_ref (%s against %s), %s.\n", $1, (d > 0 ? "below" : "above"), (d > 0 ? d : -d), $3, $8, (d * d > 9e-10 ? "more than the drift of 3e-5 (one lambda, one resolution, one 3 h box)" : "within the drift: no order") }' "$csv")
 
 ![Fig. 2c, relaxed](fig2c/fig2c.png)
 

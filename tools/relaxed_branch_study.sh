@@ -70,11 +70,16 @@ done
   echo
   [ -z "$missing" ] || echo "Not run (or not finished):${missing%;}."
   echo
-  echo "For comparison, the unloading studies' coarse stages allow 60 Newton iterations"
-  echo "(\`unload_coarse.json\`): there the stages below 0.60 (h = 8 a) and 0.64 (h = 12 a) stopped"
-  echo "at that cap, while here the first stage at 0.54 needed 212 and 566 iterations and every later"
-  echo "one 11 to 91. So the relaxed branch below 0.62 is reachable; the coarse stages were capped too"
-  echo "low to reach it."
+  echo "In the runs of 2026-12-17 (rect, h = 8 and 12 a) every stage relaxed: the first, at 0.54,"
+  echo "in 212 and 566 iterations, every later one in 11 to 91. The unloading studies' coarse stages"
+  echo "(\`unload_coarse.json\`: 0.02 apart, 60 iterations each) stopped at that cap below 0.60"
+  echo "(h = 8 a) and 0.64 (h = 12 a), so the relaxed branch below 0.62 is reachable with a larger"
+  echo "cap; whether the two paths reach the same states where both relaxed was not checked."
+  echo
+  echo "The morphology differs from the paper's Fig. 1a and b (Y's at 0.54, Y's and I's at 0.61):"
+  echo "these rectangular 3 h boxes hold 2 I's and no Y at every stage, as the rectangular lattice's"
+  echo "bias and the small box both favour ([morphology.md](morphology.md)). U/U_ref moves by 0.012"
+  echo "to 0.013 between h = 8 and 12 a: not converged in h."
   echo
   echo "The table is also in [$NAME/branch.csv]($NAME/branch.csv)."
 } > "$DOC"

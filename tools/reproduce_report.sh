@@ -87,15 +87,18 @@ if [ "$(csv_rows "$f2" | wc -l)" -ge 2 ]; then
   cross=$(csv_rows "$f2" | sort -t, -k1,1n | awk -F, '$3 != "" && $6 != "" && $3 != "-" && $6 != "-" { lower = ($3 < $6) ? "I" : "Y"; if (prev != "" && lower != prev) { printf "%s to %s", pl, $1; found = 1; exit } prev = lower; pl = $1 } END { if (!found) printf "%s", (prev == "" ? "no lambda with both cells relaxed in their patterns: no crossing measured" : "no crossing in the scanned lambdas") }')
   echo "| Fig. 2c: where the square-I and hexagonal-Y cells cross, h = 12 a | $cross | 0.61 to 0.63 | one resolution | [fig2c_relaxed.md](fig2c_relaxed.md) |"
   csv_rows "$f2" | awk -F, '$3 != "-" && $8 ~ /^[0-9.]+$/ { d = $8 - $3
-    printf "| Fig. 2c: the square-I cell at its best side against the free layer, h = 12 a, lambda = %s | %s %s by %.4f (%s against %s) | ordered patterns below the free layer | one resolution; drift 3e-5 | [fig2c_relaxed.md](fig2c_relaxed.md) |\n", $1, "I", (d > 0 ? "lower" : "higher"), (d > 0 ? d : -d), $3, $8 }'
+    printf "| Fig. 2c: the square-I cell at its best side against the free layer, h = 12 a, lambda = %s | %s %s by %.4f (%s against %s) | ordered patterns below the free layer | one lambda, one resolution, a 3 h free box | [fig2c_relaxed.md](fig2c_relaxed.md) |\n", $1, "I", (d > 0 ? "lower" : "higher"), (d > 0 ? d : -d), $3, $8 }'
 fi
 rb=docs/relaxed_branch/branch.csv
 while IFS=, read -r mesh h _ lam ratio _ relaxed its i y n _ _; do
   # The issue's two stretches here; every stage is on the page.
   [ "$lam" = 0.54 ] || [ "$lam" = 0.61 ] || continue
-  state=$([ "$relaxed" = 1 ] && echo "relaxed in $its Newton iterations" || echo "not relaxed (capped at $its)")
-  echo "| U/U_ref on the relaxed sulcified branch: $mesh mesh, 3 h box, h = $h a, lambda = $lam | $(printf '%.6f' "$ratio") ($i I, $y Y, $n networks) | Fig. 1d's curve (no number given) | $state | [relaxed_branch.md](relaxed_branch.md) |"
+  state=$([ "$relaxed" = 1 ] && echo "relaxed; against h: the rows below" || echo "not relaxed (capped at $its)")
+  echo "| U/U_ref on the relaxed sulcified branch: $mesh mesh, 3 h box, h = $h a, lambda = $lam | $(printf '%.6f' "$ratio") ($i I, $y Y, $n networks) | the free-layer curve of Fig. 2c and the supplement's full cycle (read off a plot) | $state | [relaxed_branch.md](relaxed_branch.md) |"
 done < <(csv_rows "$rb")
+# The branch against resolution: the two finest relaxed h per mesh and lambda.
+csv_rows "$rb" | awk -F, '$7 == 1 && ($4 == 0.54 || $4 == 0.61) { k = $1 " " $4; if (!(k in h1) || $2 > h1[k]) { h0[k] = h1[k]; u0[k] = u1[k]; h1[k] = $2; u1[k] = $5 } else if (!(k in h0) || $2 > h0[k]) { h0[k] = $2; u0[k] = $5 } }
+  END { for (k in h1) if (h0[k] != "") { split(k, m, " "); d = u1[k] - u0[k]; printf "| the relaxed branch against resolution: %s mesh, lambda = %s | h = %s and %s a differ by %.4f in U/U_ref | - | no (two resolutions) | [relaxed_branch.md](relaxed_branch.md) |\n", m[1], m[2], h0[k], h1[k], (d < 0 ? -d : d) } }' | sort
 [ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
 [ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
 echo
@@ -106,7 +109,7 @@ echo "Fig. 1 panels and Fig. 4 ratios; Fig. 2c from relaxed cells: only partly d
 echo "([fig2c_relaxed.md](fig2c_relaxed.md), at 0.58 and 0.62 only). The square I cell's optimum is"
 echo "bracketed, a_s = 4.46 h at 0.58 and 4.32 h at 0.62 (the paper: about 3 h). No hexagonal Y cell"
 echo "gave a result: at 0.62 every one relaxed into I's, and at 0.58 the two that kept their Y's"
-echo "stopped at the release's cap of 400 Newton iterations (residuals 38 and 150). The sections"
+echo "stopped at the release's cap of 400 Newton iterations. The sections"
 echo "below are the capped runs of the paper's protocols at h = 12 a."
 echo
 
