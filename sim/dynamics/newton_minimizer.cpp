@@ -130,35 +130,26 @@ void NewtonMinimizer::fill(const EnergyTerms& terms, const double* x, bool proje
   const std::int32_t first = mesh_.first_free_node();
   BlockSparseMatrix& one = projected ? projected_ : exact_;
   BlockSparseMatrix* two = projected ? nullptr : &surrogate_;
-  // Elements slab by slab, the even slabs and then the odd ones: slabs of
-  // one parity share no node, so each row receives its blocks in the same
-  // order on any thread count, and each slab writes its own rows in order
-  // (colour by colour, every colour would sweep the whole matrix).
-  for (int parity = 0; parity < 2; ++parity) {
-    const int count = int(slabs_.size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int sl = parity; sl < count; sl += 2)
-      for (const std::int32_t b : slabs_[std::size_t(sl)])
-        for (int t = mesh_.batch_start[std::size_t(b)]; t < mesh_.batch_start[std::size_t(b) + 1];
-             ++t) {
-          const Tet& tet = mesh_.tets[std::size_t(t)];
-          Eigen::Matrix<double, 12, 12> h, h2;
-          tet_hessians(edge_matrix(mesh_, tet, x), terms.shapes->dm_inv[tet.shape],
-                       terms.shapes->volume[tet.shape], terms.material, projected ? nullptr : &h,
-                       projected ? &h : nullptr, projected ? nullptr : &h2);
-          // Both matrices share the pattern: one lookup serves them.
-          for (int va = 0; va < 4; ++va) {
-            if (tet.node[std::size_t(va)] < first) continue;
-            for (int vb = 0; vb < 4; ++vb)
-              if (tet.node[std::size_t(vb)] >= first) {
-                const std::int64_t k = one.block_index(tet.node[std::size_t(va)] - first,
-                                                       tet.node[std::size_t(vb)] - first);
-                add_block(one.value(k), h, va, vb);
-                if (two) add_block(two->value(k), h2, va, vb);
-              }
-          }
+  // Elements slab by slab (batch_slabs.h): each row receives its blocks in
+  // the same order on any thread count, and each slab writes its own rows
+  // in order (colour by colour, every colour would sweep the whole matrix).
+  for_each_tet_by_slab(mesh_, slabs_, [&](const Tet& tet) {
+    Eigen::Matrix<double, 12, 12> h, h2;
+    tet_hessians(edge_matrix(mesh_, tet, x), terms.shapes->dm_inv[tet.shape],
+                 terms.shapes->volume[tet.shape], terms.material, projected ? nullptr : &h,
+                 projected ? &h : nullptr, projected ? nullptr : &h2);
+    // Both matrices share the pattern: one lookup serves them.
+    for (int va = 0; va < 4; ++va) {
+      if (tet.node[std::size_t(va)] < first) continue;
+      for (int vb = 0; vb < 4; ++vb)
+        if (tet.node[std::size_t(vb)] >= first) {
+          const std::int64_t k =
+              one.block_index(tet.node[std::size_t(va)] - first, tet.node[std::size_t(vb)] - first);
+          add_block(one.value(k), h, va, vb);
+          if (two) add_block(two->value(k), h2, va, vb);
         }
-  }
+    }
+  });
   // Contact pairs: their blocks in parallel, added in pair order.
   if (!pairs_.empty()) {
     std::vector<Eigen::Matrix<double, 12, 12>> blocks(pairs_.size()), second(pairs_.size());

@@ -12,50 +12,41 @@ ElasticHessianProduct::ElasticHessianProduct(const TetMesh& mesh)
 void ElasticHessianProduct::add(const GrownShapes& shapes, const NeoHookean& material,
                                 const double* x, const double* v, double* out) const {
   const TetMesh& mesh = mesh_;
-  // The even slabs, then the odd ones (batch_slabs.h).
-  for (int parity = 0; parity < 2; ++parity) {
-    const int count = int(slabs_.size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int sl = parity; sl < count; sl += 2)
-      for (const std::int32_t b : slabs_[std::size_t(sl)])
-        for (int t = mesh.batch_start[std::size_t(b)]; t < mesh.batch_start[std::size_t(b) + 1];
-             ++t) {
-          const Tet& tet = mesh.tets[std::size_t(t)];
-          const Eigen::Matrix3d& dm_inv = shapes.dm_inv[tet.shape];
-          const Eigen::Matrix3d F = edge_matrix(mesh, tet, x) * dm_inv;
-          const double J = F.determinant();
-          if (!(J > 0.0)) continue;
-          // A displacement has no periodic image to apply.
-          Eigen::Matrix3d dds;
-          const double* v0 = v + 3 * std::size_t(tet.node[0]);
-          for (int e = 0; e < 3; ++e) {
-            const double* ve = v + 3 * std::size_t(tet.node[std::size_t(e) + 1]);
-            for (int r = 0; r < 3; ++r) dds(r, e) = ve[r] - v0[r];
-          }
-          const Eigen::Matrix3d dF = dds * dm_inv;
-          // dP = alpha dF - 2/3 alpha (F (G:dF) + G (F:dF)) + gg G (G:dF) - c G dF^T G
-          // (the contraction of neo_hookean_tangent() with dF), G = F^-T.
-          const Eigen::Matrix3d G = F.inverse().transpose();
-          const double I1 = F.squaredNorm();
-          const double alpha = material.mu * inv_cbrt_squared(J);
-          const double gg = 2.0 / 9.0 * alpha * I1 + material.K * J;
-          const double c_ = material.K * (J - 1.0) - alpha * I1 / 3.0;
-          const double gdf = (G.array() * dF.array()).sum(), fdf = (F.array() * dF.array()).sum();
-          const Eigen::Matrix3d dP = alpha * dF - (2.0 / 3.0 * alpha * gdf) * F +
-                                     (gg * gdf - 2.0 / 3.0 * alpha * fdf) * G -
-                                     c_ * (G * dF.transpose() * G);
-          // Vertex v receives vol dP D_v^T, D's rows -sum(dm_inv rows), then dm_inv's.
-          const Eigen::Matrix3d h = shapes.volume[tet.shape] * (dP * dm_inv.transpose());
-          double* o0 = out + 3 * std::size_t(tet.node[0]);
-          for (int e = 0; e < 3; ++e) {
-            double* oe = out + 3 * std::size_t(tet.node[std::size_t(e) + 1]);
-            for (int r = 0; r < 3; ++r) {
-              oe[r] += h(r, e);
-              o0[r] -= h(r, e);
-            }
-          }
-        }
-  }
+  for_each_tet_by_slab(mesh, slabs_, [&](const Tet& tet) {
+    const Eigen::Matrix3d& dm_inv = shapes.dm_inv[tet.shape];
+    const Eigen::Matrix3d F = edge_matrix(mesh, tet, x) * dm_inv;
+    const double J = F.determinant();
+    if (!(J > 0.0)) return;
+    // A displacement has no periodic image to apply.
+    Eigen::Matrix3d dds;
+    const double* v0 = v + 3 * std::size_t(tet.node[0]);
+    for (int e = 0; e < 3; ++e) {
+      const double* ve = v + 3 * std::size_t(tet.node[std::size_t(e) + 1]);
+      for (int r = 0; r < 3; ++r) dds(r, e) = ve[r] - v0[r];
+    }
+    const Eigen::Matrix3d dF = dds * dm_inv;
+    // dP = alpha dF - 2/3 alpha (F (G:dF) + G (F:dF)) + gg G (G:dF) - c G dF^T G
+    // (the contraction of neo_hookean_tangent() with dF), G = F^-T.
+    const Eigen::Matrix3d G = F.inverse().transpose();
+    const double I1 = F.squaredNorm();
+    const double alpha = material.mu * inv_cbrt_squared(J);
+    const double gg = 2.0 / 9.0 * alpha * I1 + material.K * J;
+    const double c_ = material.K * (J - 1.0) - alpha * I1 / 3.0;
+    const double gdf = (G.array() * dF.array()).sum(), fdf = (F.array() * dF.array()).sum();
+    const Eigen::Matrix3d dP = alpha * dF - (2.0 / 3.0 * alpha * gdf) * F +
+                               (gg * gdf - 2.0 / 3.0 * alpha * fdf) * G -
+                               c_ * (G * dF.transpose() * G);
+    // Vertex v receives vol dP D_v^T, D's rows -sum(dm_inv rows), then dm_inv's.
+    const Eigen::Matrix3d h = shapes.volume[tet.shape] * (dP * dm_inv.transpose());
+    double* o0 = out + 3 * std::size_t(tet.node[0]);
+    for (int e = 0; e < 3; ++e) {
+      double* oe = out + 3 * std::size_t(tet.node[std::size_t(e) + 1]);
+      for (int r = 0; r < 3; ++r) {
+        oe[r] += h(r, e);
+        o0[r] -= h(r, e);
+      }
+    }
+  });
 }
 
 }  // namespace sulci
