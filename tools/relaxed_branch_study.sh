@@ -40,15 +40,20 @@ for kind in $MESHES; do
     id=${kind}_h$h
     run "${id}_grow" assets/scenarios/paper/relaxed/grow.json "${args[@]}" \
       --set "run.steps=$((500 * h))" || { missing+=" $kind h = $h a;"; continue; }
-    run "${id}_branch" assets/scenarios/paper/relaxed/branch.json "${args[@]}" \
-      --from "$RUNS/${id}_grow/state.ckpt" || { missing+=" $kind h = $h a;"; continue; }
+    # An unfinished branch still gives the stages it ended (each row says
+    # whether it relaxed).
     p=$RUNS/${id}_branch/protocol.csv
+    run "${id}_branch" assets/scenarios/paper/relaxed/branch.json "${args[@]}" \
+      --from "$RUNS/${id}_grow/state.ckpt" || {
+      missing+=" $kind h = $h a$([ -f "$p" ] && echo " (stopped after the stages listed)");"
+      [ -f "$p" ] || continue
+    }
     nodes=$(echo "${args[@]}" | awk '{ for (i = 1; i <= NF; ++i) if ($i ~ /^mesh.n[xyz]=/) { split($i, a, "="); s = s (s ? "x" : "") a[2] } print s }')
     # Every stage of the branch, 0.54 to 0.61.
     for lam in 0.54 0.55 0.56 0.57 0.58 0.59 0.60 0.61; do
       r=$(row_at "$p" "$lam")
       [ -n "$r" ] || continue
-      echo "$kind,$h,$nodes,$lam,$(field "$p" "$r" energy_ratio),$(field "$p" "$r" residual),$(field "$p" "$r" relaxed),$(field "$p" "$r" steps),$(field "$p" "$r" sulci_I),$(field "$p" "$r" sulci_Y),$(field "$p" "$r" networks),$(field "$p" "$r" contacts),$(cat "$RUNS/${id}_branch/seconds")" >> "$csv"
+      echo "$kind,$h,$nodes,$lam,$(field "$p" "$r" energy_ratio),$(field "$p" "$r" residual),$(field "$p" "$r" relaxed),$(field "$p" "$r" steps),$(field "$p" "$r" sulci_I),$(field "$p" "$r" sulci_Y),$(field "$p" "$r" networks),$(field "$p" "$r" contacts),$(cat "$RUNS/${id}_branch/seconds" 2>/dev/null || echo -)" >> "$csv"
     done
   done
 done
@@ -70,16 +75,20 @@ done
   echo
   [ -z "$missing" ] || echo "Not run (or not finished):${missing%;}."
   echo
-  echo "In the runs of 2026-12-17 (rect, h = 8 and 12 a) every stage relaxed: the first, at 0.54,"
-  echo "in 212 and 566 iterations, every later one in 11 to 91. The unloading studies' coarse stages"
+  echo "In the runs of 2026-12-17 every stage listed relaxed: the first, at 0.54, in 212 and 566"
+  echo "iterations (rect, h = 8 and 12 a) and 71 and 1025 (hex); later ones in 10 to 91, except"
+  echo "0.57 on the hexagonal h = 12 a mesh (602). That branch was stopped in its stage at 0.61,"
+  echo "so it has no row there. The unloading studies' coarse stages"
   echo "(\`unload_coarse.json\`: 0.02 apart, 60 iterations each) stopped at that cap below 0.60"
   echo "(h = 8 a) and 0.64 (h = 12 a), so the relaxed branch below 0.62 is reachable with a larger"
   echo "cap; whether the two paths reach the same states where both relaxed was not checked."
   echo
   echo "The morphology differs from the paper's Fig. 1a and b (Y's at 0.54, Y's and I's at 0.61):"
-  echo "these rectangular 3 h boxes hold 2 I's and no Y at every stage, as the rectangular lattice's"
-  echo "bias and the small box both favour ([morphology.md](morphology.md)). U/U_ref moves by 0.012"
-  echo "to 0.013 between h = 8 and 12 a: not converged in h."
+  echo "these 3 h boxes hold 2 I's and no Y at every stage, on the hexagonal mesh too, so the"
+  echo "small box favours them as much as the rectangular lattice's bias does"
+  echo "([morphology.md](morphology.md)). On the rectangular mesh U/U_ref moves by 0.012 to 0.013"
+  echo "between h = 8 and 12 a: not converged in h. At equal h the hexagonal mesh lies 0.009 higher"
+  echo "(h = 8 a)."
   echo
   echo "The table is also in [$NAME/branch.csv]($NAME/branch.csv)."
 } > "$DOC"
