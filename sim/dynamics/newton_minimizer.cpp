@@ -7,7 +7,6 @@
 
 #include "sim/contact/contact_hessian.h"
 #include "sim/contact/surface_intersections.h"
-#include "sim/core/psd_projection.h"
 #include "sim/elastic/element_hessian.h"
 #include "sim/mesh/batch_slabs.h"
 
