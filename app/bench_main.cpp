@@ -320,6 +320,23 @@ int main(int argc, char** argv) {
     }
     return bench_relax(cap, only);
   }
+  if (argc >= 2 && std::string(argv[1]) == "--relax-from") {
+    // sulci_bench --relax-from STATE.ckpt [CAP_SECONDS]: any saved state, with
+    // its own scenario (SULCI_BENCH_METHODS and SULCI_BENCH_VERBOSE apply).
+    const double cap = argc >= 4 ? std::atof(argv[3]) : 600.0;
+    if (argc < 3 || argc > 4 || !(cap > 0.0)) {
+      std::fprintf(stderr, "usage: sulci_bench --relax-from STATE.ckpt [CAP_SECONDS]\n");
+      return 2;
+    }
+    try {
+      const sulci::Checkpoint c = sulci::load_checkpoint(argv[2]);
+      relax_rows(argv[2], c.scenario, c.state, cap);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sulci_bench: %s\n", e.what());
+      return 2;
+    }
+    return 0;
+  }
   if (argc >= 2 && std::string(argv[1]) == "--relax-scaling") return bench_scaling();
   if (argc >= 2 && std::string(argv[1]) == "--newton-products") {
     // sulci_bench --newton-products [REPEATS]

@@ -17,6 +17,7 @@ add_executable(sim_tests
   sim/scenario/scenario_test.cpp
   sim/protocol/cell_side_scan_test.cpp
   sim/dynamics/simulation_test.cpp
+  sim/dynamics/lattice_multigrid_test.cpp
   sim/dynamics/newton_minimizer_test.cpp
   sim/analysis/sulcus_analysis_test.cpp
   sim/analysis/surface_analysis_test.cpp

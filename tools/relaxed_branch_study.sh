@@ -75,20 +75,29 @@ done
   echo
   [ -z "$missing" ] || echo "Not run (or not finished):${missing%;}."
   echo
-  echo "In the runs of 2026-12-17 every stage listed relaxed: the first, at 0.54, in 212 and 566"
-  echo "iterations (rect, h = 8 and 12 a) and 71 and 1025 (hex); later ones in 10 to 91, except"
-  echo "0.57 on the hexagonal h = 12 a mesh (602). That branch was stopped in its stage at 0.61,"
-  echo "so it has no row there. The unloading studies' coarse stages"
+  # The iteration counts quoted here come from the table itself.
+  first=$(awk -F, 'NR > 1 && $4 == "0.54" { printf "%s%s h = %s a: %s", (n++ ? "; " : ""), $1, $2, $8 }' "$csv")
+  echo "Iterations of the first stage (0.54, from the grown state): $first."
+  echo "Later stages take far fewer, except where the pattern shifts within the stage (0.57 on the"
+  echo "hexagonal h = 12 a mesh). The seconds of the hexagonal h = 12 a branch are an upper bound:"
+  echo "its run was interrupted and resumed, and the figure is the span from its start to its end."
+  echo "The unloading studies' coarse stages"
   echo "(\`unload_coarse.json\`: 0.02 apart, 60 iterations each) stopped at that cap below 0.60"
   echo "(h = 8 a) and 0.64 (h = 12 a), so the relaxed branch below 0.62 is reachable with a larger"
   echo "cap; whether the two paths reach the same states where both relaxed was not checked."
   echo
-  echo "The morphology differs from the paper's Fig. 1a and b (Y's at 0.54, Y's and I's at 0.61):"
-  echo "these 3 h boxes hold 2 I's and no Y at every stage, on the hexagonal mesh too, so the"
-  echo "small box favours them as much as the rectangular lattice's bias does"
-  echo "([morphology.md](morphology.md)). On the rectangular mesh U/U_ref moves by 0.012 to 0.013"
-  echo "between h = 8 and 12 a: not converged in h. At equal h the hexagonal mesh lies 0.009 higher"
-  echo "(h = 8 a)."
+  # The sulci and the resolution dependence, from the table.
+  kinds=$(awk -F, 'NR > 1 { k[$9 " I, " $10 " Y, " $11 " networks"] = 1 } END { for (x in k) printf "%s%s", (n++ ? "; " : ""), x }' "$csv")
+  steps=$(awk -F, 'NR > 1 && ($4 == "0.54" || $4 == "0.61") && $7 == 1 {
+      key = $1 " " $4
+      if (key in last) printf "%s%s, lambda %s: h = %s to %s a, %+.4f", (n++ ? "; " : ""), $1, $4, lh[key], $2, $5 - last[key]
+      last[key] = $5; lh[key] = $2 }' "$csv")
+  echo "The sulci at the stages listed: $kinds. The paper's Fig. 1a and b show Y's at 0.54 and"
+  echo "Y's and I's at 0.61; a 3 h box holds only a few sulci, and which kind it keeps depends on"
+  echo "the box as much as on the lattice ([morphology.md](morphology.md))."
+  echo
+  echo "U/U_ref between consecutive resolutions (relaxed stages only): ${steps:-none}. A change"
+  echo "larger than 0.01 between the two finest means the branch has not converged in h."
   echo
   echo "The table is also in [$NAME/branch.csv]($NAME/branch.csv)."
 } > "$DOC"
