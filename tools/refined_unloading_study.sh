@@ -28,12 +28,6 @@ mkdir -p "$RUNS" "$OUT"
 # shellcheck source=study_lib.sh
 source tools/study_lib.sh
 
-# stage_value FILE LAMBDA COLUMN: a column of the stage at lambda_x (to 1e-6).
-stage_value() {
-  awk -F, -v l="$(csv_column "$1" lambda_x)" -v want="$2" -v c="$(csv_column "$1" "$3")" \
-    'NR > 1 && ($l - want < 1e-6 && want - $l < 1e-6) { print $c; exit }' "$1"
-}
-
 csv=$OUT/thresholds.csv
 echo "from_h,factor,lambda_refined,h,nodes,energy_ratio_start,residual_start,relaxed_start,iterations_start,I_start,Y_start,networks_start,star_lo,star_hi,unfold_lo,unfold_hi,relaxed,stages,seconds" > "$csv"
 rows=""
@@ -81,7 +75,7 @@ for entry in $FROM; do
   read -r slo shi ulo uhi rel st <<< "$line"
   first=$RUNS/${id}_coarse/protocol.csv
   start=()
-  for c in energy_ratio residual relaxed steps sulci_I sulci_Y networks; do start+=("$(stage_value "$first" "$lambda" "$c")"); done
+  for c in energy_ratio residual relaxed steps sulci_I sulci_Y networks; do start+=("$(stage_at "$first" "$lambda" "$c")"); done
   nodes=$(echo "${mesh[@]}" | sed -n 's/.*mesh.nx=\([0-9]*\).*mesh.ny=\([0-9]*\).*mesh.nz=\([0-9]*\).*/\1 x \2 x \3/p')
   secs=$(seconds_of "${id}_coarse" "${id}_to" "${id}_fine")
   echo "$from_h,$factor,$lambda,$h,$nodes,${start[0]},${start[1]},${start[2]},${start[3]},${start[4]},${start[5]},${start[6]},$slo,$shi,$ulo,$uhi,$rel,$st,$secs" >> "$csv"

@@ -41,6 +41,12 @@ GP
 # csv_column FILE NAME: the 1-based index of a CSV column.
 csv_column() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
+# stage_at FILE LAMBDA COLUMN: a column of the stage at lambda_x (to 1e-6).
+stage_at() {
+  awk -F, -v l="$(csv_column "$1" lambda_x)" -v want="$2" -v c="$(csv_column "$1" "$3")" \
+    'NR > 1 && ($l - want < 1e-6 && want - $l < 1e-6) { print $c; exit }' "$1"
+}
+
 # first_flat FILE: lambda_x of the first relaxed stage with no sulcus and no
 # contact that follows a folded stage (empty when there is none).
 first_flat() {

@@ -25,15 +25,9 @@ mkdir -p "$RUNS" "$OUT"
 # shellcheck source=study_lib.sh
 source tools/study_lib.sh
 
-# stage_at FILE LAMBDA COLUMN: a column of the stage at lambda_x (to 1e-6).
-stage_at() {
-  awk -F, -v l="$(csv_column "$1" lambda_x)" -v want="$2" -v c="$(csv_column "$1" "$3")" \
-    'NR > 1 && ($l - want < 1e-6 && want - $l < 1e-6) { print $c; exit }' "$1"
-}
 csv=$OUT/thresholds.csv
 echo "mesh,h,K,nodes,I_054,Y_054,networks_054,energy_ratio_054,relaxed_054,star_lo,star_hi,unfold_lo,unfold_hi,relaxed,stages,seconds" > "$csv"
 rows=""
-fmt() { [ "$1" = - ] && echo "not bracketed" || awk -v a="$1" -v b="$2" 'BEGIN { printf "(%.4f, %.4f]", a, b }'; }
 for kind in $MESHES; do
   for h in $H; do
     for K in $KS; do
@@ -52,7 +46,7 @@ for kind in $MESHES; do
       nodes=$(echo "${args[@]}" | sed -n 's/.*mesh.nx=\([0-9]*\).*mesh.ny=\([0-9]*\).*mesh.nz=\([0-9]*\).*/\1 x \2 x \3/p')
       secs=$(seconds_of "${id}_grow" "${id}_coarse" "${id}_to" "${id}_fine")
       echo "$kind,$h,$K,$nodes,${counts[0]},${counts[1]},${counts[2]},${counts[3]},${counts[4]},$slo,$shi,$ulo,$uhi,$rel,$st,$secs" >> "$csv"
-      rows+="| $kind | $h | $K | $nodes | ${counts[0]} I, ${counts[1]} Y, ${counts[2]} networks ($([ "${counts[4]}" = 1 ] && echo relaxed || echo capped)) | $(printf %.5f "${counts[3]}") | $(fmt "$slo" "$shi") | $(fmt "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
+      rows+="| $kind | $h | $K | $nodes | ${counts[0]} I, ${counts[1]} Y, ${counts[2]} networks ($([ "${counts[4]}" = 1 ] && echo relaxed || echo capped)) | $(printf %.5f "${counts[3]}") | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
     done
   done
 done
