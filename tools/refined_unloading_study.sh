@@ -37,7 +37,10 @@ for entry in $FROM; do
   IFS=: read -r from_h factor lambda <<< "$entry"
   lambda=${lambda:-$LAMBDA0}
   h=$((from_h * factor))
+  # The run's name leaves out lambda where it is the default $LAMBDA0: change
+  # LAMBDA0 only with a new RUNS.
   id=rect_h${h}_from${from_h}$([ "$lambda" = "$LAMBDA0" ] || echo "_at$lambda")
+  to=""
   source_state=$(stage_state "$BRANCH_RUNS/rect_h${from_h}_branch" "$lambda")
   if [ -z "$source_state" ]; then
     # Past the branch's last stage: carry its $LAMBDA0 state on by Newton
@@ -67,7 +70,8 @@ for entry in $FROM; do
   [ -f "$refined" ] || { missing+=" h = $h a;"; continue; }
   # The refined lattice's mesh keys, as `sulci refine` printed them.
   # shellcheck disable=SC2207
-  mesh=($(grep -o -- '--set mesh\.[a-z_]*=[0-9.e+-]*' "$RUNS/$id/refine.txt" | tr '\n' ' '))
+  mesh=($(grep -o -- '--set mesh\.[a-z_]*=[0-9.e+-]*' "$RUNS/$id/refine.txt" | tr '\n' ' ' || true))
+  [ "${#mesh[@]}" -gt 0 ] || { missing+=" h = $h a (no mesh keys in $RUNS/$id/refine.txt);"; continue; }
   args=("${mesh[@]}" --set material.K=30 --set "load.lambda_x=$lambda" --set "load.lambda_y=$lambda"
     --set "protocol.max_steps=$MAX_ITERATIONS")
   line=$(bracketed_unloading "$id" "$refined" assets/scenarios/paper/relaxed/unload_bracketed.json "${args[@]}")
@@ -77,7 +81,7 @@ for entry in $FROM; do
   start=()
   for c in energy_ratio residual relaxed steps sulci_I sulci_Y networks; do start+=("$(stage_at "$first" "$lambda" "$c")"); done
   nodes=$(echo "${mesh[@]}" | sed -n 's/.*mesh.nx=\([0-9]*\).*mesh.ny=\([0-9]*\).*mesh.nz=\([0-9]*\).*/\1 x \2 x \3/p')
-  secs=$(seconds_of "${id}_coarse" "${id}_to" "${id}_fine")
+  secs=$(seconds_of ${to:+"$to"} "${id}_coarse" "${id}_to" "${id}_fine")
   echo "$from_h,$factor,$lambda,$h,$nodes,${start[0]},${start[1]},${start[2]},${start[3]},${start[4]},${start[5]},${start[6]},$slo,$shi,$ulo,$uhi,$rel,$st,$secs" >> "$csv"
   rows+="| $h | $from_h (x $factor) at $lambda | $nodes | $(printf %.6f "${start[0]}") ($([ "${start[2]}" = 1 ] && echo "relaxed, ${start[3]} iterations" || echo capped)) | ${start[4]} I, ${start[5]} Y, ${start[6]} networks | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $rel of $st | $secs |"$'\n'
 done
