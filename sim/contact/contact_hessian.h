@@ -22,8 +22,9 @@ struct PairHessian {
   double energy = 0.0;
   Eigen::Matrix<double, 12, 1> gradient = Eigen::Matrix<double, 12, 1>::Zero();
   Eigen::Matrix<double, 12, 12> hessian = Eigen::Matrix<double, 12, 12>::Zero();
-  /// The Gauss-Newton part E''(d) grad d grad d^T: positive semi-definite
-  /// with no projection (the preconditioner's block).
+  /// The Gauss-Newton part E''(d) grad d grad d^T (an edge-edge pair's times
+  /// its parallel weight): positive semi-definite with no projection (the
+  /// preconditioner's block).
   Eigen::Matrix<double, 12, 12> gauss_newton = Eigen::Matrix<double, 12, 12>::Zero();
 };
 

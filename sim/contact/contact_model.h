@@ -2,7 +2,9 @@
 /// @file contact_model.h
 /// Self-avoidance of the free surface (supplement, "Self-avoidance of the
 /// surface"): vertex-triangle and edge-edge pairs closer than the contact
-/// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2. Candidate pairs (closer
+/// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2, an edge-edge pair's
+/// times a weight that takes it smoothly to 0 at parallel edges
+/// (parallel_weight() in sim/contact/contact_pair_batch.h). Candidate pairs (closer
 /// than d_c + skin) come from uniform grids of the features' centres
 /// (sim/contact/feature_centre_grid.h), made against reference positions of the surface
 /// nodes. Once a node departs from its reference (less the mean

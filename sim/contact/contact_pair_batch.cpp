@@ -66,6 +66,33 @@ inline void finish(const V& diff, const double w[4], int i, const PenaltyParams&
   }
 }
 
+// Parallel edges have no unique closest points and their distance has a
+// kink there, on which a minimum of the energy can sit with a force that
+// never vanishes (Newton stalled on one). So an edge-edge penalty P is
+// weighted by parallel_weight(sin^2); the vertex-triangle pairs of the same
+// edges keep the surfaces apart. Forces: m f_P - P m' grad sin^2.
+inline void mollify_parallel(const V& d1, const V& d2, double a, double e, double b, int i,
+                             PairBatchResult* __restrict out) {
+  const V cr{d1.y * d2.z - d1.z * d2.y, d1.z * d2.x - d1.x * d2.z, d1.x * d2.y - d1.y * d2.x};
+  const bool sized = (a > 0.0) & (e > 0.0);
+  const double inv_a = 1.0 / (sized ? a : 1.0), inv_e = 1.0 / (sized ? e : 1.0);
+  const double sin2 = sized ? dot(cr, cr) * inv_a * inv_e : 1.0;
+  double dm, d2m;
+  const double m = parallel_weight(sin2, &dm, &d2m);
+  // grad sin^2: d/dd1 = c (b d1 / a - d2), d/dd2 = c (b d2 / e - d1), c = 2 b / (a e).
+  const double k = out->energy[i] * dm * 2.0 * b * inv_a * inv_e;
+  const V g1 = axpy(-1.0, d2, V{b * inv_a * d1.x, b * inv_a * d1.y, b * inv_a * d1.z});
+  const V g2 = axpy(-1.0, d1, V{b * inv_e * d2.x, b * inv_e * d2.y, b * inv_e * d2.z});
+  const double g[2][3] = {{g1.x, g1.y, g1.z}, {g2.x, g2.y, g2.z}};
+  for (int c = 0; c < 3; ++c) {
+    out->force[0][c][i] = m * out->force[0][c][i] + k * g[0][c];
+    out->force[1][c][i] = m * out->force[1][c][i] - k * g[0][c];
+    out->force[2][c][i] = m * out->force[2][c][i] + k * g[1][c];
+    out->force[3][c][i] = m * out->force[3][c][i] - k * g[1][c];
+  }
+  out->energy[i] *= m;
+}
+
 template <bool kPenalty>
 void vertex_triangle_lanes(const PairBatch* __restrict in, int n, const PenaltyParams penalty,
                            PairBatchResult* __restrict out) {
@@ -159,6 +186,7 @@ void edge_edge_lanes(const PairBatch* __restrict in, int n, const PenaltyParams 
     const V diff = sub(axpy(s, d1, p0), axpy(t, d2, q0));
     const double weights[4] = {1.0 - s, s, -(1.0 - t), -t};
     finish<kPenalty>(diff, weights, i, penalty, out);
+    if constexpr (kPenalty) mollify_parallel(d1, d2, a, e, b, i, out);
   }
 }
 

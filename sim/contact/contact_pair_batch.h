@@ -28,11 +28,30 @@ struct PairBatchResult {
   /// -w_b, -w_c with the closest point's barycentric weights; edge-edge:
   /// 1 - s, s, -(1 - t), -t).
   double weight[4][kPairBatch];
-  /// The penalty K a^2 ((d_c - d)/d_c)^2 (0 at and past the range) and its
-  /// forces on the corners, exactly -dE/dx (filled only when asked for).
+  /// The penalty K a^2 ((d_c - d)/d_c)^2 (0 at and past the range; for an
+  /// edge-edge pair times the parallel weight m) and its forces on the
+  /// corners, exactly -dE/dx (filled only when asked for).
   double energy[kPairBatch];
   double force[4][3][kPairBatch];
 };
+
+/// Below this sin^2 of the angle between two edges their pair's penalty is
+/// scaled down smoothly to 0 at parallel (see parallel_weight()).
+inline constexpr double kParallelSin2 = 1e-3;
+
+/// The weight m of an edge-edge pair's penalty given sin^2 of the edges'
+/// angle: u (2 - u) with u = sin^2 / kParallelSin2 below 1, else 1. It
+/// vanishes on parallel edges, whose distance has a kink, with a zero
+/// gradient there (sin^2 is quadratic in the angle), so the pair's energy is
+/// differentiable. Sets dm/dsin^2 and d2m/d(sin^2)^2 (selects only: it runs
+/// in the batches' lanes).
+inline double parallel_weight(double sin2, double* dm, double* d2m) {
+  const double u = sin2 / kParallelSin2;
+  const bool soft = u < 1.0;
+  *dm = soft ? 2.0 * (1.0 - u) / kParallelSin2 : 0.0;
+  *d2m = soft ? -2.0 / (kParallelSin2 * kParallelSin2) : 0.0;
+  return soft ? u * (2.0 - u) : 1.0;
+}
 
 /// The contact penalty's stiffness K a^2 and range d_c.
 struct PenaltyParams {

@@ -71,6 +71,75 @@ void invert_block(const double* b, double* out) {
   dst = inv;
 }
 
+// The largest eigenvalue of D^-1 A (D the diagonal blocks, `inverse` their
+// inverses), estimated from below by `steps` steps of Lanczos in the D inner
+// product (D^-1 A is self-adjoint there) from a fixed pseudo-random start:
+// the largest Ritz value, which approaches the top of a dense spectrum far
+// faster than power iteration. Deterministic (ordered sums) on any thread
+// count.
+double largest_scaled_eigenvalue(const BlockSparseMatrix& a, const std::vector<double>& inverse,
+                                 int steps) {
+  const std::int32_t n = a.rows();
+  const std::int64_t size = 3 * std::int64_t(n);
+  const std::size_t length = static_cast<std::size_t>(size);
+  std::vector<double> q(length), previous(length, 0.0), aq(length), w(length), dw(length);
+  // y = D x or y = D^-1 x, block by block.
+  auto blocks = [n](const double* m, std::size_t stride, const double* x, double* y) {
+#pragma omp parallel for schedule(static)
+    for (std::int32_t i = 0; i < n; ++i) {
+      const double* b = m + stride * std::size_t(i);
+      const std::size_t o = 3 * std::size_t(i);
+      for (std::size_t r = 0; r < 3; ++r)
+        y[o + r] = b[3 * r] * x[o] + b[3 * r + 1] * x[o + 1] + b[3 * r + 2] * x[o + 2];
+    }
+  };
+  std::vector<double> diagonal(9 * std::size_t(n));
+  for (std::int32_t i = 0; i < n; ++i)
+    std::copy_n(a.diagonal(i), 9, diagonal.data() + 9 * std::size_t(i));
+  // A start with every mode in it: a hash of the index.
+  for (std::int64_t i = 0; i < size; ++i) {
+    std::uint64_t h = std::uint64_t(i) * 0x9E3779B97F4A7C15ull;
+    h ^= h >> 29;
+    h *= 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 32;
+    q[std::size_t(i)] = double(h >> 11) / double(1ull << 53) - 0.5;
+  }
+  blocks(diagonal.data(), 9, q.data(), dw.data());
+  double norm = std::sqrt(ordered_dot(q.data(), dw.data(), size));
+  if (!(norm > 0.0)) return 0.0;
+  for (double& v : q) v /= norm;
+  Eigen::VectorXd alpha = Eigen::VectorXd::Zero(steps), beta = Eigen::VectorXd::Zero(steps);
+  Eigen::Index k = 0;
+  double beta_prev = 0.0;
+  for (int j = 0; j < steps; ++j) {
+    a.multiply(q.data(), aq.data());
+    const double aj = ordered_dot(q.data(), aq.data(), size);  // <D^-1 A q, q>_D
+    blocks(inverse.data(), 9, aq.data(), w.data());
+    for (std::int64_t i = 0; i < size; ++i)
+      w[std::size_t(i)] -= aj * q[std::size_t(i)] + beta_prev * previous[std::size_t(i)];
+    alpha(k++) = aj;
+    blocks(diagonal.data(), 9, w.data(), dw.data());
+    const double bj = std::sqrt(std::max(0.0, ordered_dot(w.data(), dw.data(), size)));
+    if (!(bj > 1e-12 * std::abs(aj))) break;
+    beta(k - 1) = bj;
+    for (std::size_t i = 0; i < length; ++i) {
+      previous[i] = q[i];
+      q[i] = w[i] / bj;
+    }
+    beta_prev = bj;
+  }
+  if (k == 0) return 0.0;
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(k, k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    t(i, i) = alpha(i);
+    if (i + 1 < k) t(i, i + 1) = t(i + 1, i) = beta(i);
+  }
+  // The top Ritz value, a lower bound: 8 steps came within 3 % of the top on
+  // the test's levels, and the damping's bound leaves 17 % (1.8 / 1.05 < 2).
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(t, Eigen::EigenvaluesOnly)
+      .eigenvalues()(k - 1);
+}
+
 }  // namespace
 
 struct LatticeMultigrid::CoarseSolver {
@@ -214,6 +283,18 @@ void LatticeMultigrid::setup(const BlockSparseMatrix& fine) {
 #pragma omp parallel for schedule(static)
     for (std::int32_t i = 0; i < n; ++i)
       invert_block(l.matrix->diagonal(i), l.inverse_diagonal.data() + 9 * std::size_t(i));
+    // A sweep multiplies an eigenmode of D^-1 A with eigenvalue lambda by
+    // 1 - w lambda, so it converges only while w lambda_max < 2. The fixed
+    // damping 0.6 broke that on the coarse levels (lambda_max 3.5 to 5.5
+    // there on compressed layers with K = 30 mu): on a sulcified h = 24 a
+    // state CG on the projected Hessian took 1260 iterations instead of
+    // 216, and Newton's truncated directions came out almost orthogonal to
+    // the force, so it stalled. The damping stays 0.6 where that converges.
+    const double lambda = largest_scaled_eigenvalue(*l.matrix, l.inverse_diagonal, kLanczosSteps);
+    // No finite positive estimate (an empty or zero level): the default.
+    l.damping = std::isfinite(lambda) && lambda > 0.0
+                    ? std::min(kDamping, kSweepBound / (kEigenvalueMargin * lambda))
+                    : kDamping;
     l.x.assign(3 * std::size_t(n), 0.0);
     l.b.assign(3 * std::size_t(n), 0.0);
     l.r.assign(3 * std::size_t(n), 0.0);
@@ -254,9 +335,9 @@ void LatticeMultigrid::smooth(Level& l) {
     const double* d = l.inverse_diagonal.data() + 9 * std::size_t(i);
     const std::size_t o = 3 * std::size_t(i);
     const double r0 = l.b[o] - l.r[o], r1 = l.b[o + 1] - l.r[o + 1], r2 = l.b[o + 2] - l.r[o + 2];
-    l.x[o] += kDamping * (d[0] * r0 + d[1] * r1 + d[2] * r2);
-    l.x[o + 1] += kDamping * (d[3] * r0 + d[4] * r1 + d[5] * r2);
-    l.x[o + 2] += kDamping * (d[6] * r0 + d[7] * r1 + d[8] * r2);
+    l.x[o] += l.damping * (d[0] * r0 + d[1] * r1 + d[2] * r2);
+    l.x[o + 1] += l.damping * (d[3] * r0 + d[4] * r1 + d[5] * r2);
+    l.x[o + 2] += l.damping * (d[6] * r0 + d[7] * r1 + d[8] * r2);
   }
 }
 

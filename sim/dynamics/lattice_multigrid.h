@@ -8,8 +8,9 @@
 /// rectangular and the hexagonal lattice (both number nodes by (i, j, k)).
 /// Coarse operators are Galerkin products P^T A P; the coarsest is solved
 /// by a sparse Cholesky factorisation. One V-cycle with damped block-Jacobi
-/// smoothing before and after is a symmetric positive definite operator,
-/// as conjugate gradients need. Deterministic on any thread count.
+/// smoothing before and after (each level's damping from an estimate of
+/// its largest eigenvalue, so that the sweeps converge) is a symmetric
+/// positive definite operator, as conjugate gradients need. Deterministic on any thread count.
 
 #include <Eigen/SparseCholesky>
 #include <array>
@@ -38,9 +39,20 @@ class LatticeMultigrid {
   /// Free nodes of level l (0: the fine lattice).
   std::int32_t nodes(int level) const;
 
-  /// Block-Jacobi sweeps before and after the coarse correction, and their damping.
+  /// Block-Jacobi sweeps before and after the coarse correction. Each
+  /// level's damping is kDamping, or kSweepBound / lambda where that is
+  /// less: lambda the largest eigenvalue of D^-1 A (D the diagonal blocks),
+  /// estimated by kLanczosSteps steps of Lanczos and raised by
+  /// kEigenvalueMargin, so that every sweep converges (damping lambda < 2).
   static constexpr int kSweeps = 2;
   static constexpr double kDamping = 0.6;
+  static constexpr double kSweepBound = 1.8;
+  static constexpr int kLanczosSteps = 8;
+  static constexpr double kEigenvalueMargin = 1.05;
+  /// Level l's operator (0: the fine matrix; after setup()).
+  const BlockSparseMatrix& matrix(int level) const { return *levels_[std::size_t(level)].matrix; }
+  /// The damping level l's sweeps use (after setup()).
+  double damping(int level) const { return levels_[std::size_t(level)].damping; }
   /// Coarsening stops at this many free nodes or fewer.
   static constexpr std::int32_t kCoarsestNodes = 1500;
 
@@ -56,6 +68,7 @@ class LatticeMultigrid {
     const BlockSparseMatrix* matrix = nullptr;  ///< the fine one, or `own`
     BlockSparseMatrix own;
     std::vector<double> inverse_diagonal;  ///< 9 per node
+    double damping = kDamping;
     /// To the next coarser level: each node's coarse weights, and each
     /// coarse node's fine nodes with their weights (restriction P^T).
     std::vector<Weights> prolong;

@@ -64,6 +64,13 @@ std::vector<Pair> pairs() {
   out.push_back({false,
                  {Vec3(1.1, 0.2, 0.1), Vec3(1.5, 0.6, 0.15), Vec3(0, 0, 0), Vec3(1, 0.1, 0)},
                  "ends closest"});
+  // sin^2 of the angle 2e-4 and 8e-4: inside the parallel weight's soft range.
+  out.push_back({false,
+                 {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 0.2, 0.1), Vec3(1.3, 0.21, 0.11)},
+                 "nearly parallel edges"});
+  out.push_back({false,
+                 {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 0.25, 0.05), Vec3(1.3, 0.27, 0.07)},
+                 "nearly parallel edges, weight near 1"});
   return out;
 }
 

@@ -99,6 +99,48 @@ TEST(ContactForces, EdgeEdgeForcesAreMinusGradientForCrossingEndpointAndNearlyPa
   }
 }
 
+// Mirror-image edges across a closed sulcus are parallel, where the
+// segments' distance has a kink. The pair's energy must still be
+// differentiable there: one-sided slopes along random directions agree with
+// each other and with the forces. (Unweighted, the slopes differed by up to
+// the penalty's slope, and Newton stalled on such a kink.)
+TEST(ContactForces, EdgeEdgeEnergyIsDifferentiableAtParallelEdges) {
+  const Vec3 p0(0, 0, 0), p1(1, 0, 0), q0(0.3, 0.3, 0.05), q1(1.3, 0.3, 0.05);
+  const PairContact at = edge_edge_contact(p0, p1, q0, q1, kParams);
+  ASSERT_LT(at.distance, kParams.range);
+  Pts x;
+  x << p0, p1, q0, q1;
+  SplitMix64 rng(11);
+  // The gap between one-sided slopes: O(h) where the energy is smooth, the
+  // jump of the slope at a kink.
+  auto gap = [&](auto&& energy, const Pts& dir, double h) {
+    const double e0 = energy(x);
+    return (energy(x + h * dir) - e0) / h - (e0 - energy(x - h * dir)) / h;
+  };
+  auto raw = [&](const Pts& y) {
+    const Eigen::Vector2d st = closest_points_of_segments(y.col(0), y.col(1), y.col(2), y.col(3));
+    const Vec3 diff =
+        (y.col(0) + st[0] * (y.col(1) - y.col(0))) - (y.col(2) + st[1] * (y.col(3) - y.col(2)));
+    double m;
+    return contact_penalty(diff.norm(), kParams, &m);
+  };
+  int kinked_penalties = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Pts dir;
+    for (int v = 0; v < 4; ++v)
+      dir.col(v) = Vec3(rng.symmetric(), rng.symmetric(), rng.symmetric());
+    const double wide = gap(ee_energy, dir, 1e-7), narrow = gap(ee_energy, dir, 1e-9);
+    EXPECT_LT(std::abs(narrow), 0.05 * std::abs(wide) + 1e-7) << "trial " << trial;
+    const double h = 1e-9, slope = (ee_energy(x + h * dir) - ee_energy(x - h * dir)) / (2 * h);
+    EXPECT_NEAR(slope, -(at.force.array() * dir.array()).sum(), 1e-6) << "trial " << trial;
+    // The unweighted penalty has the kink, so the test looks at one.
+    const double raw_wide = gap(raw, dir, 1e-7), raw_narrow = gap(raw, dir, 1e-9);
+    if (std::abs(raw_narrow) > 1e-2 && std::abs(raw_narrow - raw_wide) < 1e-3 * std::abs(raw_wide))
+      ++kinked_penalties;
+  }
+  EXPECT_GT(kinked_penalties, 10) << "the parallel configuration must be a kink of the distance";
+}
+
 TEST(SurfaceGeometry, ClosestPointsAgreeWithBruteForceSampling) {
   SplitMix64 rng(3);
   for (int trial = 0; trial < 200; ++trial) {

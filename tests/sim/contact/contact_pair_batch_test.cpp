@@ -114,14 +114,24 @@ TEST(PairLanes, EdgeEdgeBatchFindsTheClosestPointsInEveryLane) {
 // net force, and forces only in range.
 TEST(PairLanes, PenaltyOfEachLaneFollowsItsDistance) {
   const PairBatch in = awkward_batch(5);
-  for (auto kernel : {vertex_triangle_batch, edge_edge_batch}) {
+  for (const bool vertex_triangle : {true, false}) {
     PairBatchResult r;
-    kernel(in, kPairBatch, &kPenalty, r);
-    int in_range = 0;
+    (vertex_triangle ? vertex_triangle_batch : edge_edge_batch)(in, kPairBatch, &kPenalty, r);
+    int in_range = 0, parallel = 0;
     for (int i = 0; i < kPairBatch; ++i) {
       const double d = r.distance[i];
       const double g = std::max(0.0, (kPenalty.range - d) / kPenalty.range);
-      EXPECT_NEAR(r.energy[i], kPenalty.stiffness * g * g, 1e-12);
+      // Edge-edge pairs: times the parallel weight of the edges' angle.
+      double weight = 1.0, dm, d2m;
+      if (!vertex_triangle) {
+        const Vec3 d1 = corner_of(in, 1, i) - corner_of(in, 0, i),
+                   d2 = corner_of(in, 3, i) - corner_of(in, 2, i);
+        const double lengths = d1.squaredNorm() * d2.squaredNorm();  // 0: a collapsed edge
+        if (lengths > 0.0)
+          weight = parallel_weight(d1.cross(d2).squaredNorm() / lengths, &dm, &d2m);
+        parallel += weight < 1.0;
+      }
+      EXPECT_NEAR(r.energy[i], weight * kPenalty.stiffness * g * g, 1e-12);
       Vec3 net = Vec3::Zero();
       double largest = 0.0;
       for (int k = 0; k < 4; ++k) {
@@ -132,12 +142,17 @@ TEST(PairLanes, PenaltyOfEachLaneFollowsItsDistance) {
       EXPECT_LT(net.norm(), 1e-12);
       if (d < kPenalty.range) {
         ++in_range;
-        EXPECT_GT(largest, 0.0) << "a pair in range pushes its corners apart";
+        if (weight > 0.0) {
+          EXPECT_GT(largest, 0.0) << "a pair in range pushes its corners apart";
+        }
       } else {
         EXPECT_EQ(largest, 0.0);
       }
     }
     EXPECT_GT(in_range, 3) << "the batch must hold pairs in range";
+    if (!vertex_triangle) {
+      EXPECT_GT(parallel, 0) << "and parallel edges";
+    }
   }
 }
 

@@ -9,6 +9,10 @@
 #include <random>
 #include <vector>
 
+#include "sim/dynamics/newton_minimizer.h"
+#include "sim/dynamics/simulation.h"
+#include "tests/sim/test_scenarios.h"
+
 namespace sulci {
 namespace {
 
@@ -197,6 +201,67 @@ TEST(LatticeMultigrid, PreconditionedCgConvergesOnStronglyCoupledRows) {
   }
   EXPECT_LT(it, 100) << "CG iterations";
   std::printf("preconditioned CG on the coupled lattice: %d iterations to 1e-8\n", it + 1);
+}
+
+// lambda_max(D^-1 A) of a level, by many power iterations (D its diagonal
+// blocks): the quantity the sweeps' convergence depends on.
+double largest_scaled_eigenvalue(const BlockSparseMatrix& a) {
+  const std::size_t n = 3 * std::size_t(a.rows());
+  std::vector<double> v(n), av(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = std::cos(0.7 * double(i) + 0.1);
+  double lambda = 0.0;
+  for (int it = 0; it < 600; ++it) {
+    a.multiply(v.data(), av.data());
+    double vdv = 0.0, vav = 0.0, norm = 0.0;
+    for (std::int32_t i = 0; i < a.rows(); ++i) {
+      const Eigen::Matrix3d d =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.diagonal(i));
+      const Eigen::Vector3d vi(v[3 * std::size_t(i)], v[3 * std::size_t(i) + 1],
+                               v[3 * std::size_t(i) + 2]);
+      const Eigen::Vector3d ai(av[3 * std::size_t(i)], av[3 * std::size_t(i) + 1],
+                               av[3 * std::size_t(i) + 2]);
+      vdv += vi.dot(d * vi);
+      vav += vi.dot(ai);
+      const Eigen::Vector3d w = d.ldlt().solve(ai);
+      for (int r = 0; r < 3; ++r) av[3 * std::size_t(i) + std::size_t(r)] = w(r);
+      norm += w.squaredNorm();
+    }
+    lambda = std::max(lambda, vav / vdv);
+    for (std::size_t i = 0; i < n; ++i) v[i] = av[i] / std::sqrt(norm);
+  }
+  return lambda;
+}
+
+TEST(LatticeMultigrid, EveryLevelsSweepsConvergeOnACompressedLayersHessian) {
+  // The exact Hessian of a 32 x 32 x 13 layer at lambda 0.6 (K = 30 mu, below
+  // the Biot point, so positive definite). Its Galerkin levels have
+  // lambda_max(D^-1 A) above 2 / 0.6, where the former fixed damping of 0.6
+  // made the sweeps diverge; each level's own damping must keep
+  // damping * lambda_max below 2.
+  Scenario s = testing::small_layer(32, 32, 13, 0.6, 0.0);
+  s.dynamics.integrator = Integrator::kNewton;
+  Simulation sim(s);
+  const TetMesh& mesh = sim.mesh();
+  NewtonMinimizer newton(mesh);
+  const EnergyTerms terms{&mesh, &sim.grown_shapes(), NeoHookean{s.material.mu, s.material.K},
+                          nullptr, nullptr};
+  NewtonMinimizer::Evaluation ev;
+  newton.evaluate(terms, sim.state().x.data(), ev);
+  newton.assemble(terms, sim.state().x.data());
+  LatticeMultigrid mg(mesh.nx, mesh.ny, mesh.nz);
+  ASSERT_GE(mg.levels(), 3);
+  mg.setup(newton.hessian());
+  bool fixed_damping_diverges = false;
+  for (int l = 0; l + 1 < mg.levels(); ++l) {
+    const double lambda = largest_scaled_eigenvalue(mg.matrix(l));
+    std::printf("level %d: lambda_max(D^-1 A) %.3f, damping %.3f, damping * lambda %.3f\n", l,
+                lambda, mg.damping(l), mg.damping(l) * lambda);
+    EXPECT_LT(mg.damping(l) * lambda, 2.0) << "level " << l;
+    EXPECT_LE(mg.damping(l), LatticeMultigrid::kDamping);
+    fixed_damping_diverges = fixed_damping_diverges || LatticeMultigrid::kDamping * lambda > 2.0;
+  }
+  EXPECT_TRUE(fixed_damping_diverges) << "no level where the fixed damping would fail: the test "
+                                         "does not exercise the bound";
 }
 
 }  // namespace
