@@ -80,7 +80,8 @@ inline void mollify_parallel(const V& d1, const V& d2, double a, double e, doubl
   double dm, d2m;
   const double m = parallel_weight(sin2, &dm, &d2m);
   // grad sin^2: d/dd1 = c (b d1 / a - d2), d/dd2 = c (b d2 / e - d1), c = 2 b / (a e).
-  const double k = out->energy[i] * dm * 2.0 * b * inv_a * inv_e;
+  // (At d = 0 the pair has no direction and no force: nor does its weight.)
+  const double k = out->distance[i] > 0.0 ? out->energy[i] * dm * 2.0 * b * inv_a * inv_e : 0.0;
   const V g1 = axpy(-1.0, d2, V{b * inv_a * d1.x, b * inv_a * d1.y, b * inv_a * d1.z});
   const V g2 = axpy(-1.0, d1, V{b * inv_e * d2.x, b * inv_e * d2.y, b * inv_e * d2.z});
   const double g[2][3] = {{g1.x, g1.y, g1.z}, {g2.x, g2.y, g2.z}};

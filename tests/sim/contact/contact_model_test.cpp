@@ -88,6 +88,7 @@ TEST(ContactForces, EdgeEdgeForcesAreMinusGradientForCrossingEndpointAndNearlyPa
       {{0, 0, 0}, {1, 0, 0}, {1.1, 0.1, 0.1}, {2.0, 0.5, 0.1}, "endpoint to endpoint"},
       {{0, 0, 0}, {1, 0, 0}, {0.3, 0.2, 0.1}, {1.3, 0.21, 0.12}, "nearly parallel, overlapping"},
       {{0, 0, 0}, {1, 0, 0}, {1.1, 0.2, 0.0}, {2.1, 0.2, 0.0}, "parallel, end to end"},
+      {{0, 0, 0}, {1, 0, 0}, {1.1, 0.2, 0.0}, {2.1, 0.22, 0.01}, "nearly parallel, end to end"},
   };
   for (const auto& c : cases) {
     Pts x;

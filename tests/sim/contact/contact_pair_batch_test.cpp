@@ -41,10 +41,11 @@ PairBatch awkward_batch(std::uint64_t seed) {
       in.corner[0][d][i] = (1 - u - v) * in.corner[1][d][i] + u * in.corner[2][d][i] +
                            v * in.corner[3][d][i] + 0.1 * rng.symmetric();
   }
-  set(3, {{0, 0, 0}, {1, 0, 0}, {0.2, 0.1, 0.1}, {1.2, 0.1, 0.1}});  // parallel edges
-  set(7, {{0, 0, 0}, {1, 0, 0}, {1.1, 0, 0}, {2.0, 0, 0}});          // collinear edges
-  set(11, {{1, 0, 0.2}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}});           // vertex over a corner
-  set(13, {{0.5, 0.1, 0.2}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}});       // needle (flat) triangle
+  set(3, {{0, 0, 0}, {1, 0, 0}, {0.2, 0.1, 0.1}, {1.2, 0.1, 0.1}});     // parallel edges
+  set(7, {{0, 0, 0}, {1, 0, 0}, {1.1, 0, 0}, {2.0, 0, 0}});             // collinear edges
+  set(11, {{1, 0, 0.2}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}});              // vertex over a corner
+  set(13, {{0.5, 0.1, 0.2}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}});          // needle (flat) triangle
+  set(17, {{0, 0, 0}, {1, 0, 0}, {0.2, 0.1, 0.1}, {1.2, 0.12, 0.11}});  // nearly parallel edges
   return in;
 }
 
@@ -117,7 +118,7 @@ TEST(PairLanes, PenaltyOfEachLaneFollowsItsDistance) {
   for (const bool vertex_triangle : {true, false}) {
     PairBatchResult r;
     (vertex_triangle ? vertex_triangle_batch : edge_edge_batch)(in, kPairBatch, &kPenalty, r);
-    int in_range = 0, parallel = 0;
+    int in_range = 0, parallel = 0, soft = 0;
     for (int i = 0; i < kPairBatch; ++i) {
       const double d = r.distance[i];
       const double g = std::max(0.0, (kPenalty.range - d) / kPenalty.range);
@@ -130,6 +131,7 @@ TEST(PairLanes, PenaltyOfEachLaneFollowsItsDistance) {
         if (lengths > 0.0)
           weight = parallel_weight(d1.cross(d2).squaredNorm() / lengths, &dm, &d2m);
         parallel += weight < 1.0;
+        soft += weight > 0.0 && weight < 1.0 && d < kPenalty.range;
       }
       EXPECT_NEAR(r.energy[i], weight * kPenalty.stiffness * g * g, 1e-12);
       Vec3 net = Vec3::Zero();
@@ -152,6 +154,7 @@ TEST(PairLanes, PenaltyOfEachLaneFollowsItsDistance) {
     EXPECT_GT(in_range, 3) << "the batch must hold pairs in range";
     if (!vertex_triangle) {
       EXPECT_GT(parallel, 0) << "and parallel edges";
+      EXPECT_GT(soft, 0) << "and edges in range partly weighted";
     }
   }
 }
