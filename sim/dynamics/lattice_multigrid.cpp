@@ -288,7 +288,7 @@ void LatticeMultigrid::setup(const BlockSparseMatrix& fine) {
     // damping 0.6 broke that on the coarse levels (lambda_max 3.5 to 5.5
     // there on compressed layers with K = 30 mu): on a sulcified h = 24 a
     // state CG on the projected Hessian took 1260 iterations instead of
-    // 216, and Newton's truncated directions came out almost orthogonal to
+    // 228, and Newton's truncated directions came out almost orthogonal to
     // the force, so it stalled. The damping stays 0.6 where that converges.
     const double lambda = largest_scaled_eigenvalue(*l.matrix, l.inverse_diagonal, kLanczosSteps);
     // No finite positive estimate (an empty or zero level): the default.
