@@ -36,7 +36,11 @@ is read as the first protocol stage, after sulci were seen, with no contact
 and no sulcus left. The runs of the sections after the first are not all
 relaxed to the tolerance (each stage is capped at `protocol.max_steps`), so
 their unloading lags a quasistatic path; the first section collects the
-results read from relaxed states only.
+results read from relaxed states only. The studies' runs date from before
+the edge-edge pairs' parallel weight (README, "Contact"; commit f9e3a62),
+which makes the contact energy differentiable at parallel edges; the
+`paper_study_bounds` test re-runs their reduced versions with it, within
+one increment of the numbers below.
 
 MD
 
