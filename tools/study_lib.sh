@@ -54,19 +54,44 @@ first_flat() {
     -v i="$(csv_column "$1" sulci_I)" -v y="$(csv_column "$1" sulci_Y)" \
     -v n="$(csv_column "$1" networks)" -v r="$(csv_column "$1" relaxed)" '
     NR > 1 { folded = $c > 0 || $i + $y + $n > 0
-             if (seen && !folded && $r == 1) { printf "%.4f\n", $l; exit }
+             if (seen && !folded && $r == 1) { printf "%.6f\n", $l; exit }
              if (folded) seen = 1 }' "$1"
+}
+
+# without_keys "KEY..." ARGS...: ARGS less each "--set KEY=VALUE" pair of the
+# named keys, in the array KEPT_ARGS.
+without_keys() {
+  local keys=" $1 " skip=""
+  shift
+  KEPT_ARGS=()
+  for a in "$@"; do
+    if [ -n "$skip" ]; then
+      skip=""
+      [[ "$keys" == *" ${a%%=*} "* ]] && continue
+      KEPT_ARGS+=(--set "$a")
+    elif [ "$a" = --set ]; then
+      skip=1
+    else
+      KEPT_ARGS+=("$a")
+    fi
+  done
+  # A trailing --set with no value is handed on as it came.
+  [ -z "$skip" ] || KEPT_ARGS+=(--set)
 }
 
 # bracketed_unloading NAME STATE SCENARIO ARGS...: unloads STATE with the
 # Newton ramp SCENARIO (its increment coarse), finds the first flat stage,
 # and unloads again from the coarse run's state 0.04 below it
-# (output.stage_states) in stages 0.0025 apart to 0.005 past it (runs
+# (output.stage_states) in stages 0.0025 apart to 0.03 past it (runs
 # NAME_coarse, NAME_fine; NAME_to, the coarse stages again up to there, only
 # where the coarse run kept no such state, as runs before stage states did).
 # Both stretches start the fine run at that lambda, or lambda_x alone under
-# PLANE_STRAIN=1 (lambda_y stays the scenario's 1). Prints
-# tools/relaxed_thresholds.sh's line of the fine run, or nothing.
+# PLANE_STRAIN=1 (lambda_y stays the scenario's 1) or LAMBDA_Y_FROM_RATIO=1
+# (the ramp sets lambda_y from protocol.strain_ratio). Prints
+# tools/relaxed_thresholds.sh's line of the fine run, or nothing. The fine
+# path may keep a sulcus past the coarse run's first flat stage (the Fig. 4
+# plane-strain layer at h = 8 a: flat at 0.48 in steps of 0.02, still folded
+# at 0.485 in steps of 0.0025), hence the 0.03.
 bracketed_unloading() {
   local name=$1 state=$2 scenario=$3
   shift 3
@@ -74,17 +99,25 @@ bracketed_unloading() {
   local hi lo
   hi=$(first_flat "$RUNS/${name}_coarse/protocol.csv")
   [ -n "$hi" ] || { echo "study: $name: no unfolding within the coarse stages" >&2; return 0; }
-  lo=$(awk -v x="$hi" 'BEGIN { printf "%.2f", x - 0.04 }')
+  # Two coarse stages below, but not below the first (a start off the 0.02 grid, as Fig. 4's).
+  local first
+  first=$(awk -F, -v l="$(csv_column "$RUNS/${name}_coarse/protocol.csv" lambda_x)" 'NR == 2 { print $l }' \
+    "$RUNS/${name}_coarse/protocol.csv")
+  lo=$(awk -v x="$hi" -v f="$first" 'BEGIN { y = x - 0.04; printf "%.6f", y < f ? f : y }')
   local from
   from=$(stage_state "$RUNS/${name}_coarse" "$lo")
   if [ -z "$from" ]; then
-    run "${name}_to" "$scenario" "$@" --set "protocol.target=$lo" --from "$state" || return 0
+    without_keys "protocol.target" "$@"
+    run "${name}_to" "$scenario" "${KEPT_ARGS[@]}" --set "protocol.target=$lo" --from "$state" || return 0
     from=$RUNS/${name}_to/state.ckpt
   fi
   local start=(--set "load.lambda_x=$lo")
-  [ -n "${PLANE_STRAIN:-}" ] || start+=(--set "load.lambda_y=$lo")
-  run "${name}_fine" "$scenario" "$@" "${start[@]}" \
-    --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.005 }')" \
+  [ -n "${PLANE_STRAIN:-}${LAMBDA_Y_FROM_RATIO:-}" ] || start+=(--set "load.lambda_y=$lo")
+  # The caller's own start stretch and ramp give way to the fine run's
+  # (`sulci run` refuses a key set twice).
+  without_keys "load.lambda_x load.lambda_y protocol.target protocol.increment" "$@"
+  run "${name}_fine" "$scenario" "${KEPT_ARGS[@]}" "${start[@]}" \
+    --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.03 }')" \
     --set protocol.increment=0.0025 --from "$from" || return 0
   "$(dirname "${BASH_SOURCE[0]}")/relaxed_thresholds.sh" "$RUNS/${name}_fine/protocol.csv"
 }

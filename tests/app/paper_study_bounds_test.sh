@@ -53,6 +53,12 @@ RUNS=$work
 export PLANE_STRAIN=1
 # shellcheck source=../../tools/study_lib.sh
 source "$src/tools/study_lib.sh"
+# A caller's start stretch gives way to the fine run's (sulci run refuses a
+# key set twice; the Fig. 4 and refined studies pass load.lambda_x).
+without_keys "load.lambda_x protocol.target" --set mesh.nx=24 --set load.lambda_x=0.5 --from s.ckpt \
+  --set protocol.target=0.7 --set load.lambda_y=0.6
+check "without_keys drops the named --set pairs and keeps the rest (${KEPT_ARGS[*]})" \
+  test "${KEPT_ARGS[*]}" = "--set mesh.nx=24 --from s.ckpt --set load.lambda_y=0.6"
 strip() {
   local h=$1 mesh=(--set "mesh.nx=$((4 * $1))" --set "mesh.nz=$(($1 + 1))")
   run "grow_h$h" "$src/assets/scenarios/paper/tpoint/grow.json" "${mesh[@]}" \
