@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_hessian_spectrum.h"
 #include "app/bench_newton_products.h"
 #include "app/bench_timing.h"
 #include "sim/analysis/sulcus_analysis.h"
@@ -338,6 +339,16 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (argc >= 2 && std::string(argv[1]) == "--relax-scaling") return bench_scaling();
+  if (argc >= 2 && std::string(argv[1]) == "--hessian-spectrum") {
+    // sulci_bench --hessian-spectrum STATE.ckpt [LANCZOS_STEPS]
+    const int steps = argc >= 4 ? std::atoi(argv[3]) : 200;
+    if (argc < 3 || argc > 4 || steps < 2 || steps > 2000) {
+      std::fprintf(stderr,
+                   "usage: sulci_bench --hessian-spectrum STATE.ckpt [LANCZOS_STEPS, 2 to 2000]\n");
+      return 2;
+    }
+    return sulci_bench::bench_hessian_spectrum(argv[2], steps);
+  }
   if (argc >= 2 && std::string(argv[1]) == "--newton-products") {
     // sulci_bench --newton-products [REPEATS]
     const int repeats = argc >= 3 ? std::atoi(argv[2]) : 5;
