@@ -15,6 +15,7 @@
 /// blocks cannot (a compressed element's rotations are indefinite, and
 /// projecting them stiffens the soft modes of the whole layer). Where CG
 /// meets negative curvature it stops with the descent direction it has
+/// plus the negative-curvature direction it met, oriented downhill
 /// (truncated Newton), or, at its first step, solves with the projected
 /// matrix instead. The iteration then backtracks along the direction on
 /// the energy, accepting no step that inverts an element or adds a surface
@@ -111,9 +112,14 @@ class NewtonMinimizer {
   static constexpr int kMaxHalvings = 30;
   /// The most a node may move in one iteration, in lattice spacings a.
   static constexpr double kMaxMove = 1.0;
+  /// Where CG meets negative curvature, the direction it met is added to
+  /// the truncated step, this many times the step's length.
+  static constexpr double kNegativeCurvatureScale = 3.0;
 
  private:
   void build_pattern(const std::vector<ContactModel::PairInRange>& pairs);
+  /// Adds the negative-curvature direction of the last solve to `step`.
+  void add_negative_curvature(const double* f, double* step, std::int64_t n) const;
 
   const TetMesh& mesh_;
   std::vector<std::vector<std::int32_t>> element_columns_;  ///< per free node
