@@ -247,8 +247,8 @@ void NewtonMinimizer::add_negative_curvature(const double* f, double* step, std:
   // step 6000: 20 % more descent per iteration than without; a saddle of
   // the refined h = 24 a layer, one eigenvalue -7.2: 35 %; README).
   const double ss = ordered_dot(step, step, n), pp = ordered_dot(p_.data(), p_.data(), n);
-  if (!(ss > 0.0 && pp > 0.0)) return;
-  double scale = kNegativeCurvatureScale * std::sqrt(ss / pp);
+  if (!(ss > 0.0 && pp > 0.0 && negative_curvature_scale_ > 0.0)) return;
+  double scale = negative_curvature_scale_ * std::sqrt(ss / pp);
   if (ordered_dot(f, p_.data(), n) < 0.0) scale = -scale;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) step[i] += scale * p_[std::size_t(i)];

@@ -113,8 +113,10 @@ class NewtonMinimizer {
   /// The most a node may move in one iteration, in lattice spacings a.
   static constexpr double kMaxMove = 1.0;
   /// Where CG meets negative curvature, the direction it met is added to
-  /// the truncated step, this many times the step's length.
+  /// the truncated step, this many times the step's length (0: the
+  /// truncated step alone, as before; for comparisons).
   static constexpr double kNegativeCurvatureScale = 3.0;
+  void set_negative_curvature_scale(double scale) { negative_curvature_scale_ = scale; }
 
  private:
   void build_pattern(const std::vector<ContactModel::PairInRange>& pairs);
@@ -133,6 +135,7 @@ class NewtonMinimizer {
   std::vector<ContactModel::PairInRange> entering_;  ///< pairs just past the range
   std::vector<double> batch_energy_, mold_blocks_;
   std::vector<double> r_, z_, p_, q_;  ///< CG work vectors
+  double negative_curvature_scale_ = kNegativeCurvatureScale;
 };
 
 }  // namespace sulci

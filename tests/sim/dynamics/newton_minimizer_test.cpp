@@ -151,5 +151,34 @@ TEST(Newton, PredictedStretchOfAHomogeneousLayerIsTheNewHomogeneousState) {
     EXPECT_NEAR(sim.state().x[i], fresh.state().x[i], 1e-12);
 }
 
+TEST(Newton, NegativeCurvatureDirectionSpeedsTheDescentFromASaddle) {
+  // A flat layer compressed past the Biot point (lambda 0.5 against about
+  // 0.67) is a saddle: the exact Hessian is indefinite, so CG meets
+  // negative curvature. Its direction, added downhill to the truncated
+  // step, must lower the energy further in the same iterations (measured:
+  // 22.9 against 0.063 mu a^3 in six iterations).
+  const Scenario s = with_newton(testing::small_layer(16, 16, 9, 0.5, 1e-2));
+  Simulation sim(s);
+  const EnergyTerms terms{&sim.mesh(), &sim.grown_shapes(), sim.material(), nullptr, nullptr};
+  double energy[2] = {0.0, 0.0};
+  int truncated[2] = {0, 0};
+  for (int with = 0; with < 2; ++with) {
+    NewtonMinimizer newton(sim.mesh());
+    newton.set_negative_curvature_scale(with ? NewtonMinimizer::kNegativeCurvatureScale : 0.0);
+    std::vector<double> x = sim.state().x;
+    for (int i = 0; i < 6; ++i) {
+      const NewtonReport r = newton.iterate(terms, x);
+      truncated[with] += r.truncated;
+      energy[with] = r.energy;
+    }
+  }
+  ASSERT_GE(truncated[0], 3) << "the saddle gave CG no negative curvature";
+  EXPECT_GE(truncated[1], 1);
+  const double drop0 = sim.diagnostics().energy - energy[0];
+  const double drop1 = sim.diagnostics().energy - energy[1];
+  EXPECT_GT(drop0, 0.0);
+  EXPECT_GT(drop1, 10.0 * drop0) << "with the direction " << drop1 << ", without " << drop0;
+}
+
 }  // namespace
 }  // namespace sulci
