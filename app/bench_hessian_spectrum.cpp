@@ -6,6 +6,8 @@
 #include <exception>
 #include <vector>
 
+#include "sim/contact/contact_hessian.h"
+#include "sim/contact/contact_pair_batch.h"
 #include "sim/dynamics/newton_minimizer.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/io/checkpoint.h"
@@ -20,8 +22,13 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-// Ritz values of `steps` Lanczos steps on H from a fixed start vector.
-Eigen::VectorXd ritz_values(const sulci::BlockSparseMatrix& H, int steps) {
+// Ritz values of `steps` Lanczos steps on H from a fixed start vector, and
+// the Ritz vector of the lowest.
+struct Ritz {
+  Eigen::VectorXd values;
+  std::vector<double> lowest;
+};
+Ritz lanczos(const sulci::BlockSparseMatrix& H, int steps) {
   const std::size_t n = 3 * std::size_t(H.rows());
   std::vector<std::vector<double>> basis;
   std::vector<double> v(n), w(n), alpha, beta;
@@ -49,7 +56,51 @@ Eigen::VectorXd ritz_values(const sulci::BlockSparseMatrix& H, int steps) {
     T(j, j) = alpha[std::size_t(j)];
     if (j + 1 < m) T(j, j + 1) = T(j + 1, j) = beta[std::size_t(j)];
   }
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(T).eigenvalues();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(T);
+  Ritz out;
+  out.values = es.eigenvalues();
+  out.lowest.assign(n, 0.0);
+  for (int j = 0; j < m; ++j)
+    for (std::size_t i = 0; i < n; ++i)
+      out.lowest[i] += es.eigenvectors()(j, 0) * basis[std::size_t(j)][i];
+  return out;
+}
+
+// u^T H u of the contact pairs in range, by kind: vertex-triangle, edge-edge
+// in the parallel weight's soft zone, other edge-edge; and the most negative pair.
+void split_by_pairs(const sulci::ContactModel& contact, const double* x, std::size_t free0,
+                    const std::vector<double>& u) {
+  std::vector<sulci::ContactModel::PairInRange> pairs;
+  contact.pairs_in_range(x, pairs);
+  double sum[3] = {0.0, 0.0, 0.0}, worst = 0.0;
+  int count[3] = {0, 0, 0}, worst_kind = -1;
+  for (const sulci::ContactModel::PairInRange& p : pairs) {
+    const sulci::PairHessian h =
+        sulci::pair_hessian(p.vertex_triangle, p.corner, contact.params(), false);
+    Eigen::Matrix<double, 12, 1> q;
+    for (int a = 0; a < 4; ++a)
+      for (int d = 0; d < 3; ++d) {
+        const std::int64_t i = 3 * std::int64_t(p.node[a]) + d - std::int64_t(free0);
+        q(3 * a + d) = i >= 0 ? u[std::size_t(i)] : 0.0;
+      }
+    int kind = 0;
+    if (!p.vertex_triangle) {
+      const Eigen::Vector3d e1 = p.corner[1] - p.corner[0], e2 = p.corner[3] - p.corner[2];
+      const double sin2 = e1.cross(e2).squaredNorm() / (e1.squaredNorm() * e2.squaredNorm());
+      kind = sin2 < sulci::kParallelSin2 ? 1 : 2;
+    }
+    const double r = q.dot(h.hessian * q);
+    sum[kind] += r;
+    ++count[kind];
+    if (r < worst) {
+      worst = r;
+      worst_kind = kind;
+    }
+  }
+  const char* names[3] = {"vertex-triangle", "edge-edge near parallel", "edge-edge"};
+  std::printf("  pairs: %s %.4g (%d), %s %.4g (%d), %s %.4g (%d)\n", names[0], sum[0], count[0],
+              names[1], sum[1], count[1], names[2], sum[2], count[2]);
+  if (worst_kind >= 0) std::printf("  most negative pair: %s, %.4g\n", names[worst_kind], worst);
 }
 
 }  // namespace
@@ -70,26 +121,39 @@ int bench_hessian_spectrum(const std::string& path, int steps) {
               path.c_str(), mesh.nx, mesh.ny, mesh.nz, steps);
   std::printf("%-16s %10s %12s %12s   %s\n", "energy", "residual", "highest", "negative",
               "lowest Ritz values (mu a)");
+  const std::size_t free0 = 3 * std::size_t(mesh.first_free_node());
+  sulci::ContactModel contact(mesh,
+                              sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
+  const sulci::EnergyTerms elastic{&mesh, &sim.grown_shapes(), sim.material(), nullptr, nullptr};
+  const sulci::EnergyTerms whole{&mesh, &sim.grown_shapes(), sim.material(),
+                                 sim.contact() ? &contact : nullptr, sim.mold()};
+  sulci::NewtonMinimizer elastic_part(mesh), all(mesh);
+  sulci::NewtonMinimizer::Evaluation at;
+  Ritz lowest_whole;
   for (const bool with_contact : {false, true}) {
-    if (with_contact && !sim.contact()) continue;
-    // Its own contact model: the lists follow these positions alone.
-    sulci::ContactModel contact(mesh,
-                                sim.contact() ? sim.contact()->params() : sulci::ContactParams{});
-    const sulci::EnergyTerms terms{&mesh, &sim.grown_shapes(), sim.material(),
-                                   with_contact ? &contact : nullptr,
-                                   with_contact ? sim.mold() : nullptr};
-    sulci::NewtonMinimizer newton(mesh);
-    sulci::NewtonMinimizer::Evaluation at;
+    sulci::NewtonMinimizer& newton = with_contact ? all : elastic_part;
+    const sulci::EnergyTerms& terms = with_contact ? whole : elastic;
     newton.evaluate(terms, x.data(), at);
     newton.assemble(terms, x.data());
-    const Eigen::VectorXd ritz = ritz_values(newton.hessian(), steps);
+    Ritz ritz = lanczos(newton.hessian(), steps);
     int negative = 0;
-    for (int k = 0; k < ritz.size(); ++k) negative += ritz(k) < 0.0;
+    for (int k = 0; k < ritz.values.size(); ++k) negative += ritz.values(k) < 0.0;
     std::printf("%-16s %10.3g %12.4g %12d  ", with_contact ? "whole energy" : "elastic part",
-                at.residual, ritz(ritz.size() - 1), negative);
-    for (int k = 0; k < std::min<int>(6, int(ritz.size())); ++k) std::printf(" %.4g", ritz(k));
+                at.residual, ritz.values(ritz.values.size() - 1), negative);
+    for (int k = 0; k < std::min<int>(6, int(ritz.values.size())); ++k)
+      std::printf(" %.4g", ritz.values(k));
     std::printf("\n");
+    if (with_contact) lowest_whole = std::move(ritz);
   }
+  // The lowest mode's Rayleigh quotient, term by term.
+  const std::vector<double>& u = lowest_whole.lowest;
+  std::vector<double> hu(u.size());
+  all.hessian().multiply(u.data(), hu.data());
+  const double total = dot(u, hu) / dot(u, u);
+  elastic_part.hessian().multiply(u.data(), hu.data());
+  std::printf("the lowest mode of the whole energy, u^T H u / u^T u = %.4g: elastic part %.4g\n",
+              total, dot(u, hu) / dot(u, u));
+  if (sim.contact()) split_by_pairs(contact, x.data(), free0, u);
   std::printf(
       "A negative Ritz value bounds the lowest eigenvalue from above: the state is no "
       "minimum.\n");
