@@ -72,6 +72,25 @@ for h in $H; do
   done
 done
 
+# Per ratio, a line in a / h through the unfolding midpoints (lambda_x
+# sqrt(lambda_y)) of the two finest resolutions, read at a / h = 0; and per
+# resolution, the spread of the unfolding over the ratios.
+extrapolated=$(awk -F, 'NR > 1 && $15 != "-" {
+    m = ($15 + $16) / 2; r = $1; h = $2
+    if (!(r in h1) || h > h1[r]) { h0[r] = h1[r]; u0[r] = u1[r]; h1[r] = h; u1[r] = m }
+    else if (!(r in h0) || h > h0[r]) { h0[r] = h; u0[r] = m }
+    if (!(h in lo) || m < lo[h]) lo[h] = m
+    if (!(h in hi) || m > hi[h]) hi[h] = m
+    n[h]++
+  }
+  END {
+    for (r in h1) if (h0[r] != "") {
+      x0 = 1 / h0[r]; x1 = 1 / h1[r]; b = (u1[r] - u0[r]) / (x1 - x0)
+      printf "- ratio %s: %.4f (h = %d a) and %.4f (h = %d a) give %.4f at a / h = 0\n", r, u0[r], h0[r], u1[r], h1[r], u1[r] - b * x1
+    }
+    for (h in n) if (n[h] > 1) printf "- h = %d a: the unfolding spans %.4f to %.4f over %d ratios (a spread of %.4f)\n", h, lo[h], hi[h], n[h], hi[h] - lo[h]
+  }' "$csv" | sort -V)
+
 cat > "$DOC" <<EOF
 # Fig. 4 from relaxed states: the unfolding against the strain ratio
 
@@ -105,6 +124,11 @@ Newton stage (relaxed or capped as the table says), ratios as listed, compressio
 along x:
 
 ${images}
+
+The unfolding's midpoints in lambda_x sqrt(lambda_y), against resolution (straight lines
+through two points: extrapolations, not converged results):
+
+${extrapolated:-(one resolution only)}
 
 At h = 8 a a sulcus vanishes once it is a few a deep, so every threshold here lies below the
 paper's (the resolution study, [relaxed_resolution.md](relaxed_resolution.md), shows the

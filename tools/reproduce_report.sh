@@ -103,13 +103,24 @@ done < <(csv_rows "$rb")
 # The branch against resolution: the two finest relaxed h per mesh and lambda.
 csv_rows "$rb" | awk -F, '$7 == 1 && ($4 == 0.54 || $4 == 0.61) { k = $1 " " $4; if (!(k in h1) || $2 > h1[k]) { h0[k] = h1[k]; u0[k] = u1[k]; h1[k] = $2; u1[k] = $5 } else if (!(k in h0) || $2 > h0[k]) { h0[k] = $2; u0[k] = $5 } }
   END { for (k in h1) if (h0[k] != "") { split(k, m, " "); d = u1[k] - u0[k]; printf "| the relaxed branch against resolution: %s mesh, lambda = %s | h = %s and %s a differ by %.4f in U/U_ref | - | no (two resolutions) | [relaxed_branch.md](relaxed_branch.md) |\n", m[1], m[2], h0[k], h1[k], (d < 0 ? -d : d) } }' | sort
+f4=docs/fig4_relaxed/thresholds.csv
+if [ -f "$f4" ]; then
+  # Per resolution, the unfolding of each strain ratio in lambda_x sqrt(lambda_y).
+  csv_rows "$f4" | sort -t, -k2,2n -k1,1n | awk -F, '$15 != "-" { h = $2; row[h] = row[h] (row[h] == "" ? "" : ", ") "ratio " $1 " (" $15 ", " $16 "]"
+      m = ($15 + $16) / 2; if (!(h in lo) || m < lo[h]) lo[h] = m; if (!(h in hi) || m > hi[h]) hi[h] = m; n[h]++ }
+    END { for (h in row) printf "| unfolding against the strain ratio (Fig. 4), lambda_x sqrt(lambda_y), rect, 3 h box, h = %s a | %s | about 0.62 for every ratio (h = 40 a) | %s | [fig4_relaxed.md](fig4_relaxed.md) |\n", h, row[h], (n[h] > 1 ? sprintf("spread %.4f over %d ratios", hi[h] - lo[h], n[h]) : "one ratio") }' | sort -V
+  ext=$(sed -n 's/^- ratio \([0-9.]*\): .* give \([0-9.]*\) at a \/ h = 0$/ratio \1: \2/p' docs/fig4_relaxed.md | paste -sd, - | sed 's/,/, /g')
+  [ -z "$ext" ] || echo "| Fig. 4: the unfolding of each ratio extrapolated to a / h = 0 (line through h = 8 and 12 a) | $ext | about 0.62 (h = 40 a); T-point 0.647 | an extrapolation from two resolutions | [fig4_relaxed.md](fig4_relaxed.md) |"
+fi
 [ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
 [ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
 echo
 echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed unloading beyond h = 16 a"
-echo "(h = 24 a was started: its first coarse stage at 0.54 stopped at its cap of 300 Newton"
-echo "iterations); the paper's 10 h box; the hexagonal mesh's unloading beyond h = 8 a; relaxed"
-echo "Fig. 1 panels and Fig. 4 ratios; Fig. 2c from relaxed cells: only partly done"
+echo "(h = 24 a runs from the relaxed h = 8 a state refined by 3, \`tools/refined_unloading_study.sh\`:"
+echo "its first stage at 0.61 takes over 1300 Newton iterations on a rugged landscape, README,"
+echo "\"Why that state has no minimum nearby\", and has not finished); the paper's 10 h box; the"
+echo "hexagonal mesh's unloading beyond h = 8 a; relaxed Fig. 1 panels; Fig. 4 ratios relaxed at"
+echo "h = 8 and 12 a only ([fig4_relaxed.md](fig4_relaxed.md)); Fig. 2c from relaxed cells: only partly done"
 echo "([fig2c_relaxed.md](fig2c_relaxed.md), at 0.58 and 0.62 only). The square I cell's optimum is"
 echo "bracketed, a_s = 4.46 h at 0.58 and 4.32 h at 0.62 (the paper: about 3 h). No hexagonal Y cell"
 echo "gave a result: at 0.62 every one relaxed into I's, and at 0.58 the two that kept their Y's"
