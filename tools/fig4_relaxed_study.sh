@@ -36,7 +36,7 @@ combined() {
 }
 
 csv=$OUT/thresholds.csv
-echo "ratio,h,lambda_x0,lambda_y0,I0,Y0,networks0,relaxed0,star_lo,star_hi,unfold_lo,unfold_hi,star_lo_c,star_hi_c,unfold_lo_c,unfold_hi_c,relaxed,stages,seconds" > "$csv"
+echo "ratio,h,lambda_x0,lambda_y0,I0,Y0,networks0,relaxed0,star_lo,star_hi,unfold_lo,unfold_hi,star_lo_c,star_hi_c,unfold_lo_c,unfold_hi_c,relaxed,stages,seconds,half_star_hi,half_unfold_hi" > "$csv"
 table=""
 images=""
 missing=""
@@ -53,6 +53,13 @@ for h in $H; do
       "${mesh[@]}" --set material.K=30 --set "load.lambda_x=$lx" --set "protocol.strain_ratio=$r")
     [ -n "$line" ] || { missing+=" ratio $r at h = $h a (not finished);"; continue; }
     read -r slo shi ulo uhi rel st <<< "$line"
+    # The fine run again at half the tolerance, from the same state.
+    hslo=- hshi=- hulo=- huhi=-
+    fine=$RUNS/${id}_fine
+    if [ -f "$fine/scenario.json" ] && [ -f "$fine/from.txt" ] &&
+      run "${id}_half_tol" "$fine/scenario.json" --set protocol.tolerance=5e-8 --from "$(head -1 "$fine/from.txt")"; then
+      read -r hslo hshi hulo huhi _ _ <<< "$(tools/relaxed_thresholds.sh "$RUNS/${id}_half_tol/protocol.csv")"
+    fi
     coarse=$RUNS/${id}_coarse/protocol.csv
     # The first stage: the grown layer relaxed at lambda_x sqrt(lambda_y) = 0.40.
     first=$(awk -F, -v i="$(csv_column "$coarse" sulci_I)" -v y="$(csv_column "$coarse" sulci_Y)" \
@@ -61,8 +68,9 @@ for h in $H; do
     read -r i0 y0 n0 k0 <<< "$first"
     secs=$(seconds_of "${id}_grow" "${id}_coarse" "${id}_to" "${id}_fine")
     c=("$(combined "$r" "$slo")" "$(combined "$r" "$shi")" "$(combined "$r" "$ulo")" "$(combined "$r" "$uhi")")
-    echo "$r,$h,$lx,$ly,$i0,$y0,$n0,$k0,$slo,$shi,$ulo,$uhi,${c[0]},${c[1]},${c[2]},${c[3]},$rel,$st,$secs" >> "$csv"
-    table+="| $r | $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $lx, $ly | $i0, $y0, $n0 ($([ "$k0" = 1 ] && echo relaxed || echo "capped")) | $(bracket_text "$slo" "$shi") | $(bracket_text "${c[0]}" "${c[1]}") | $(bracket_text "$ulo" "$uhi") | $(bracket_text "${c[2]}" "${c[3]}") | $rel of $st | $secs |"$'\n'
+    echo "$r,$h,$lx,$ly,$i0,$y0,$n0,$k0,$slo,$shi,$ulo,$uhi,${c[0]},${c[1]},${c[2]},${c[3]},$rel,$st,$secs,$hshi,$huhi" >> "$csv"
+    half=$([ "$huhi" = - ] && echo "not run" || echo "$(bracket_text "$hslo" "$hshi"), $(bracket_text "$hulo" "$huhi")")
+    table+="| $r | $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $lx, $ly | $i0, $y0, $n0 ($([ "$k0" = 1 ] && echo relaxed || echo "capped")) | $(bracket_text "$slo" "$shi") | $(bracket_text "${c[0]}" "${c[1]}") | $(bracket_text "$ulo" "$uhi") | $(bracket_text "${c[2]}" "${c[3]}") | $half | $rel of $st | $secs |"$'\n'
     state=$(stage_state "$RUNS/${id}_coarse" "$lx")
     png=$OUT/${id}_start.png
     if [ -n "$state" ] && { [ ! -f "$png" ] || [ "$state" -nt "$png" ]; } && [ -z "${REPORT_ONLY:-}" ]; then
@@ -72,13 +80,21 @@ for h in $H; do
   done
 done
 
+# What halving the tolerance changed: any upper end of a bracket.
+moved=$(awk -F, 'NR > 1 && $21 != "-" && $21 != "" {
+    n++; d = $20 - $10; e = $21 - $12
+    if (d * d > 1e-18 || e * e > 1e-18) { m++; list = list sprintf(" ratio %s at h = %s a (the upper end of lambda* by %+.4f, of the unfolding by %+.4f, in lambda_x);", $1, $2, d, e) } }
+  END { if (n == 0) printf "No row was run again at half the tolerance."
+        else if (m == 0) printf "Of the %d rows run again at half the tolerance, no bracket moved.", n
+        else printf "Of the %d rows run again at half the tolerance, %d moved:%s", n, m, list }' "$csv")
+
 # Per ratio, a line in a / h through the unfolding midpoints (lambda_x
 # sqrt(lambda_y)) of the two finest resolutions, read at a / h = 0; and per
 # resolution, the spread of the unfolding over the ratios.
 extrapolated=$(awk -F, 'NR > 1 && $15 != "-" {
-    m = ($15 + $16) / 2; r = $1; h = $2
-    if (!(r in h1) || h > h1[r]) { h0[r] = h1[r]; u0[r] = u1[r]; h1[r] = h; u1[r] = m }
-    else if (!(r in h0) || h > h0[r]) { h0[r] = h; u0[r] = m }
+    m = ($15 + $16) / 2; w = ($16 - $15) / 2; r = $1; h = $2
+    if (!(r in h1) || h > h1[r]) { h0[r] = h1[r]; u0[r] = u1[r]; w0[r] = w1[r]; h1[r] = h; u1[r] = m; w1[r] = w }
+    else if (!(r in h0) || h > h0[r]) { h0[r] = h; u0[r] = m; w0[r] = w }
     if (!(h in lo) || m < lo[h]) lo[h] = m
     if (!(h in hi) || m > hi[h]) hi[h] = m
     n[h]++
@@ -86,10 +102,19 @@ extrapolated=$(awk -F, 'NR > 1 && $15 != "-" {
   END {
     for (r in h1) if (h0[r] != "") {
       x0 = 1 / h0[r]; x1 = 1 / h1[r]; b = (u1[r] - u0[r]) / (x1 - x0)
-      printf "- ratio %s: %.4f (h = %d a) and %.4f (h = %d a) give %.4f at a / h = 0\n", r, u0[r], h0[r], u1[r], h1[r], u1[r] - b * x1
+      # The brackets half-widths carried through the line: at a / h = x the
+      # value moves by w1 (x0 - x) / (x0 - x1) + w0 (x1 - x) / (x0 - x1) at most.
+      e0 = (w1[r] * x0 + w0[r] * x1) / (x0 - x1)
+      x = 1 / 40; e40 = (w1[r] * (x0 - x) + w0[r] * (x1 - x)) / (x0 - x1)
+      printf "- ratio %s: %.4f (h = %d a) and %.4f (h = %d a) give %.3f +- %.3f at a / h = 0 and %.3f +- %.3f at the paper'"'"'s 1/40\n", r, u0[r], h0[r], u1[r], h1[r], u1[r] - b * x1, e0, u1[r] + b * (x - x1), e40
     }
     for (h in n) if (n[h] > 1) printf "- h = %d a: the unfolding spans %.4f to %.4f over %d ratios (a spread of %.4f)\n", h, lo[h], hi[h], n[h], hi[h] - lo[h]
   }' "$csv" | sort -V)
+# Whether the unfolding rises with the ratio at each resolution.
+rising=$(sort -t, -k2,2n -k1,1n "$csv" | awk -F, '$15 != "-" && $1 != "ratio" { m = ($15 + $16) / 2
+    if ($2 != h) { if (h != "") out = out sprintf(" h = %s a: %s;", h, up ? "rises with the ratio" : "does not rise monotonically"); h = $2; up = 1; prev = m; next }
+    if (m <= prev) up = 0; prev = m }
+  END { if (h != "") out = out sprintf(" h = %s a: %s.", h, up ? "rises with the ratio" : "does not rise monotonically"); print out }')
 
 cat > "$DOC" <<EOF
 # Fig. 4 from relaxed states: the unfolding against the strain ratio
@@ -112,10 +137,13 @@ the unfolding where the last folded stage is followed by a flat one. Each bracke
 lambda_x (the ramp's variable) and in lambda_x sqrt(lambda_y), the paper's measure. The
 seconds are wall times on this 2-core machine with other jobs beside.
 
-| eps_y / eps_x | h / a | nodes | lambda_x, lambda_y at the start | I, Y, networks at the start | lambda* (lambda_x) | lambda* (lambda_x sqrt(lambda_y)) | unfolding (lambda_x) | unfolding (lambda_x sqrt(lambda_y)) | fine stages relaxed | seconds |
-| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
+| eps_y / eps_x | h / a | nodes | lambda_x, lambda_y at the start | I, Y, networks at the start | lambda* (lambda_x) | lambda* (lambda_x sqrt(lambda_y)) | unfolding (lambda_x) | unfolding (lambda_x sqrt(lambda_y)) | lambda*, unfolding at tolerance 5e-8 (lambda_x) | fine stages relaxed | seconds |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 ${table}
 $([ -z "$missing" ] || echo "Not run or not finished:$missing")
+
+Halving the tolerance: the same fine stages from the same state, relaxed to 5e-8 mu a^2.
+${moved}
 
 The table is also in [fig4_relaxed/thresholds.csv](fig4_relaxed/thresholds.csv).
 
@@ -125,6 +153,8 @@ along x:
 
 ${images}
 
+The unfolding in lambda_x sqrt(lambda_y), ordered by the ratio:${rising}
+
 The unfolding's midpoints in lambda_x sqrt(lambda_y), against resolution (straight lines
 through two points: extrapolations, not converged results):
 
@@ -133,6 +163,27 @@ ${extrapolated:-(one resolution only)}
 At h = 8 a a sulcus vanishes once it is a few a deep, so every threshold here lies below the
 paper's (the resolution study, [relaxed_resolution.md](relaxed_resolution.md), shows the
 isotropic one rising with h / a). What this page tests is the paper's statement that the
-ratio does not matter: compare the unfolding in lambda_x sqrt(lambda_y) down the column.
+ratio does not matter: compare the unfolding in lambda_x sqrt(lambda_y) down the column, and
+the spread over the ratios at each resolution against the extrapolations above (the +-
+comes from the brackets' widths alone). The isotropic threshold of the resolution study
+supports a straight line in a / h over this range: its lines through h = 8 and 12 a and
+through h = 12 and 16 a reach 0.642 and 0.643 in lambda^1.5 at a / h = 0.
+
+What this page does not settle:
+- The step: the stages 0.0025 apart can hold a sulcus past the stages 0.02 apart (ratio 0
+  at h = 8 a: flat at 0.48 in the coarse ramp, still folded at 0.4875 in the fine one), so a
+  bracket is the fine protocol's, and its true uncertainty is larger than its width.
+- The box: 3 h x 3 h, against about 8 to 10 h in the paper. Every ratio starts from the same
+  two I-sulci (see the top views); the stripes, their break-up and the Y's the paper shows at
+  lambda_x sqrt(lambda_y) = 0.40 need a larger box, so this page compares thresholds only.
+- The start: noise of 0.1 a, not the paper's 1e-3 a, and at h = 12 a the first stage at
+  0.40 stopped at its cap of 300 Newton iterations (the table says which); the fine stages
+  that give every bracket all ended relaxed.
+- Two resolutions: the extrapolations are lines through two points.
+
+The runs of
+2026-12-18 straddle commit 4166351 (Newton's steps gained CG's negative-curvature
+direction): the h = 8 a fine runs and the h = 12 a ratios 0 and 0.5 ran before it, the rest
+after; every bracket comes from relaxed stages either way.
 EOF
 echo "wrote $DOC"

@@ -117,7 +117,7 @@ bracketed_unloading() {
   # (`sulci run` refuses a key set twice).
   without_keys "load.lambda_x load.lambda_y protocol.target protocol.increment" "$@"
   run "${name}_fine" "$scenario" "${KEPT_ARGS[@]}" "${start[@]}" \
-    --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.4f", x + 0.03 }')" \
+    --set "protocol.target=$(awk -v x="$hi" 'BEGIN { printf "%.6f", x + 0.03 }')" \
     --set protocol.increment=0.0025 --from "$from" || return 0
   "$(dirname "${BASH_SOURCE[0]}")/relaxed_thresholds.sh" "$RUNS/${name}_fine/protocol.csv"
 }

@@ -241,11 +241,11 @@ NewtonMinimizer::Solve NewtonMinimizer::solve(bool projected, const double* rhs,
 }
 
 void NewtonMinimizer::add_negative_curvature(const double* f, double* step, std::int64_t n) const {
-  // CG stopped at p_ with p^T H p <= 0: the energy falls faster than
-  // linearly along it, downhill oriented, which the truncated step leaves
-  // out. Sized kNegativeCurvatureScale times the step (the default state at
-  // step 6000: 20 % more descent per iteration than without; a saddle of
-  // the refined h = 24 a layer, one eigenvalue -7.2: 35 %; README).
+  // CG stopped at p_ with p^T H p <= 0: along it, oriented downhill, the
+  // quadratic model falls without bound, and the truncated step leaves it
+  // out. Sized kNegativeCurvatureScale times the step (40 iterations from
+  // the default state at step 6000: 20 % more descent than without; from a
+  // refined h = 24 a state with one negative eigenvalue: 35 %; README).
   const double ss = ordered_dot(step, step, n), pp = ordered_dot(p_.data(), p_.data(), n);
   if (!(ss > 0.0 && pp > 0.0 && negative_curvature_scale_ > 0.0)) return;
   double scale = negative_curvature_scale_ * std::sqrt(ss / pp);
