@@ -117,6 +117,17 @@ int bench_hessian_spectrum(const std::string& path, int steps) {
   sim.restore(c.state);
   const sulci::TetMesh& mesh = sim.mesh();
   std::vector<double> x = sim.state().x;
+  // The Lanczos basis holds every step's vector: bounded before any is made.
+  const double basis_bytes = double(steps) * 8.0 * double(x.size());
+  constexpr double kMaxBasisBytes = 4.0 * 1024 * 1024 * 1024;
+  if (basis_bytes > kMaxBasisBytes) {
+    std::fprintf(stderr,
+                 "sulci_bench: %d Lanczos steps on %zu nodes need %.1f GB for the basis; allowed: "
+                 "at most %d steps on this state (4 GB)\n",
+                 steps, x.size() / 3, basis_bytes / 1e9,
+                 int(kMaxBasisBytes / (8.0 * double(x.size()))));
+    return 2;
+  }
   std::printf("sulci_bench --hessian-spectrum: %s, %d x %d x %d nodes, %d Lanczos steps\n",
               path.c_str(), mesh.nx, mesh.ny, mesh.nz, steps);
   std::printf("%-16s %10s %12s %12s   %s\n", "energy", "residual", "highest", "negative",
