@@ -109,7 +109,7 @@ if [ -f "$f4" ]; then
   csv_rows "$f4" | sort -t, -k2,2n -k1,1n | awk -F, '$15 != "-" { h = $2; row[h] = row[h] (row[h] == "" ? "" : ", ") "ratio " $1 " (" $15 ", " $16 "]"
       m = ($15 + $16) / 2; if (!(h in lo) || m < lo[h]) lo[h] = m; if (!(h in hi) || m > hi[h]) hi[h] = m; n[h]++ }
     END { for (h in row) printf "| unfolding against the strain ratio (Fig. 4), lambda_x sqrt(lambda_y), rect, 3 h box, h = %s a | %s | about 0.62 for every ratio (h = 40 a) | %s | [fig4_relaxed.md](fig4_relaxed.md) |\n", h, row[h], (n[h] > 1 ? sprintf("spread %.4f over %d ratios", hi[h] - lo[h], n[h]) : "one ratio") }' | sort -V
-  ext=$(sed -n 's/^- ratio \([0-9.]*\): .* give \([0-9.]* +- [0-9.]*\) at a \/ h = 0.*$/ratio \1: \2/p' docs/fig4_relaxed.md | sort -V | paste -sd, - | sed 's/,/, /g')
+  ext=$(sed -n 's/^- ratio \([0-9.]*\): .* give \([0-9.]* +- [0-9.]*\) at a \/ h = 0.*$/ratio \1: \2/p' docs/fig4_relaxed.md | sort -t' ' -k2,2g | paste -sd, - | sed 's/,/, /g')
   [ -z "$ext" ] || echo "| Fig. 4: the unfolding of each ratio extrapolated to a / h = 0 (line through h = 8 and 12 a) | $ext | about 0.62 (h = 40 a); T-point 0.647 | an extrapolation from two resolutions | [fig4_relaxed.md](fig4_relaxed.md) |"
 fi
 [ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
@@ -251,7 +251,8 @@ echo
 echo "Paper: at lambda_x sqrt(lambda_y) = 0.4, eps_y/eps_x = 0 gives stripes perpendicular to x, 0.5"
 echo "stripes breaking up, 0.85 Y's; every ratio unfolds near lambda_x sqrt(lambda_y) = 0.62."
 echo "Runs start at lambda_x sqrt(lambda_y) = 0.40 and unload along their ratio; ratio 1 is the"
-echo "Fig. 1 run (isotropic lambda = 0.54 is lambda_x sqrt(lambda_y) = 0.397)."
+echo "Fig. 1 run (isotropic lambda = 0.54 is lambda_x sqrt(lambda_y) = 0.397). These runs' stages are"
+echo "capped; the thresholds from relaxed stages, at h = 8 and 12 a, are in [fig4_relaxed.md](fig4_relaxed.md)."
 echo
 # The first stage that ended with contacts (sulci grow from the noise
 # during the first stage or two), and the stage nearest a lambda_x sqrt(lambda_y).
