@@ -3,9 +3,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <vector>
 
+#include "app/bench_state.h"
 #include "sim/contact/contact_hessian.h"
 #include "sim/contact/contact_pair_batch.h"
 #include "sim/dynamics/newton_minimizer.h"
@@ -107,12 +107,7 @@ void split_by_pairs(const sulci::ContactModel& contact, const double* x, std::si
 
 int bench_hessian_spectrum(const std::string& path, int steps) {
   sulci::Checkpoint c;
-  try {
-    c = sulci::load_checkpoint(path);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sulci_bench: %s\n", e.what());
-    return 2;
-  }
+  if (!sulci_bench::read_state(path, c)) return 2;
   sulci::Simulation sim(c.scenario);
   sim.restore(c.state);
   const sulci::TetMesh& mesh = sim.mesh();

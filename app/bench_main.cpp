@@ -11,6 +11,7 @@
 
 #include "app/bench_hessian_spectrum.h"
 #include "app/bench_newton_products.h"
+#include "app/bench_state.h"
 #include "app/bench_timing.h"
 #include "sim/analysis/sulcus_analysis.h"
 #include "sim/dynamics/simulation.h"
@@ -25,12 +26,7 @@ using sulci_bench::median_seconds;
 // evaluation and a whole step, beside the elastic pass.
 int bench_contact(const std::string& path, int repeats, int steps) {
   sulci::Checkpoint c;
-  try {
-    c = sulci::load_checkpoint(path);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sulci_bench: %s\n", e.what());
-    return 2;
-  }
+  if (!sulci_bench::read_state(path, c)) return 2;
   // The fast force pass wherever it applies, whatever the run that saved
   // the state used.
   c.scenario.dynamics.kernel = sulci::ForceKernel::kAuto;
