@@ -8,6 +8,7 @@
 #include "app/bench_state.h"
 #include "sim/contact/contact_hessian.h"
 #include "sim/contact/contact_pair_batch.h"
+#include "sim/dynamics/block_sparse_matrix.h"
 #include "sim/dynamics/newton_minimizer.h"
 #include "sim/dynamics/simulation.h"
 #include "sim/io/checkpoint.h"
@@ -16,10 +17,9 @@ namespace sulci_bench {
 
 namespace {
 
+// The project's ordered (thread-count independent) sum.
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
+  return sulci::ordered_dot(a.data(), b.data(), std::int64_t(a.size()));
 }
 
 // Ritz values of `steps` Lanczos steps on H from a fixed start vector, and
