@@ -10,5 +10,6 @@ target_include_directories(sulci SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS})
 target_link_libraries(sulci PRIVATE sim render_offscreen CLI11::CLI11 PkgConfig::IMGUI PkgConfig::GLFW nlohmann_json::nlohmann_json
                                     Threads::Threads sulci_warnings)
 
-add_executable(sulci_bench bench_main.cpp bench_newton_products.cpp bench_hessian_spectrum.cpp)
+add_executable(sulci_bench bench_main.cpp bench_newton_products.cpp bench_hessian_spectrum.cpp
+  bench_contact_gaps.cpp)
 target_link_libraries(sulci_bench PRIVATE sim sulci_warnings)

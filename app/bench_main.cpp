@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_contact_gaps.h"
 #include "app/bench_hessian_spectrum.h"
 #include "app/bench_newton_products.h"
 #include "app/bench_state.h"
@@ -344,6 +345,14 @@ int main(int argc, char** argv) {
       return 2;
     }
     return sulci_bench::bench_hessian_spectrum(argv[2], steps);
+  }
+  if (argc >= 2 && std::string(argv[1]) == "--contact-gaps") {
+    // sulci_bench --contact-gaps STATE.ckpt
+    if (argc != 3) {
+      std::fprintf(stderr, "usage: sulci_bench --contact-gaps STATE.ckpt\n");
+      return 2;
+    }
+    return sulci_bench::bench_contact_gaps(argv[2]);
   }
   if (argc >= 2 && std::string(argv[1]) == "--newton-products") {
     // sulci_bench --newton-products [REPEATS]

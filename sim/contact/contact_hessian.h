@@ -35,7 +35,7 @@ struct PairHessian {
 PairHessian pair_hessian(bool vertex_triangle, const Eigen::Vector3d (&corners)[4],
                          const ContactParams& params, bool project);
 
-/// The penalty's curvature 2 K a^2 / d_c^2 times grad d grad d^T for a pair
+/// The penalty's curvature 2 K a^3 / d_c^2 times grad d grad d^T for a pair
 /// at any separation (past the range too): the block the pair would carry
 /// once a step brought it into range. Zero at zero distance.
 Eigen::Matrix<double, 12, 12> pair_entering_block(bool vertex_triangle,

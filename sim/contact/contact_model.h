@@ -2,7 +2,8 @@
 /// @file contact_model.h
 /// Self-avoidance of the free surface (supplement, "Self-avoidance of the
 /// surface"): vertex-triangle and edge-edge pairs closer than the contact
-/// range d_c carry the energy K a^2 ((d_c - d)/d_c)^2, an edge-edge pair's
+/// range d_c carry the energy K a^3 ((d_c - d)/d_c)^2 (the supplement's K a^2 in
+/// its units, a = 1), an edge-edge pair's
 /// times a weight that takes it smoothly to 0 at parallel edges
 /// (parallel_weight() in sim/contact/contact_pair_batch.h). Candidate pairs (closer
 /// than d_c + skin) come from uniform grids of the features' centres
@@ -34,7 +35,7 @@ struct SurfaceEdge {
 
 /// Stiffness and range of the contact penalty.
 struct ContactParams {
-  double stiffness = 30.0;   ///< K a^2, the energy at zero separation
+  double stiffness = 30.0;   ///< K a^3, the energy at zero separation
   double range = 1.0 / 3.0;  ///< d_c, absolute length
   double skin = 0.25;        ///< extra candidate distance, absolute length
   double near_skin = 0.08;   ///< extra distance of the pairs evaluated each step
@@ -46,7 +47,7 @@ struct ContactTally {
   std::int64_t contacts = 0;  ///< pairs closer than the range
 };
 
-/// The penalty K a^2 ((d_c - d)/d_c)^2 for d < d_c, else 0. Sets
+/// The penalty K a^3 ((d_c - d)/d_c)^2 for d < d_c, else 0. Sets
 /// `magnitude` = -dE/dd >= 0.
 double contact_penalty(double d, const ContactParams& p, double* magnitude);
 

@@ -28,7 +28,7 @@ struct PairBatchResult {
   /// -w_b, -w_c with the closest point's barycentric weights; edge-edge:
   /// 1 - s, s, -(1 - t), -t).
   double weight[4][kPairBatch];
-  /// The penalty K a^2 ((d_c - d)/d_c)^2 (0 at and past the range; for an
+  /// The penalty K a^3 ((d_c - d)/d_c)^2 (0 at and past the range; for an
   /// edge-edge pair times the parallel weight m) and its forces on the
   /// corners, exactly -dE/dx (filled only when asked for).
   double energy[kPairBatch];
@@ -53,13 +53,13 @@ inline double parallel_weight(double sin2, double* dm, double* d2m) {
   return soft ? u * (2.0 - u) : 1.0;
 }
 
-/// The contact penalty's stiffness K a^2 and range d_c.
+/// The contact penalty's stiffness K a^3 and range d_c.
 struct PenaltyParams {
   double stiffness;
   double range;
 };
 
-/// The penalty K a^2 ((d_c - d)/d_c)^2 for d < d_c, else 0, and its slope
+/// The penalty K a^3 ((d_c - d)/d_c)^2 for d < d_c, else 0, and its slope
 /// `magnitude` = -dE/dd >= 0 (selects only: it runs in the batches' lanes).
 inline double penalty_at(double d, const PenaltyParams& p, double* magnitude) {
   const double reach = (p.range - d) / p.range;

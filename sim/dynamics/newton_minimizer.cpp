@@ -170,7 +170,7 @@ void NewtonMinimizer::fill(const EnergyTerms& terms, const double* x, bool proje
   }
   // Pairs just past the range carry the curvature they would have in it:
   // without it the model misses the pairs a step brings into range (the
-  // penalty's second derivative jumps from 0 to 2 K a^2 / d_c^2 there).
+  // penalty's second derivative jumps from 0 to 2 K a^3 / d_c^2 there).
   if (!entering_.empty()) {
     std::vector<Eigen::Matrix<double, 12, 12>> blocks(entering_.size());
     const ContactParams params = terms.contact->params();

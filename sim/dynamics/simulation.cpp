@@ -42,7 +42,7 @@ void Simulation::apply_parameters() {
     fast_.reset();
   }
   if (scenario_.contact.enabled) {
-    // The supplement's penalty: stiffness K a^2, range a/3 by default.
+    // The supplement's penalty: stiffness K a^3 (its K a^2 at a = 1), range a/3 by default.
     const ContactParams cp{units_.contact_stiffness, units_.contact_range, units_.contact_skin,
                            units_.contact_near_skin};
     if (contact_)

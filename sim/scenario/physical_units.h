@@ -15,7 +15,7 @@ struct PhysicalUnits {
   double damping = 0.0;            ///< gamma m
   double time_step = 0.0;          ///< dt_factor 0.1 a / sqrt(K)
   double perturbation = 0.0;       ///< largest surface displacement, amplitude a
-  double contact_stiffness = 0.0;  ///< K a^2 (the supplement's penalty)
+  double contact_stiffness = 0.0;  ///< K a^3 (the supplement's K a^2 at a = 1)
   double contact_range = 0.0;      ///< d_c = range a
   double contact_skin = 0.0;       ///< candidate lists' extra distance
   double contact_near_skin = 0.0;  ///< near lists' extra distance

@@ -427,6 +427,31 @@ TEST(ContactModel, ForcesAreBitIdenticalWithOneAndTwoThreads) {
   EXPECT_EQ(run(1), run(2));
 }
 
+// A folded layer and its copy scaled by s (lattice spacing a = s, every
+// position times s) are the same body in other units: each energy, the
+// contact penalty's too, is s^3 times the first's (a penalty of K a^2
+// would give s^2, and refined lattices a 1/s times stiffer contact).
+TEST(ContactModel, EnergiesScaleAsTheCubeOfTheLatticeSpacing) {
+  Scenario s = testing::small_layer(8, 6, 4, 0.7, 0.0);
+  s.contact.range = 0.6;
+  Simulation unit(s);
+  DynamicState st = folded_state(unit);
+  unit.restore(st);
+  const Diagnostics d1 = unit.diagnostics();
+  ASSERT_GT(d1.contacts, 0);
+  const double scale = 1.0 / 3.0;
+  s.mesh.a = scale;
+  Simulation scaled(s);
+  for (double& x : st.x) x *= scale;
+  scaled.restore(st);
+  const Diagnostics d2 = scaled.diagnostics();
+  const double cube = scale * scale * scale;
+  EXPECT_EQ(d2.contacts, d1.contacts);
+  EXPECT_NEAR(d2.contact_energy, cube * d1.contact_energy, 1e-10 * d2.contact_energy);
+  EXPECT_NEAR(d2.energy, cube * d1.energy, 1e-10 * d2.energy);
+  EXPECT_NEAR(d2.energy_ref, cube * d1.energy_ref, 1e-10 * d2.energy_ref);
+}
+
 // Sulcification from the perturbed homogeneous state: the energy drops below
 // U_ref, sulci press their faces together, and the surface never passes
 // through itself, while the same run without contact does.

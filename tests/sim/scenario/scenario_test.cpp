@@ -192,7 +192,7 @@ TEST(PhysicalUnits, ScaleWithTheLatticeSpacingBulkModulusAndThickness) {
   EXPECT_DOUBLE_EQ(u.node_mass, 0.125);
   EXPECT_DOUBLE_EQ(u.damping, 0.375);
   EXPECT_DOUBLE_EQ(u.time_step, 2.0 * 0.1 * 0.5 / 5.0);
-  EXPECT_DOUBLE_EQ(u.contact_stiffness, 25.0 * 0.25);
+  EXPECT_DOUBLE_EQ(u.contact_stiffness, 25.0 * 0.125);
   EXPECT_DOUBLE_EQ(u.contact_range, 0.5 / 3.0);
   EXPECT_DOUBLE_EQ(u.mold_depth, 2.0);
   EXPECT_DOUBLE_EQ(u.mold_cell, 8.0);
