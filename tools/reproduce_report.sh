@@ -117,8 +117,9 @@ fi
 echo
 echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed unloading beyond h = 16 a"
 echo "(h = 24 a runs from the relaxed h = 8 a state refined by 3, \`tools/refined_unloading_study.sh\`:"
-echo "its first stage at 0.61 takes over 1300 Newton iterations on a rugged landscape, README,"
-echo "\"Why Newton cannot finish from that state\", and has not finished); the paper's 10 h box; the"
+echo "its first stage at 0.61 took over 1300 Newton iterations without relaxing, with the penalty then"
+echo "scaled as K a^2, 3 times too stiff at a = 1/3; with K a^3 it still creeps, README, \"Why Newton"
+echo "cannot finish from that state\", and has not been run again); the paper's 10 h box; the"
 echo "hexagonal mesh's unloading beyond h = 8 a; relaxed Fig. 1 panels; Fig. 4 ratios relaxed at"
 echo "h = 8 and 12 a only ([fig4_relaxed.md](fig4_relaxed.md)); Fig. 2c from relaxed cells: only partly done"
 echo "([fig2c_relaxed.md](fig2c_relaxed.md), at 0.58 and 0.62 only). The square I cell's optimum is"

@@ -430,7 +430,8 @@ TEST(ContactModel, ForcesAreBitIdenticalWithOneAndTwoThreads) {
 // A folded layer and its copy scaled by s (lattice spacing a = s, every
 // position times s) are the same body in other units: each energy, the
 // contact penalty's too, is s^3 times the first's (a penalty of K a^2
-// would give s^2, and refined lattices a 1/s times stiffer contact).
+// would give s^2, and refined lattices a 1/s times stiffer contact). The
+// elastic energy and U_ref are the control: they scaled so before.
 TEST(ContactModel, EnergiesScaleAsTheCubeOfTheLatticeSpacing) {
   Scenario s = testing::small_layer(8, 6, 4, 0.7, 0.0);
   s.contact.range = 0.6;
