@@ -58,11 +58,21 @@ echo "| --- | --- | --- | --- | --- |"
 rel=docs/relaxed/thresholds.csv
 if [ -f "$rel" ]; then
   while IFS=, read -r h _ slo shi ulo uhi hslo hshi hulo huhi _; do
-    same=$([ "$slo $shi $ulo $uhi" = "$hslo $hshi $hulo $huhi" ] && echo "tolerance halved: the same brackets" || echo "tolerance halved: $(bracket "$hslo" "$hshi"), $(bracket "$hulo" "$huhi")")
+    if [ "$hslo $hulo" = "- -" ]; then
+      same="tolerance halved: not run"
+    elif [ "$slo $shi $ulo $uhi" = "$hslo $hshi $hulo $huhi" ]; then
+      same="tolerance halved: the same brackets"
+    else
+      same="tolerance halved: $(bracket "$hslo" "$hshi"), $(bracket "$hulo" "$huhi")"
+    fi
     echo "| lambda*, unfolding: rect mesh, 3 h box, h = $h a | $(bracket "$slo" "$shi"), $(bracket "$ulo" "$uhi") | 0.722, 0.729 (h = 40 a, 10 h box) | $same | [relaxed_resolution.md](relaxed_resolution.md) |"
   done < <(csv_rows "$rel")
-  last2=$(csv_rows "$rel" | sort -t, -k1,1n | tail -2 | awk -F, '{ h[NR] = $1; u[NR] = $6 } END { printf "h = %s and %s a differ by %.4f in the unfolding: not converged", h[1], h[2], u[2] - u[1] }')
-  echo "| resolution convergence | $last2 | last two within 0.01 | no | [relaxed_resolution.md](relaxed_resolution.md) |"
+  # The finest two resolutions with an unfolding bracket, against the issue's 0.01.
+  last2=$(csv_rows "$rel" | awk -F, '$6 != "-"' | sort -t, -k1,1n | tail -2 | awk -F, '{ h[NR] = $1; u[NR] = $6 } END {
+    d = u[2] - u[1]; m = d < 0 ? -d : d
+    printf "h = %s and %s a differ by %.4f in the unfolding: %s|%s", h[1], h[2], d,
+      m <= 0.01 ? "within 0.01" : "not converged", m <= 0.01 ? "within 0.01 at the finest two (not a proof of convergence)" : "no" }')
+  echo "| resolution convergence | ${last2%|*} | last two within 0.01 | ${last2#*|} | [relaxed_resolution.md](relaxed_resolution.md) |"
 fi
 hexr=docs/hex_relaxed/thresholds.csv
 while IFS=, read -r mesh h _ _ _ _ _ _ _ slo shi ulo uhi _; do
