@@ -19,12 +19,17 @@ mkdir -p "$RUNS" "$IMG"
 [ -x "$SULCI" ] || { echo "reproduce: build first (./setup.sh run builds $SULCI)" >&2; exit 1; }
 command -v gnuplot >/dev/null || { echo "reproduce: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
 
+# shellcheck source=study_lib.sh
+source tools/study_lib.sh
+
 # run NAME SCENARIO [--set KEY=VALUE ...]: a headless run into $RUNS/NAME,
-# its wall time in NAME/seconds; skipped when done before.
+# its wall time in NAME/seconds; skipped when done before with the same
+# arguments, refused when done with others.
 run() {
   local name=$1 scenario=$2
   shift 2
   local dir=$RUNS/$name
+  same_request "$dir" "$scenario" "$@" || exit 1
   if [ -f "$dir/seconds" ]; then return 0; fi
   local start
   start=$(date +%s)
@@ -36,6 +41,7 @@ run() {
   else
     echo "reproduce: running $name ($scenario $*)"
     "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" --frames "${FRAMES:-500}" --width 960 --height 540
+    record_request "$dir" "$scenario" "$@"
   fi
   echo "${FRAMES:-500}" > "$dir/frame_every"
   echo $(($(date +%s) - start)) > "$dir/seconds"

@@ -7,6 +7,7 @@
 run() {
   local name=$1 scenario=$2 dir=$RUNS/$1
   shift 2
+  same_request "$dir" "$scenario" "$@" || return 1
   [ -f "$dir/seconds" ] && return 0
   [ -n "${REPORT_ONLY:-}" ] && return 1
   local start
@@ -17,8 +18,31 @@ run() {
   else
     echo "study: $name" >&2
     "$SULCI" run "$scenario" --out "$dir" --force --quiet "$@" || return 1
+    record_request "$dir" "$scenario" "$@"
   fi
   echo $(($(date +%s) - start)) > "$dir/seconds"
+}
+
+# record_request DIR SCENARIO ARGS...: what a run folder was made from
+# (DIR/request.txt, one argument per line), for same_request.
+record_request() {
+  local dir=$1
+  shift
+  printf '%s\n' "$@" > "$dir/request.txt"
+}
+
+# same_request DIR SCENARIO ARGS...: true unless DIR holds a run made from
+# another scenario or other arguments (a folder is reused by name, so a
+# changed study would otherwise read stale results); folders from before
+# request.txt existed are taken as they are.
+same_request() {
+  local dir=$1
+  shift
+  [ -f "$dir/request.txt" ] || return 0
+  if [ "$(cat "$dir/request.txt")" != "$(printf '%s\n' "$@")" ]; then
+    echo "study: $dir was run with other arguments (its request.txt: $(tr '\n' ' ' < "$dir/request.txt")); asked: $*; delete the folder to run it again" >&2
+    return 1
+  fi
 }
 
 # bracket_text LO HI: "(LO, HI]" to 4 decimals, or "not bracketed" for "-".
