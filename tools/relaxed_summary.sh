@@ -39,11 +39,20 @@ for d in "$RUNS"/relaxed_h*_fine; do
   half=$RUNS/relaxed_h${h}_half_tol
   read -r slo shi ulo uhi rel st < <(thresholds "$d/protocol.csv")
   hs=(- - - -)
-  [ -f "$half/seconds" ] && read -r -a hs < <(thresholds "$half/protocol.csv")
+  half_star="not finished" half_unfold="not finished"
+  if [ -f "$half/seconds" ]; then
+    read -r -a hs < <(thresholds "$half/protocol.csv")
+    half_star=$(bracket_text "${hs[0]}" "${hs[1]}") half_unfold=$(bracket_text "${hs[2]}" "${hs[3]}")
+  fi
   secs=$(($(cat "$RUNS/relaxed_h${h}_grow/seconds") + $(cat "$RUNS/relaxed_h${h}_coarse/seconds") + $(cat "$d/seconds")))
   echo "$h,$(awk -v h="$h" 'BEGIN { printf "%.5f", 1 / h }'),$slo,$shi,$ulo,$uhi,${hs[0]},${hs[1]},${hs[2]},${hs[3]},$rel,$st,$secs" >> "$csv"
   coarse_capped=$(capped "$RUNS/relaxed_h${h}_coarse/protocol.csv")
-  rows+="| $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $(bracket_text "${hs[0]}" "${hs[1]}") | $(bracket_text "${hs[2]}" "${hs[3]}") | $rel of $st$(fine_capped=$(capped "$d/protocol.csv"); [ -z "$fine_capped" ] || echo " ($fine_capped)") | ${coarse_capped:-none} | $secs |"$'\n'
+  # The pattern the damped growth left at 0.54 (its last row; not relaxed).
+  grown=$RUNS/relaxed_h${h}_grow/energy.csv
+  pattern=$(tail -n 1 "$grown" | awk -F, -v e="$(csv_column "$grown" energy)" -v r="$(csv_column "$grown" energy_ref)" \
+    -v i="$(csv_column "$grown" sulci_I)" -v y="$(csv_column "$grown" sulci_Y)" -v n="$(csv_column "$grown" networks)" \
+    '{ printf "%.4f: %d I, %d Y, %d networks", $e / $r, $i, $y, $n }')
+  rows+="| $h | $((3 * h)) x $((3 * h)) x $((h + 1)) | $pattern | $(bracket_text "$slo" "$shi") | $(bracket_text "$ulo" "$uhi") | $half_star | $half_unfold | $rel of $st$(fine_capped=$(capped "$d/protocol.csv"); [ -z "$fine_capped" ] || echo " ($fine_capped)") | ${coarse_capped:-none} | $secs |"$'\n'
 done
 sort -t, -k1,1n -o "$csv.body" <(tail -n +2 "$csv")
 { head -1 "$csv"; cat "$csv.body"; } > "$csv.tmp" && mv "$csv.tmp" "$csv" && rm -f "$csv.body"
@@ -80,8 +89,8 @@ for h in ${RELAXED_H:-8 12 16 24}; do case " $done_h " in *" $h "*) ;; *) not_ru
   echo "stage that stopped at its cap; those are listed. The seconds are wall times on this 2-core"
   echo "machine ($TIMING): grow, coarse and fine runs together."
   echo
-  echo "| h / a | nodes | lambda* | unfolding | lambda* (tolerance halved) | unfolding (tolerance halved) | fine stages relaxed (capped ones) | capped stages before 0.64 | seconds |"
-  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+  echo "| h / a | nodes | grown at 0.54: U/U_ref, sulci | lambda* | unfolding | lambda* (tolerance halved) | unfolding (tolerance halved) | fine stages relaxed (capped ones) | capped stages before 0.64 | seconds |"
+  echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   printf "%s" "$rows" | sort -t'|' -k2,2n
   echo
   # Whether the two finest resolutions agree (the issue's 0.01).
