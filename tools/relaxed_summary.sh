@@ -71,7 +71,7 @@ GP
 done_h=$(echo "$done_h" | tr ' ' '\n' | sed '/^$/d' | sort -n | tr '\n' ' ' | sed 's/ $//')
 not_run=""
 # The study's resolutions (tools/reproduce.sh's RELAXED_H) that have no finished run.
-for h in ${RELAXED_H:-8 12 16 24}; do case " $done_h " in *" $h "*) ;; *) not_run+="${not_run:+ and }$h" ;; esac; done
+for h in ${RELAXED_H:-8 12 16 20 24}; do case " $done_h " in *" $h "*) ;; *) not_run+="${not_run:+ and }$h" ;; esac; done
 {
   echo "# Relaxed thresholds against resolution (3 h x 3 h box)"
   echo
@@ -100,8 +100,11 @@ for h in ${RELAXED_H:-8 12 16 24}; do case " $done_h " in *" $h "*) ;; *) not_ru
       du = u[n] - u[n - 1]; ds = s[n] - s[n - 1]
       printf "The two finest resolutions here, h = %d a and %d a, differ by %.4f in the unfolding lambda and by %.4f in lambda* (upper ends of the brackets): ", h[n - 1], h[n], du, ds
       if (du < 0) du = -du; if (ds < 0) ds = -ds
-      if (du <= 0.01 && ds <= 0.01) print "within 0.01."
-      else print "not within 0.01, so these thresholds have not converged with resolution."
+      # Each bracket is 0.0025 wide, so a difference of upper ends is known to +-0.0025.
+      w = 0.0025; tol = 0.01 + 1e-9
+      if (du + w <= tol && ds + w <= tol) print "within 0.01 even at the far ends of the brackets."
+      else if (du - w > tol || ds - w > tol) print "more than 0.01 even at the near ends of the brackets, so these thresholds have not converged with resolution."
+      else printf "with brackets 0.0025 wide the differences lie within +-0.0025 of these, between %.4f and %.4f, so the brackets cannot tell whether they are within 0.01: not shown to have converged.\n", (du < ds ? du : ds) - w, (du > ds ? du : ds) + w
       # A straight line in a / h through the unfolding midpoints of the finest two: an
       # extrapolation from two or three points, not a converged result.
       m1 = (u[n - 1] + ul[n - 1]) / 2; m2 = (u[n] + ul[n]) / 2; x1 = 1 / h[n - 1]; x2 = 1 / h[n]

@@ -89,7 +89,7 @@ FIG2C_RELAX=(--set protocol.max_steps=12000)
 # by the damped dynamics at 0.54 (500 h steps), then unloaded by Newton
 # stages: 0.02 apart to 0.64, then 0.0025 apart to 0.76 at tolerances
 # 1e-7 and 5e-8 mu a^2 (docs/relaxed_resolution.md).
-RELAXED_H=(${RELAXED_H:-8 12 16 24})
+RELAXED_H=(${RELAXED_H:-8 12 16 20 24})
 
 # Stretches of the linear-threshold runs (biot).
 BIOT_LAMBDAS=(0.66 0.64 0.62 0.60 0.58)

@@ -40,7 +40,9 @@ results read from relaxed states only. The studies' runs date from before
 the edge-edge pairs' parallel weight (README, "Contact"; commit f9e3a62),
 which makes the contact energy differentiable at parallel edges; the
 `paper_study_bounds` test re-runs their reduced versions with it, within
-one increment of the numbers below.
+one increment of the numbers below. The relaxed resolution study was re-run
+with it (2026-12-18): h = 8, 12 and 16 a gave the same brackets at both
+tolerances, and h = 20 a was added.
 
 MD
 
@@ -59,7 +61,7 @@ rel=docs/relaxed/thresholds.csv
 if [ -f "$rel" ]; then
   while IFS=, read -r h _ slo shi ulo uhi hslo hshi hulo huhi _; do
     if [ "$hslo $hulo" = "- -" ]; then
-      same="tolerance halved: not run"
+      same="tolerance halved: not finished"
     elif [ "$slo $shi $ulo $uhi" = "$hslo $hshi $hulo $huhi" ]; then
       same="tolerance halved: the same brackets"
     else
@@ -69,9 +71,11 @@ if [ -f "$rel" ]; then
   done < <(csv_rows "$rel")
   # The finest two resolutions with an unfolding bracket, against the issue's 0.01.
   last2=$(csv_rows "$rel" | awk -F, '$6 != "-"' | sort -t, -k1,1n | tail -2 | awk -F, '{ h[NR] = $1; u[NR] = $6 } END {
-    d = u[2] - u[1]; m = d < 0 ? -d : d
-    printf "h = %s and %s a differ by %.4f in the unfolding: %s|%s", h[1], h[2], d,
-      m <= 0.01 ? "within 0.01" : "not converged", m <= 0.01 ? "within 0.01 at the finest two (not a proof of convergence)" : "no" }')
+    # Brackets 0.0025 wide: the difference of upper ends is known to +-0.0025.
+    d = u[2] - u[1]; m = d < 0 ? -d : d; w = 0.0025; tol = 0.01 + 1e-9
+    v = m + w <= tol ? "within 0.01" : (m - w > tol ? "not converged" : "undecided: between " sprintf("%.4f", m - w) " and " sprintf("%.4f", m + w))
+    c = m + w <= tol ? "within 0.01 at the finest two (not a proof of convergence)" : (m - w > tol ? "no" : "not shown")
+    printf "h = %s and %s a differ by %.4f in the unfolding: %s|%s", h[1], h[2], d, v, c }')
   echo "| resolution convergence | ${last2%|*} | last two within 0.01 | ${last2#*|} | [relaxed_resolution.md](relaxed_resolution.md) |"
 fi
 hexr=docs/hex_relaxed/thresholds.csv
@@ -125,7 +129,7 @@ fi
 [ -f docs/fig3_cells.md ] && echo "| Fig. 3: energy maps and depth profiles of the relaxed I and Y cells, h = 12 a | elliptical (I) and triangular (Y) relieved regions, energy raised at depth | as the paper | one resolution | [fig3_cells.md](fig3_cells.md) |"
 [ -f docs/morphology.md ] && echo "| morphology at 0.54 against h (grown, not relaxed) | rect axis share $(sort -t, -k1,1 -k2,2n docs/morphology/morphology.csv | awk -F, '$1 == "rect" { printf "%s%s (h = %s)", s, $16, $2; s = ", " }') | isolated Y's on a triangular lattice | bias falling with h, not gone at 24 a | [morphology.md](morphology.md) |"
 echo
-echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed unloading beyond h = 16 a"
+echo "Not done yet: the paper's lattice (320 x 320 x 41) and any relaxed unloading beyond h = 20 a"
 echo "(h = 24 a runs from the relaxed h = 8 a state refined by 3, \`tools/refined_unloading_study.sh\`:"
 echo "its first stage at 0.61 took over 1300 Newton iterations without relaxing, with the penalty then"
 echo "scaled as K a^2, 3 times too stiff at a = 1/3; with K a^3 it still creeps, README, \"Why Newton"
